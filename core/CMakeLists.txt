@@ -1,0 +1,15 @@
+add_library(hanim_core STATIC
+  atomic_file.cpp
+  clip.cpp
+  diagnostics.cpp
+  hanim_tables.cpp
+  mesh.cpp
+  ogre_xml_reader.cpp
+  ogre_xml_writer.cpp
+  quaternion.cpp
+  skeleton.cpp
+  transform.cpp
+  xml_document.cpp
+)
+target_link_libraries(hanim_core PUBLIC glm::glm LibXml2::LibXml2)
+set_target_properties(hanim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,58 @@
+// Diagnostics shared by every tool: `FILE:LINE:COL: error|warning|note: MESSAGE [RULE]`
+// (architecture.md §4), collected in a list and printed GCC style or as JSON.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hanim {
+
+enum class Severity { Note, Warning, Error };
+
+const char* severityName(Severity s);
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  std::string file;     ///< path as given by the user; "" when not about a file
+  int line = 0;         ///< 1-based; 0 = unknown
+  int column = 0;       ///< 1-based; 0 = unknown
+  std::string message;
+  std::string rule;     ///< rule id (`R4.11`, `name.alias`, ...); "" = none
+  std::string node;     ///< optional: DEF or name of the node concerned
+  std::string suggestion;  ///< optional: replacement the user may want
+
+  /// `file:line:col: severity: message [rule]` (parts that are unknown are left out).
+  std::string format() const;
+};
+
+class Diagnostics {
+public:
+  std::vector<Diagnostic> items;
+
+  Diagnostic& add(Severity s, std::string file, int line, int column, std::string message, std::string rule = {});
+  Diagnostic& error(std::string file, int line, int column, std::string message, std::string rule = {}) {
+    return add(Severity::Error, std::move(file), line, column, std::move(message), std::move(rule));
+  }
+  Diagnostic& warning(std::string file, int line, int column, std::string message, std::string rule = {}) {
+    return add(Severity::Warning, std::move(file), line, column, std::move(message), std::move(rule));
+  }
+  Diagnostic& note(std::string file, int line, int column, std::string message, std::string rule = {}) {
+    return add(Severity::Note, std::move(file), line, column, std::move(message), std::move(rule));
+  }
+  size_t count(Severity s) const;
+  bool hasErrors() const { return count(Severity::Error) > 0; }
+  void append(const Diagnostics& other);
+  /// All diagnostics, one formatted line each.
+  std::string format() const;
+};
+
+/// An input problem that stops processing of one file; carries its place.
+class InputError : public std::runtime_error {
+public:
+  InputError(std::string file, int line, int column, const std::string& message, std::string rule = {})
+      : std::runtime_error(message), diagnostic{Severity::Error, std::move(file), line, column, message, std::move(rule), {}, {}} {}
+  Diagnostic diagnostic;
+};
+
+}  // namespace hanim

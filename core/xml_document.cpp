@@ -1,0 +1,232 @@
+#include "core/xml_document.h"
+
+#include <libxml/parser.h>
+#include <libxml/xmlerror.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace hanim {
+
+XmlDocument::XmlDocument(XmlDocument&& o) noexcept
+    : doc_(o.doc_), name_(std::move(o.name_)), text_(std::move(o.text_)), lineStarts_(std::move(o.lineStarts_)) {
+  o.doc_ = nullptr;
+}
+
+XmlDocument& XmlDocument::operator=(XmlDocument&& o) noexcept {
+  if (this != &o) {
+    if (doc_) xmlFreeDoc(doc_);
+    doc_ = o.doc_;
+    o.doc_ = nullptr;
+    name_ = std::move(o.name_);
+    text_ = std::move(o.text_);
+    lineStarts_ = std::move(o.lineStarts_);
+  }
+  return *this;
+}
+
+XmlDocument::~XmlDocument() {
+  if (doc_) xmlFreeDoc(doc_);
+}
+
+xmlNode* XmlDocument::root() const { return doc_ ? xmlDocGetRootElement(doc_) : nullptr; }
+
+namespace {
+
+struct ErrorCapture {
+  std::string message;
+  int line = 0, column = 0;
+};
+
+void structuredError(void* ctx, xmlError* e) {
+  auto* cap = static_cast<ErrorCapture*>(ctx);
+  if (!e || e->level < XML_ERR_ERROR || !cap->message.empty()) return;
+  cap->message = e->message ? e->message : "XML error";
+  while (!cap->message.empty() && (cap->message.back() == '\n' || cap->message.back() == ' ')) cap->message.pop_back();
+  cap->line = e->line;
+  cap->column = e->int2;
+}
+
+void checkLimits(const xmlNode* root, const std::string& name, const XmlLimits& limits) {
+  uint64_t elements = 0;
+  const xmlNode* n = root;
+  int depth = 1;
+  for (;;) {
+    if (n->type == XML_ELEMENT_NODE) {
+      if (++elements > limits.maxElements)
+        throw InputError(name, lineOf(n), 0, "more than " + std::to_string(limits.maxElements) + " elements", "limit");
+      if (depth > limits.maxDepth)
+        throw InputError(name, lineOf(n), 0, "elements nested deeper than " + std::to_string(limits.maxDepth), "limit");
+    } else if (n->type == XML_ENTITY_REF_NODE) {
+      throw InputError(name, lineOf(n->parent), 0,
+                       "entity references are not accepted (only the predefined entities and character references)", "xml.entity");
+    }
+    if (n->type == XML_ELEMENT_NODE && n->children) {
+      n = n->children;
+      ++depth;
+      continue;
+    }
+    while (n != root && !n->next) {
+      n = n->parent;
+      --depth;
+    }
+    if (n == root) return;
+    n = n->next;
+  }
+}
+
+}  // namespace
+
+XmlDocument XmlDocument::parseMemory(std::string_view text, const std::string& name, const XmlLimits& limits) {
+  if (text.size() > limits.maxFileBytes)
+    throw InputError(name, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes", "limit");
+  if (text.size() > size_t(INT32_MAX)) throw InputError(name, 0, 0, "file is too large for the XML parser", "limit");
+  XmlDocument d;
+  d.name_ = name;
+  d.text_.assign(text.data(), text.size());
+  ErrorCapture cap;
+  xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
+  if (!ctxt) throw InputError(name, 0, 0, "out of memory creating the XML parser", "io");
+  xmlSetStructuredErrorFunc(&cap, structuredError);
+  // No NOENT (no entity substitution), no DTDLOAD/DTDATTR (nothing external), NONET, no HUGE
+  // (libxml2's own size and depth limits stay on). BIG_LINES keeps line numbers past 65535.
+  const int options = XML_PARSE_NONET | XML_PARSE_NOWARNING | XML_PARSE_NOERROR | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+  d.doc_ = xmlCtxtReadMemory(ctxt, d.text_.data(), int(d.text_.size()), name.c_str(), nullptr, options);
+  const bool wellFormed = ctxt->wellFormed;
+  xmlFreeParserCtxt(ctxt);
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  if (!d.doc_ || !wellFormed) {
+    if (d.doc_) {
+      xmlFreeDoc(d.doc_);
+      d.doc_ = nullptr;
+    }
+    if (cap.message.empty()) cap.message = "not well-formed XML";
+    throw InputError(name, cap.line, cap.column, "XML: " + cap.message, "xml");
+  }
+  if (d.doc_->intSubset && d.doc_->intSubset->entities) {
+    const size_t at = d.text_.find("<!DOCTYPE");
+    const int line = at == std::string::npos ? 0 : 1 + int(std::count(d.text_.begin(), d.text_.begin() + long(at), '\n'));
+    throw InputError(name, line, 0, "the document declares entities in its DOCTYPE; entity declarations are refused (entity expansion and external entities are unsafe)", "xml.entity");
+  }
+  if (!d.root()) throw InputError(name, 0, 0, "XML document has no root element", "xml");
+  checkLimits(d.root(), name, limits);
+  return d;
+}
+
+XmlDocument XmlDocument::parseFile(const std::string& path, const XmlLimits& limits) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
+  if (!S_ISREG(st.st_mode)) throw InputError(path, 0, 0, "not a regular file", "io");
+  if (uint64_t(st.st_size) > limits.maxFileBytes)
+    throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes", "limit");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path, 0, 0, "read error", "io");
+  return parseMemory(text, path, limits);
+}
+
+int XmlDocument::columnOf(const xmlNode* n) const {
+  const int line = lineOf(n);
+  if (line <= 0 || !n->name) return 0;
+  if (lineStarts_.empty()) {
+    lineStarts_.push_back(0);
+    for (size_t i = 0; i < text_.size(); ++i)
+      if (text_[i] == '\n') lineStarts_.push_back(i + 1);
+  }
+  if (size_t(line) > lineStarts_.size()) return 0;
+  const size_t start = lineStarts_[size_t(line) - 1];
+  const size_t end = size_t(line) < lineStarts_.size() ? lineStarts_[size_t(line)] : text_.size();
+  const std::string tag = "<" + std::string(reinterpret_cast<const char*>(n->name));
+  // The element's start tag is on its line; for several same-named tags on one line, count
+  // earlier siblings with the same line to pick the right one.
+  int nth = 0;
+  for (const xmlNode* s = n->prev; s; s = s->prev)
+    if (s->type == XML_ELEMENT_NODE && lineOf(s) == line && xmlStrEqual(s->name, n->name)) ++nth;
+  size_t pos = start;
+  while (true) {
+    pos = text_.find(tag, pos);
+    if (pos == std::string::npos || pos >= end) {
+      // libxml2 reports the line where the start tag ends; a multi-line tag starts earlier
+      return 0;
+    }
+    const char after = pos + tag.size() < text_.size() ? text_[pos + tag.size()] : ' ';
+    if (after == ' ' || after == '\t' || after == '\n' || after == '\r' || after == '>' || after == '/') {
+      if (nth-- == 0) return int(pos - start) + 1;
+    }
+    pos += tag.size();
+  }
+}
+
+std::optional<std::string> attribute(const xmlNode* n, const char* name) {
+  for (const xmlAttr* a = n->properties; a; a = a->next) {
+    if (a->ns == nullptr && xmlStrEqual(a->name, reinterpret_cast<const xmlChar*>(name))) {
+      xmlChar* v = xmlNodeListGetString(n->doc, a->children, 1);
+      std::string r = v ? reinterpret_cast<const char*>(v) : "";
+      xmlFree(v);
+      return r;
+    }
+  }
+  return std::nullopt;
+}
+
+xmlNode* child(const xmlNode* n, const char* name) {
+  for (xmlNode* c = n->children; c; c = c->next)
+    if (c->type == XML_ELEMENT_NODE && xmlStrEqual(c->name, reinterpret_cast<const xmlChar*>(name))) return c;
+  return nullptr;
+}
+
+int lineOf(const xmlNode* n) { return n ? std::max(0, int(xmlGetLineNo(n))) : 0; }
+
+std::string formatFloat(float v) {
+  char buf[32];
+  return std::string(buf, formatFloatTo(buf, v));
+}
+
+size_t formatFloatTo(char* buf, float v) {
+  if (v == 0.0f) {  // also -0
+    buf[0] = '0';
+    return 1;
+  }
+  // same digits as printf("%.9g"), without the locale and much faster
+  auto r = std::to_chars(buf, buf + 31, v, std::chars_format::general, 9);
+  return size_t(r.ptr - buf);
+}
+
+std::string formatDouble(double v) {
+  char buf[32];
+  return std::string(buf, formatDoubleTo(buf, v));
+}
+
+size_t formatDoubleTo(char* buf, double v) {
+  if (v == 0.0) {
+    buf[0] = '0';
+    return 1;
+  }
+  auto r = std::to_chars(buf, buf + 31, v);  // shortest round-trip form
+  return size_t(r.ptr - buf);
+}
+
+std::string xmlEscape(std::string_view s) {
+  std::string r;
+  r.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      case '\'': r += "&apos;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+}  // namespace hanim

@@ -1,0 +1,77 @@
+// Safe XML parsing with libxml2 for every reader of the suite: no network, no DTD loading, no
+// external entities, no entity substitution beyond libxml2's defaults (predefined and character
+// references only), huge-input protection on, line numbers kept for diagnostics.
+#pragma once
+
+#include "core/diagnostics.h"
+
+#include <libxml/tree.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hanim {
+
+/// Limits applied while reading (hardening; each is configurable by the tools).
+struct XmlLimits {
+  uint64_t maxFileBytes = 512ull << 20;  ///< larger files are refused before parsing
+  int maxDepth = 256;                    ///< element nesting depth
+  uint64_t maxElements = 20'000'000;     ///< element count
+};
+
+/// A parsed document; frees itself.
+class XmlDocument {
+public:
+  XmlDocument() = default;
+  XmlDocument(XmlDocument&&) noexcept;
+  XmlDocument& operator=(XmlDocument&&) noexcept;
+  ~XmlDocument();
+
+  /// Parses a file. Throws InputError (file, line, column from libxml2) when the file cannot be
+  /// read (rule "io"), is not well-formed XML ("xml"), declares entities that would need
+  /// expansion or external loading ("xml.entity"), or breaks a limit ("limit").
+  static XmlDocument parseFile(const std::string& path, const XmlLimits& limits = {});
+  /// Parses a buffer; `name` is used in diagnostics.
+  static XmlDocument parseMemory(std::string_view text, const std::string& name, const XmlLimits& limits = {});
+
+  xmlDoc* get() const { return doc_; }
+  xmlNode* root() const;
+  const std::string& name() const { return name_; }
+  /// The source text (kept for column numbers and for byte-preserving edits).
+  const std::string& text() const { return text_; }
+  /// 1-based column of the element's start tag on its line (0 if it cannot be found).
+  int columnOf(const xmlNode* n) const;
+
+private:
+  xmlDoc* doc_ = nullptr;
+  std::string name_;
+  std::string text_;
+  mutable std::vector<size_t> lineStarts_;
+};
+
+// Small accessors over libxml2 nodes.
+inline std::string_view nodeName(const xmlNode* n) { return reinterpret_cast<const char*>(n->name); }
+/// The attribute's value, or nullopt when absent.
+std::optional<std::string> attribute(const xmlNode* n, const char* name);
+/// First element child named `name`, or nullptr.
+xmlNode* child(const xmlNode* n, const char* name);
+/// 1-based line of the element (0 if unknown).
+int lineOf(const xmlNode* n);
+
+/// Formats a float as OGRE XML wants it: `%.9g` (round-trips float32 exactly), "-0" written as "0".
+std::string formatFloat(float v);
+/// The same into `buf` (at least 32 bytes); returns the number of characters written.
+size_t formatFloatTo(char* buf, float v);
+/// Formats a double in the shortest form that reads back to the same double. Used for values the
+/// writer computes (rotation angles and axes, bind deltas), so reading them back in double and
+/// rounding to float recovers the model's float exactly.
+std::string formatDouble(double v);
+size_t formatDoubleTo(char* buf, double v);
+/// Escapes &, <, >, " and ' for an attribute value.
+std::string xmlEscape(std::string_view s);
+
+}  // namespace hanim

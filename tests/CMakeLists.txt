@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+pkg_check_modules(OGRE REQUIRED IMPORTED_TARGET OGRE)
+include(GoogleTest)
+
+# The folder with the shared reference material (corpus, data); tests skip cleanly without it.
+add_compile_definitions(
+  HANIM_SHARED_DIR="${HANIM_SHARED_DIR}"
+  HANIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  HANIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+# Test support: temporary folders, running tools, and OGRE itself as the judge (ogre-xml.md §7).
+add_library(hanim_test_support STATIC
+  support/ogre_oracle.cpp
+  support/test_model.cpp
+  support/test_util.cpp)
+target_link_libraries(hanim_test_support PUBLIC hanim_core PkgConfig::OGRE GTest::gtest)
+# OGRE's headers are not -Wextra clean.
+target_compile_options(hanim_test_support PRIVATE -Wno-deprecated-copy -Wno-unused-parameter)
+
+# One test program per library folder, named after it; sources mirror the library tree.
+function(hanim_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hanim_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+hanim_test(core_tests ${CORE_TESTS})
+
+foreach(dir converters pha viewer samples)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
