@@ -36,7 +36,7 @@ include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 set(HANIM_XSLT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/xslt")
 set(HANIM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared reference folder (docs, data, corpus)")
 
-foreach(dir core converters xslt pha viewer samples)
+foreach(dir core converters xslt pha samples viewer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

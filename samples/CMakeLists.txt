@@ -1,0 +1,15 @@
+# The project's own humanoids, clips and PHA programs. The generator (samples/generator/) writes
+# the committed X3D files; see samples/README.md.
+file(GLOB HANIM_SAMPLES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generator/*.cpp)
+list(FILTER HANIM_SAMPLES_SOURCES EXCLUDE REGEX "_main\\.cpp$")
+if(HANIM_SAMPLES_SOURCES)
+  add_library(hanim_samples STATIC ${HANIM_SAMPLES_SOURCES})
+  target_link_libraries(hanim_samples PUBLIC hanim_core)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generator/generate_samples_main.cpp)
+    add_executable(hanim-sample-gen generator/generate_samples_main.cpp)
+    target_link_libraries(hanim-sample-gen PRIVATE hanim_samples)
+  endif()
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/build.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/build.cmake)
+endif()

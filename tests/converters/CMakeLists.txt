@@ -1,0 +1,11 @@
+file(GLOB CONVERTERS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+if(CONVERTERS_TESTS AND TARGET hanim_converters)
+  hanim_test(converters_tests ${CONVERTERS_TESTS})
+  target_link_libraries(converters_tests PRIVATE hanim_converters)
+  # the CLI tests run the real programs
+  foreach(tool x3d2ogre hanim-validate)
+    if(TARGET ${tool})
+      add_dependencies(converters_tests ${tool})
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,8 @@
+file(GLOB PHA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+if(PHA_TESTS AND TARGET hanim_pha)
+  hanim_test(pha_tests ${PHA_TESTS})
+  target_link_libraries(pha_tests PRIVATE hanim_pha)
+  if(TARGET pha)
+    add_dependencies(pha_tests pha)
+  endif()
+endif()

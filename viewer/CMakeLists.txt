@@ -1,0 +1,23 @@
+# pha-view: VTK rendering, interaction, HUD, off-screen capture (viewers.md).
+if(NOT HANIM_BUILD_VIEWER)
+  return()
+endif()
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonColor CommonDataModel FiltersCore FiltersSources IOImage
+  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
+file(GLOB HANIM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER HANIM_VIEWER_SOURCES EXCLUDE REGEX "_main\\.cpp$")
+if(HANIM_VIEWER_SOURCES)
+  add_library(hanim_viewer STATIC ${HANIM_VIEWER_SOURCES})
+  target_link_libraries(hanim_viewer PUBLIC hanim_core ${VTK_LIBRARIES})
+  if(TARGET hanim_pha)
+    target_link_libraries(hanim_viewer PUBLIC hanim_pha)
+  endif()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pha_view_main.cpp)
+    add_executable(pha-view pha_view_main.cpp)
+    target_link_libraries(pha-view PRIVATE hanim_viewer)
+    vtk_module_autoinit(TARGETS pha-view MODULES ${VTK_LIBRARIES})
+  endif()
+  vtk_module_autoinit(TARGETS hanim_viewer MODULES ${VTK_LIBRARIES})
+endif()
