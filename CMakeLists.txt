@@ -14,8 +14,14 @@ option(HANIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(HANIM_BUILD_VIEWER "Build the VTK viewer pha-view" ON)
 option(HANIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HANIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(HANIM_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
+if(HANIM_FUZZ)
+  # coverage instrumentation for every library; the fuzz targets link libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(HANIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
