@@ -9,6 +9,8 @@ if(HANIM_PHA_SOURCES)
   endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pha_main.cpp)
     add_executable(pha pha_main.cpp)
-    target_link_libraries(pha PRIVATE hanim_pha)
+    # Whole archive: subcommands (pha/cli_*.cpp) register themselves from static initialisers that
+    # nothing references, which a plain static link would drop (pha/cli.h).
+    target_link_libraries(pha PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,hanim_pha>")
   endif()
 endif()

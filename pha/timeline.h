@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,11 @@ struct Transition {
   /// The call element whose `transition` (or its absence) decided this boundary (D6.3), index into
   /// Timeline::calls; warnings about this transition (R7.5) name that call.
   uint32_t call = kNone;
+  /// The weight function the deciding call asked for with `weight="cubic"` etc. (R7.6 per-call
+  /// extension): -1 = the program's default (configuration/CLI, else cosine); otherwise the value of
+  /// hanim::pha::WeightFunction (pha/weight_function.h) as an integer: 0 linear, 1 cosine,
+  /// 2 circular, 3 cubic (kept as a number so the linker does not depend on the blender).
+  int8_t weightFunction = -1;
 };
 
 /// One loaded clip file (R4.4, R5.2: each is read once, shared by every instance).

@@ -1,0 +1,35 @@
+// `pha timeline FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]`: the flat
+// timeline as a table or as the JSON of architecture.md §5.
+#include "pha/cli.h"
+#include "pha/timeline_format.h"
+
+#include <iostream>
+
+namespace hanim::pha::cli {
+namespace {
+
+int runTimeline(const std::vector<std::string>& args) {
+  ProgramOptions o;
+  bool json = false;
+  for (size_t i = 0; i < args.size();) {
+    if (args[i] == "--json") {
+      json = true;
+      ++i;
+    } else if (!parseProgramOption(args, i, o)) {
+      throw UsageError("unknown option '" + args[i] + "'");
+    }
+  }
+  Linked l = loadAndLink(o, true, std::cerr);
+  if (o.jsonDiagnostics && (l.status != 0 || !json)) std::cout << diagnosticsJson(l.diagnostics);
+  if (l.status != 0 || !l.timeline) return l.status ? l.status : 1;
+  std::cout << (json ? timelineJson(*l.timeline) : timelineTable(*l.timeline));
+  return 0;
+}
+
+const bool registered = registerSubcommand(
+    {"timeline", "FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]",
+     "link a program and print its flat timeline (a table, or JSON with --json)", runTimeline,
+     "  --json             the timeline as JSON (architecture.md §5)\n" + programOptionsHelp()});
+
+}  // namespace
+}  // namespace hanim::pha::cli

@@ -1,0 +1,651 @@
+#include "pha/linker.h"
+
+#include "pha/names.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace hanim::pha {
+
+namespace {
+
+constexpr uint32_t kMissing = UINT32_MAX;
+
+/// What a call resolved to.
+struct Callee {
+  enum Kind : uint8_t { Unresolved, Clip, Procedure } kind = Unresolved;
+  uint32_t a = 0;  ///< Clip: clip-file index; Procedure: module index
+  uint32_t b = 0;  ///< Clip: clip index in the file; Procedure: procedure index in the module
+  bool operator==(const Callee& o) const { return kind == o.kind && a == o.a && b == o.b; }
+};
+
+uint64_t saturatingMul(uint64_t a, uint64_t b) {
+  if (a == 0 || b == 0) return 0;
+  return a > UINT64_MAX / b ? UINT64_MAX : a * b;
+}
+uint64_t saturatingAdd(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+
+template <class F>
+void forEachCall(const std::vector<Step>& steps, F&& f) {
+  for (const Step& s : steps) {
+    if (const Call* c = std::get_if<Call>(&s.item)) {
+      f(*c);
+    } else {
+      for (const Sequence& b : std::get<ParallelStep>(s.item).branches) forEachCall(b.steps, f);
+    }
+  }
+}
+
+/// R6.2: S = sum(duration * repeat) of a body, in its own ticks; a parallel counts as its
+/// `duration`, or its longest branch when it has none (R9).
+double bodyTicks(const std::vector<Step>& steps) {
+  double s = 0;
+  for (const Step& st : steps) {
+    if (const Call* c = std::get_if<Call>(&st.item)) {
+      s += c->duration * double(c->repeat);
+    } else {
+      const ParallelStep& p = std::get<ParallelStep>(st.item);
+      if (p.duration) {
+        s += *p.duration;
+      } else {
+        double longest = 0;
+        for (const Sequence& b : p.branches) longest = std::max(longest, bodyTicks(b.steps));
+        s += longest;
+      }
+    }
+  }
+  return s;
+}
+
+class Linker {
+public:
+  Linker(const Program& p, const LinkOptions& o, Diagnostics& d) : p_(p), o_(o), d_(d) {
+    for (uint32_t m = 0; m < p_.modules.size(); ++m) {
+      base_.push_back(uint32_t(procOf_.size()));
+      for (uint32_t i = 0; i < p_.modules[m].procedures.size(); ++i) procOf_.emplace_back(m, i);
+    }
+    state_.assign(procOf_.size(), 0);
+    poisoned_.assign(procOf_.size(), 0);
+    count_.assign(procOf_.size(), 0);
+    depth_.assign(procOf_.size(), 0);
+  }
+
+  std::optional<Timeline> run() {
+    // D4.11: every name of every procedure of every module read.
+    for (uint32_t m = 0; m < p_.modules.size(); ++m)
+      for (const Procedure& proc : p_.modules[m].procedures)
+        forEachCall(proc.steps, [&](const Call& c) { resolved_[&c] = resolve(m, c); });
+
+    const Module& entryModule = p_.modules[p_.entry];
+    const Procedure* entry = entryModule.find(o_.procedure);
+    uint32_t entryId = kMissing;
+    if (entry) {
+      entryId = base_[p_.entry] + uint32_t(entry - entryModule.procedures.data());
+    } else if (o_.requireEntry) {
+      std::vector<std::string> names;
+      for (const Procedure& pr : entryModule.procedures) names.push_back(pr.name);
+      const auto near = nearestNames(o_.procedure, names, 3);
+      d_.error(entryModule.path, entryModule.where.line, entryModule.where.column,
+               "module '" + entryModule.dottedName + "' has no procedure '" + o_.procedure + "'" +
+                   (near.empty() ? std::string() : "; did you mean " + quotedList(near) + "?"),
+               "R4.7");
+    }
+    // R5.3 everywhere (the entry first, so its chains start at the entry), with counts and depths.
+    if (entryId != kMissing) walk(entryId);
+    for (uint32_t id = 0; id < procOf_.size(); ++id) walk(id);
+
+    if (entryId == kMissing || d_.hasErrors() || poisoned_[entryId]) return std::nullopt;
+    if (!withinLimits(entryId)) return std::nullopt;
+    return build(entryId);
+  }
+
+private:
+  // ---- name resolution (R4.11, D4.1, D4.6, D4.10, R4.7) ----
+
+  struct Candidate {
+    Callee callee;
+    std::string qualified;
+  };
+
+  std::string qualifiedProc(uint32_t m, uint32_t i) const {
+    return p_.modules[m].dottedName + "." + p_.modules[m].procedures[i].name;
+  }
+
+  void addProc(std::vector<Candidate>& out, uint32_t m, const std::string& name) const {
+    if (m == kMissing || name == "main") return;  // R4.7: main is never a callee
+    const Module& mod = p_.modules[m];
+    const Procedure* pr = mod.find(name);
+    if (!pr) return;
+    Callee c{Callee::Procedure, m, uint32_t(pr - mod.procedures.data())};
+    for (const Candidate& x : out)
+      if (x.callee == c) return;
+    out.push_back({c, mod.dottedName + "." + name});
+  }
+
+  void addClip(std::vector<Candidate>& out, uint32_t f, const std::string& name) const {
+    if (f == kMissing || !p_.clipFiles[f].data) return;
+    const auto& clips = p_.clipFiles[f].data->clips;
+    for (uint32_t i = 0; i < clips.size(); ++i) {
+      if (clips[i].name != name) continue;
+      Callee c{Callee::Clip, f, i};
+      for (const Candidate& x : out)
+        if (x.callee == c) return;
+      out.push_back({c, p_.clipFiles[f].dottedName + "." + name});
+      return;  // the OGRE reader keeps the first of two same-named animations
+    }
+  }
+
+  // Names visible from module m, for "did you mean" (D4.6).
+  std::vector<std::string> visibleNames(uint32_t m) const {
+    std::vector<std::string> r;
+    const Module& mod = p_.modules[m];
+    for (const Procedure& pr : mod.procedures)
+      if (pr.name != "main") r.push_back(pr.name), r.push_back(mod.dottedName + "." + pr.name);
+    for (size_t k = 0; k < mod.includes.size(); ++k) {
+      const uint32_t t = p_.includeTargets[m][k];
+      if (t == kMissing) continue;
+      for (const Procedure& pr : p_.modules[t].procedures)
+        if (pr.name != "main") r.push_back(pr.name), r.push_back(mod.includes[k].src + "." + pr.name);
+    }
+    for (size_t k = 0; k < mod.loads.size(); ++k) {
+      const uint32_t f = p_.loadTargets[m][k];
+      if (f == kMissing || !p_.clipFiles[f].data) continue;
+      for (const Clip& c : p_.clipFiles[f].data->clips) r.push_back(c.name), r.push_back(mod.loads[k].src + "." + c.name);
+    }
+    return r;
+  }
+
+  void error(const Location& at, const std::string& message, const std::string& rule) {
+    d_.error(at.fileName(), at.line, at.column, message, rule);
+  }
+  void note(const Location& at, const std::string& message, const std::string& rule = {}) {
+    d_.note(at.fileName(), at.line, at.column, message, rule);
+  }
+
+  Callee resolve(uint32_t m, const Call& call) {
+    const Module& mod = p_.modules[m];
+    const std::string& name = call.name;
+    if (name.empty()) return {};  // reported by the parser
+    std::vector<Candidate> found;
+    bool incomplete = false;     // a target this lookup depends on failed to load (already reported)
+    bool namesMain = false;      // the name would be a visible module's `main`
+    bool prefixVisible = false;  // a qualified name's module part named a visible module/file
+    std::vector<std::string> parts = splitDotted(name);
+    if (parts.size() == 1) {
+      addProc(found, m, name);
+      namesMain = name == "main";
+      for (uint32_t t : p_.includeTargets[m]) incomplete |= t == kMissing, addProc(found, t, name);
+      for (uint32_t f : p_.loadTargets[m]) {
+        incomplete |= f == kMissing || !p_.clipFiles[f].data;
+        addClip(found, f, name);
+      }
+    } else {
+      // D4.10: the module part is matched longest first; the first length that finds something wins.
+      for (size_t k = parts.size() - 1; k >= 1 && found.empty(); --k) {
+        std::string prefix = parts[0], rest = parts[k];
+        for (size_t i = 1; i < k; ++i) prefix += "." + parts[i];
+        for (size_t i = k + 1; i < parts.size(); ++i) rest += "." + parts[i];
+        bool visible = false;
+        if (mod.dottedName == prefix) visible = true, addProc(found, m, rest);
+        for (size_t i = 0; i < mod.includes.size(); ++i) {
+          if (mod.includes[i].src != prefix) continue;
+          visible = true;
+          incomplete |= p_.includeTargets[m][i] == kMissing;
+          addProc(found, p_.includeTargets[m][i], rest);
+        }
+        for (size_t i = 0; i < mod.loads.size(); ++i) {
+          if (mod.loads[i].src != prefix) continue;
+          visible = true;
+          const uint32_t f = p_.loadTargets[m][i];
+          incomplete |= f == kMissing || !p_.clipFiles[f].data;
+          addClip(found, f, rest);
+        }
+        if (visible && rest == "main") namesMain = true;
+        prefixVisible |= visible;
+        if (k == 1) break;
+      }
+    }
+    if (found.size() == 1) return found.front().callee;
+    if (found.size() > 1) {
+      std::string list;
+      for (size_t i = 0; i < found.size(); ++i) list += (i ? ", " : "") + found[i].qualified;
+      error(call.where, "'" + name + "' is ambiguous in module '" + mod.dottedName + "': it names " + list +
+                            "; write the qualified name, e.g. '" + found.front().qualified + "'", "R4.11");
+      for (const Candidate& c : found) {
+        if (c.callee.kind == Callee::Procedure) {
+          const Procedure& pr = p_.modules[c.callee.a].procedures[c.callee.b];
+          note(pr.where, "candidate: procedure '" + c.qualified + "' is defined here");
+        } else {
+          const LoadedClipFile& f = p_.clipFiles[c.callee.a];
+          d_.note(f.path, 0, 0, "candidate: clip '" + c.qualified + "' is an animation of this clip file");
+        }
+      }
+      return {};
+    }
+    if (namesMain) {
+      error(call.where, "'" + name + "' cannot be called: 'main' runs when its module is opened and is not visible to calls", "R4.7");
+      return {};
+    }
+    if (incomplete) return {};  // the load/include error already explains it
+    if (parts.size() > 1 && !prefixVisible) {
+      // D4.1: is the module part a module or clip file that exists but is not the caller's?
+      for (size_t k = parts.size() - 1; k >= 1; --k) {
+        std::string prefix = parts[0];
+        for (size_t i = 1; i < k; ++i) prefix += "." + parts[i];
+        bool known = p_.clipFileByName.count(prefix) > 0 || p_.moduleByName.count(prefix) > 0;
+        for (const Module& other : p_.modules) known |= other.dottedName == prefix;
+        if (known) {
+          error(call.where, "'" + name + "': module '" + prefix + "' is not loaded or included by '" + mod.dottedName +
+                                "'; a qualified name must name a module the caller loads or includes (or the caller itself)",
+                "D4.1");
+          return {};
+        }
+        if (k == 1) break;
+      }
+    }
+    // Unknown (D4.6): say what was searched and what is near.
+    std::string searched = "its own procedures";
+    for (const Include& inc : mod.includes) searched += ", " + inc.src;
+    for (const Load& ld : mod.loads) searched += ", " + ld.src;
+    const auto near = nearestNames(name, visibleNames(m), 3);
+    error(call.where, "unknown name '" + name + "' in module '" + mod.dottedName + "' (searched " + searched + ")" +
+                          (near.empty() ? std::string() : "; did you mean " + quotedList(near) + "?"),
+          "R4.11");
+    if (parts.size() == 1) {
+      for (uint32_t t = 0; t < p_.modules.size(); ++t) {
+        if (t == m) continue;
+        const Procedure* pr = p_.modules[t].find(name);
+        if (pr && name != "main")
+          note(pr->where, "'" + name + "' is a procedure of '" + p_.modules[t].dottedName + "', which '" + mod.dottedName +
+                              "' does not include itself (only direct includes are searched)", "D4.1");
+      }
+    }
+    return {};
+  }
+
+  // ---- recursion, counts and depths (R5.3, limits) ----
+
+  Callee calleeOf(const Call& c) const {
+    auto it = resolved_.find(&c);
+    return it == resolved_.end() ? Callee{} : it->second;
+  }
+  uint32_t procId(const Callee& c) const { return base_[c.a] + c.b; }
+  const Procedure& proc(uint32_t id) const { return p_.modules[procOf_[id].first].procedures[procOf_[id].second]; }
+  std::string qualifiedName(uint32_t id) const { return qualifiedProc(procOf_[id].first, procOf_[id].second); }
+
+  struct Frame {
+    uint32_t proc;
+    const Call* via;  // the call that entered it (nullptr for a walk's start)
+    std::vector<std::pair<const Call*, uint32_t>> edges;
+    size_t next = 0;
+  };
+
+  Frame frame(uint32_t id, const Call* via) const {
+    Frame f{id, via, {}, 0};
+    forEachCall(proc(id).steps, [&](const Call& c) {
+      const Callee ce = calleeOf(c);
+      if (ce.kind == Callee::Procedure) f.edges.emplace_back(&c, procId(ce));
+    });
+    return f;
+  }
+
+  // Iterative depth-first walk: a chain of 10,000 procedures needs no deep C++ stack.
+  void walk(uint32_t start) {
+    if (state_[start] != 0) return;
+    std::vector<Frame> stack;
+    state_[start] = 1;
+    stack.push_back(frame(start, nullptr));
+    while (!stack.empty()) {
+      Frame& f = stack.back();
+      if (f.next < f.edges.size()) {
+        const auto [call, q] = f.edges[f.next++];
+        if (state_[q] == 1) {
+          reportRecursion(stack, *call, q);
+        } else if (state_[q] == 0) {
+          state_[q] = 1;
+          stack.push_back(frame(q, call));  // f is not used after this
+        }
+        continue;
+      }
+      finish(f.proc);
+      stack.pop_back();
+    }
+  }
+
+  void reportRecursion(const std::vector<Frame>& stack, const Call& call, uint32_t q) {
+    std::string chain;
+    for (const Frame& f : stack) chain += qualifiedName(f.proc) + " -> ";
+    chain += qualifiedName(q);
+    error(call.where, "recursion: " + chain + "; a procedure cannot be called from inside its own expansion", "R5.3");
+    for (size_t i = 1; i < stack.size(); ++i)
+      note(stack[i].via->where, qualifiedName(stack[i - 1].proc) + " calls " + qualifiedName(stack[i].proc) + " here", "R5.3");
+    note(call.where, qualifiedName(stack.back().proc) + " calls " + qualifiedName(q) + " here, which is already being expanded", "R5.3");
+  }
+
+  // Clip instances of one expansion of `steps` (saturating) and deepest procedure level below it.
+  void measure(const std::vector<Step>& steps, uint64_t& count, uint32_t& depth, bool& bad) const {
+    for (const Step& st : steps) {
+      if (const Call* c = std::get_if<Call>(&st.item)) {
+        const Callee ce = calleeOf(*c);
+        if (ce.kind == Callee::Clip) {
+          count = saturatingAdd(count, c->repeat);
+        } else if (ce.kind == Callee::Procedure) {
+          const uint32_t q = procId(ce);
+          if (state_[q] != 2 || poisoned_[q]) bad = true;
+          count = saturatingAdd(count, saturatingMul(c->repeat, count_[q]));
+          depth = std::max(depth, depth_[q]);
+        } else {
+          bad = true;
+        }
+      } else {
+        for (const Sequence& b : std::get<ParallelStep>(st.item).branches) measure(b.steps, count, depth, bad);
+      }
+    }
+  }
+
+  void finish(uint32_t id) {
+    uint64_t count = 0;
+    uint32_t depth = 0;
+    bool bad = false;
+    measure(proc(id).steps, count, depth, bad);
+    count_[id] = count;
+    depth_[id] = depth == UINT32_MAX ? depth : depth + 1;
+    poisoned_[id] = bad;
+    state_[id] = 2;
+  }
+
+  // Calls of a body in document order (parallels flattened), for the limit searches.
+  std::vector<const Call*> callsOf(uint32_t id) const {
+    std::vector<const Call*> r;
+    forEachCall(proc(id).steps, [&](const Call& c) { r.push_back(&c); });
+    return r;
+  }
+
+  bool withinLimits(uint32_t entry) {
+    const LinkLimits& lim = o_.limits;
+    if (depth_[entry] > lim.maxDepth) {
+      // Follow the deepest chain down to the call that enters level maxDepth + 1.
+      uint32_t id = entry, level = 1;
+      std::string chain = qualifiedName(entry);
+      for (;;) {
+        const Call* deepest = nullptr;
+        uint32_t next = 0;
+        for (const Call* c : callsOf(id)) {
+          const Callee ce = calleeOf(*c);
+          if (ce.kind == Callee::Procedure && depth_[procId(ce)] + 1 == depth_[id]) {
+            deepest = c, next = procId(ce);
+            break;
+          }
+        }
+        if (!deepest) break;  // cannot happen: depth_ came from these calls
+        chain += " -> " + qualifiedName(next);
+        if (level + 1 > lim.maxDepth) {
+          error(deepest->where, "this call nests procedures " + std::to_string(level + 1) + " deep, over the limit of " +
+                                    std::to_string(lim.maxDepth) + " (--max-depth): " +
+                                    (chain.size() > 400 ? "... " + chain.substr(chain.size() - 400) : chain),
+                "limit");
+          return false;
+        }
+        id = next, ++level;
+      }
+      return false;
+    }
+    if (count_[entry] > lim.maxClipInstances) {
+      // Descend while one expansion of the callee alone would cross the remaining budget; the
+      // call found is the one whose repeat (or clip) crosses it.
+      uint32_t id = entry;
+      uint64_t budget = lim.maxClipInstances;
+      for (;;) {
+        uint64_t running = 0;
+        const Call* crossing = nullptr;
+        uint32_t into = kMissing;
+        for (const Call* c : callsOf(id)) {
+          const Callee ce = calleeOf(*c);
+          const uint64_t one = ce.kind == Callee::Clip ? 1 : count_[procId(ce)];
+          const uint64_t all = saturatingMul(c->repeat, one);
+          if (saturatingAdd(running, all) > budget) {
+            crossing = c;
+            if (ce.kind == Callee::Procedure && one > budget - running) into = procId(ce);
+            break;
+          }
+          running = saturatingAdd(running, all);
+        }
+        if (!crossing) break;
+        if (into != kMissing) {
+          budget -= running;
+          id = into;
+          continue;
+        }
+        const Callee ce = calleeOf(*crossing);
+        const uint64_t one = ce.kind == Callee::Clip ? 1 : count_[procId(ce)];
+        const uint64_t total = saturatingMul(crossing->repeat, one);
+        error(crossing->where, "expanding this call would make " +
+                                   (total == UINT64_MAX ? std::string("more than 18446744073709551614") : std::to_string(total)) +
+                                   " clip instances (" + std::to_string(crossing->repeat) + " x " + std::to_string(one) +
+                                   "), over the limit of " + std::to_string(lim.maxClipInstances) +
+                                   " for the whole program (--max-clips); nothing was expanded",
+              "limit");
+        return false;
+      }
+      d_.error(p_.modules[p_.entry].path, 0, 0,
+               "the program would expand to more than " + std::to_string(lim.maxClipInstances) + " clip instances", "limit");
+      return false;
+    }
+    return true;
+  }
+
+  // ---- flattening (R6.1-R6.5, D6.1-D6.3) ----
+
+  class Builder {
+  public:
+    Builder(const Linker& l, Timeline& tl) : l_(l), tl_(tl) {}
+
+    void expandProcedure(uint32_t id, double scale, double& t, uint32_t path, uint32_t lane) {
+      steps(l_.proc(id).steps, scale, t, path, lane);
+    }
+    std::vector<uint32_t>& pending(uint32_t lane) { return pending_[lane]; }
+    uint32_t procName(uint32_t id) {
+      auto [it, fresh] = procNames_.try_emplace(id, uint32_t(tl_.procedures.size()));
+      if (fresh) tl_.procedures.push_back(l_.qualifiedName(id));
+      return it->second;
+    }
+    uint32_t newLane(uint32_t parent, uint32_t parallel, uint32_t branch) {
+      tl_.lanes.push_back(Lane{parent, parallel, branch, {}, -1.0, kNone, kNone});
+      pending_.emplace_back();
+      return uint32_t(tl_.lanes.size() - 1);
+    }
+    const Call* bad = nullptr;  // first call whose instance got a non-finite or zero length
+
+  private:
+    uint32_t site(const Location& where, const void* key, const std::string& callee) {
+      auto [it, fresh] = sites_.try_emplace(key, uint32_t(tl_.calls.size()));
+      if (fresh) tl_.calls.push_back(CallSite{where.fileName(), where.line, where.column, callee});
+      return it->second;
+    }
+    uint32_t clipRef(const Callee& c) {
+      const uint64_t key = (uint64_t(c.a) << 32) | c.b;
+      auto [it, fresh] = clips_.try_emplace(key, uint32_t(tl_.clips.size()));
+      if (fresh) {
+        const LoadedClipFile& f = l_.p_.clipFiles[c.a];
+        const Clip* clip = &f.data->clips[c.b];
+        tl_.clips.push_back(ClipRef{f.dottedName + "." + clip->name, c.a, c.b, clip, double(clip->length)});
+      }
+      return it->second;
+    }
+
+    Transition transition(const Call& c, double scale, uint32_t siteId) const {
+      Transition tr;
+      tr.call = siteId;
+      tr.weightFunction = c.weightFunction;
+      if (!c.transition) {
+        tr.origin = TransitionOrigin::Auto;  // R4.10
+      } else if (*c.transition == 0) {
+        tr.origin = TransitionOrigin::None;
+        tr.known = true;
+      } else {
+        tr.origin = TransitionOrigin::Given;
+        tr.known = true;
+        tr.ticks = tr.givenTicks = *c.transition * scale;  // R6.2: transitions are rescaled too
+        tr.seconds = tr.ticks * tl_.tickLength;
+      }
+      return tr;
+    }
+
+    void append(ClipInstance inst, uint32_t lane) {
+      const uint32_t index = uint32_t(tl_.instances.size());
+      for (uint32_t p : pending_[lane]) tl_.instances[p].next = index;
+      pending_[lane].assign(1, index);
+      Lane& ln = tl_.lanes[lane];
+      if (ln.first == kNone) ln.first = index;
+      ln.last = index;
+      tl_.instances.push_back(inst);
+    }
+
+    void steps(const std::vector<Step>& body, double scale, double& t, uint32_t path, uint32_t lane) {
+      for (const Step& st : body) {
+        if (const Call* c = std::get_if<Call>(&st.item))
+          call(*c, scale, t, path, lane);
+        else
+          parallel(std::get<ParallelStep>(st.item), scale, t, path, lane);
+      }
+    }
+
+    void call(const Call& c, double scale, double& t, uint32_t path, uint32_t lane) {
+      const Callee ce = l_.calleeOf(c);
+      const double oneTicks = c.duration * scale;  // one repetition, in entry ticks (R6.2)
+      if (ce.kind == Callee::Clip) {
+        const uint32_t ref = clipRef(ce);
+        const uint32_t siteId = site(c.where, &c, tl_.clips[ref].name);
+        for (uint64_t r = 0; r < c.repeat; ++r) {
+          ClipInstance inst;
+          inst.start = t * tl_.tickLength;
+          inst.ticks = oneTicks;
+          inst.seconds = oneTicks * tl_.tickLength;
+          inst.rate = tl_.clips[ref].length / inst.seconds;  // R6.3
+          if (!(inst.seconds > 0) || !std::isfinite(inst.seconds) || !std::isfinite(inst.rate) || !(inst.rate > 0))
+            bad = bad ? bad : &c;
+          inst.clip = ref;
+          inst.path = path;
+          inst.call = siteId;
+          inst.lane = lane;
+          if (r + 1 < c.repeat) {
+            inst.transition.origin = TransitionOrigin::Auto;  // D6.1: inner boundaries are automatic
+            inst.transition.call = siteId;
+            inst.transition.weightFunction = c.weightFunction;
+          } else {
+            inst.transition = transition(c, scale, siteId);  // D6.1: the last one uses the call's
+          }
+          append(inst, lane);
+          t += oneTicks;
+        }
+        return;
+      }
+      // A procedure: rescaled by D / S (R6.2), expanded once per repetition (all share one path node).
+      const uint32_t q = l_.procId(ce);
+      const double inner = scale * c.duration / bodyTicks(l_.proc(q).steps);
+      const uint32_t siteId = site(c.where, &c, l_.qualifiedName(q));
+      tl_.paths.push_back(PathNode{path, procName(q), siteId});
+      const uint32_t node = uint32_t(tl_.paths.size() - 1);
+      const double t0 = t;
+      for (uint64_t r = 0; r < c.repeat; ++r) {
+        // Each repetition starts exactly at t0 + r * D (no drift from summing the inner clips).
+        t = t0 + double(r) * oneTicks;
+        expandProcedure(q, inner, t, node, lane);
+      }
+      t = t0 + double(c.repeat) * oneTicks;
+      // R6.5/D6.3: the call's transition belongs to the last clip(s) of the last repetition; the
+      // boundaries between repetitions keep the callee's own last transition.
+      const Transition tr = transition(c, scale, siteId);
+      for (uint32_t i : pending_[lane]) tl_.instances[i].transition = tr;
+    }
+
+    void parallel(const ParallelStep& par, double scale, double& t, uint32_t path, uint32_t lane) {
+      const uint32_t siteId = site(par.where, &par, "parallel");
+      const uint32_t index = uint32_t(tl_.parallels.size());
+      tl_.parallels.push_back(Parallel{});
+      double longest = 0;
+      for (const Sequence& b : par.branches) longest = std::max(longest, bodyTicks(b.steps));
+      const double length = par.duration ? *par.duration : longest;  // own ticks
+      const std::vector<uint32_t> before = pending_[lane];
+      std::vector<uint32_t> ends;
+      std::vector<uint32_t> lanes;
+      for (uint32_t bi = 0; bi < par.branches.size(); ++bi) {
+        const Sequence& b = par.branches[bi];
+        const uint32_t bl = newLane(lane, index, bi);
+        tl_.lanes[bl].joints = b.joints;
+        tl_.lanes[bl].weight = b.weight ? *b.weight : -1.0;
+        // The clip before the parallel leads into the first branch (see ClipInstance::next).
+        if (bi == 0) pending_[bl] = before;
+        // R9: with `duration`, every branch is rescaled to it; without, branches keep their ticks.
+        const double bscale = par.duration ? scale * *par.duration / bodyTicks(b.steps) : scale;
+        double bt = t;
+        steps(b.steps, bscale, bt, path, bl);
+        ends.insert(ends.end(), pending_[bl].begin(), pending_[bl].end());
+        lanes.push_back(bl);
+      }
+      // The clip after the parallel follows the last clip of every branch.
+      pending_[lane] = ends;
+      Parallel& rec = tl_.parallels[index];
+      rec.start = t * tl_.tickLength;
+      rec.ticks = length * scale;
+      rec.seconds = rec.ticks * tl_.tickLength;
+      rec.equalised = par.duration.has_value();
+      rec.call = siteId;
+      rec.lanes = std::move(lanes);
+      t += length * scale;
+    }
+
+    const Linker& l_;
+    Timeline& tl_;
+    std::vector<std::vector<uint32_t>> pending_{1};
+    std::unordered_map<const void*, uint32_t> sites_;
+    std::unordered_map<uint64_t, uint32_t> clips_;
+    std::unordered_map<uint32_t, uint32_t> procNames_;
+  };
+
+  std::optional<Timeline> build(uint32_t entry) {
+    const Module& mod = p_.modules[p_.entry];
+    Timeline tl;
+    tl.program = p_.entryFile;
+    tl.module = mod.dottedName;
+    tl.procedure = o_.procedure;
+    tl.tickLength = mod.tickLength;  // R6.1: the entry module's
+    tl.mode = o_.mode;
+    tl.ticks = bodyTicks(proc(entry).steps);
+    tl.seconds = tl.ticks * tl.tickLength;
+    tl.instances.reserve(size_t(count_[entry]));
+    for (const LoadedClipFile& f : p_.clipFiles) tl.files.push_back(ClipFile{f.dottedName, f.source, f.path, f.data});
+    tl.lanes.push_back(Lane{});
+    Builder b(*this, tl);
+    tl.paths.push_back(PathNode{kNone, b.procName(entry), kNone});
+    double t = 0;
+    b.expandProcedure(entry, 1.0, t, 0, 0);
+    if (b.bad) {
+      error(b.bad->where, "this call's clips get no usable length (duration x rescaling = " + std::to_string(b.bad->duration) +
+                              " ticks before rescaling underflows or overflows)", "D4.4");
+      return std::nullopt;
+    }
+    for (ClipInstance& i : tl.instances) i.hasTransition = i.next != kNone;  // D6.2 for the last ones
+    return tl;
+  }
+
+  const Program& p_;
+  const LinkOptions& o_;
+  Diagnostics& d_;
+  std::vector<uint32_t> base_;
+  std::vector<std::pair<uint32_t, uint32_t>> procOf_;
+  std::unordered_map<const Call*, Callee> resolved_;
+  std::vector<uint8_t> state_, poisoned_;
+  std::vector<uint64_t> count_;
+  std::vector<uint32_t> depth_;
+};
+
+}  // namespace
+
+std::optional<Timeline> link(const Program& program, const LinkOptions& options, Diagnostics& diags) {
+  if (program.modules.empty()) return std::nullopt;
+  return Linker(program, options, diags).run();
+}
+
+}  // namespace hanim::pha

@@ -1,0 +1,305 @@
+#include "pha/loader.h"
+
+#include "pha/names.h"
+#include "pha/parser.h"
+
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sys/stat.h>
+
+namespace hanim::pha {
+
+namespace {
+
+constexpr uint32_t kMissing = UINT32_MAX;
+
+std::string parentDir(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+std::string realPath(const std::string& path) {
+  char buf[PATH_MAX];
+  if (!::realpath(path.c_str(), buf)) return {};
+  return buf;
+}
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+bool isRegularFile(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool isUnder(const std::string& real, const std::string& realRoot) {
+  if (realRoot == "/") return !real.empty() && real[0] == '/';
+  return real.size() > realRoot.size() && real.compare(0, realRoot.size(), realRoot) == 0 && real[realRoot.size()] == '/';
+}
+
+std::string joinPath(const std::string& dir, const std::string& rel) {
+  if (dir.empty() || dir == ".") return rel;
+  return dir.back() == '/' ? dir + rel : dir + "/" + rel;
+}
+
+std::string relativeOf(const std::string& dotted) {
+  std::string rel = dotted;
+  for (char& c : rel)
+    if (c == '.') c = '/';
+  return rel;
+}
+
+// One candidate file of a dotted name.
+struct Candidate {
+  std::string source;  // relative to ROOT
+  std::string path;    // ROOT joined with source
+  std::string real;    // realpath
+};
+
+class Loader {
+public:
+  Loader(const LoadOptions& options, Diagnostics& diags) : options_(options), diags_(diags) {}
+
+  Program run(const std::string& entryFile) {
+    Program p;
+    p.entryFile = entryFile;
+    p.root = options_.root;
+    if (p.root.empty()) p.root = options_.config.rootDir;
+    if (p.root.empty()) p.root = parentDir(entryFile);
+    while (p.root.size() > 1 && p.root.back() == '/') p.root.pop_back();
+    realRoot_ = realPath(p.root);
+    struct stat st;
+    if (realRoot_.empty() || ::stat(realRoot_.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+      throw UnreadableInput("ROOT '" + p.root + "' is not a readable folder");
+    {
+      std::ifstream probe(entryFile);
+      if (!probe || !isRegularFile(entryFile))
+        throw UnreadableInput("cannot read '" + entryFile + "': " + (exists(entryFile) ? "not a readable file" : std::strerror(ENOENT)));
+    }
+    const std::string entryReal = realPath(entryFile);
+    const std::string entryName = dottedNameOf(entryFile, p.root);
+    addModule(p, entryFile, entryReal, entryName);
+    p.moduleByName[entryName] = 0;
+    p.entry = 0;
+
+    // Breadth-first over the modules vector itself: no recursion, whatever the include depth.
+    for (size_t i = 0; i < p.modules.size(); ++i) {
+      const size_t includes = p.modules[i].includes.size(), loads = p.modules[i].loads.size();
+      p.includeTargets[i].assign(includes, kMissing);
+      p.loadTargets[i].assign(loads, kMissing);
+      for (size_t k = 0; k < includes; ++k) {
+        const Include inc = p.modules[i].includes[k];  // copy: modules may grow below
+        if (inc.src.empty()) continue;                 // its syntax error was reported
+        p.includeTargets[i][k] = include(p, inc);
+      }
+      for (size_t k = 0; k < loads; ++k) {
+        const Load ld = p.modules[i].loads[k];
+        if (ld.src.empty()) continue;
+        p.loadTargets[i][k] = load(p, ld);
+      }
+    }
+    return p;
+  }
+
+private:
+  void error(const Location& at, const std::string& message, const std::string& rule) {
+    diags_.error(at.fileName(), at.line, at.column, message, rule);
+  }
+
+  uint32_t addModule(Program& p, const std::string& path, const std::string& real, const std::string& dotted) {
+    std::optional<Module> m = parseModuleFile(path, dotted, diags_);
+    if (!m) {
+      m.emplace();
+      m->path = path;
+      m->dottedName = dotted;
+    }
+    const uint32_t index = uint32_t(p.modules.size());
+    p.modules.push_back(std::move(*m));
+    p.includeTargets.emplace_back();
+    p.loadTargets.emplace_back();
+    moduleByReal_[real] = index;
+    return index;
+  }
+
+  // The file `dotted` + `ext` under ROOT, checked not to leave ROOT (D4.5). nullopt when it does
+  // not exist; an error (and nullopt, with *refused set) when it resolves outside ROOT.
+  std::optional<Candidate> find(const Program& p, const Location& at, const std::string& dotted, const char* ext,
+                                bool* refused) {
+    Candidate c;
+    c.source = relativeOf(dotted) + ext;
+    c.path = joinPath(p.root, c.source);
+    if (!exists(c.path)) return std::nullopt;
+    c.real = realPath(c.path);
+    if (c.real.empty() || !isUnder(c.real, realRoot_)) {
+      error(at, "'" + c.path + "' resolves to '" + c.real + "', outside ROOT '" + p.root + "'; links that leave ROOT are refused", "D4.5");
+      *refused = true;
+      return std::nullopt;
+    }
+    return c;
+  }
+
+  uint32_t include(Program& p, const Include& inc) {
+    bool refused = false;
+    std::optional<Candidate> c = find(p, inc.where, inc.src, ".pha", &refused);
+    if (refused) return kMissing;
+    if (!c) {
+      error(inc.where, "module '" + inc.src + "' not found: there is no file '" + joinPath(p.root, relativeOf(inc.src) + ".pha") + "'", "R4.5");
+      return kMissing;
+    }
+    if (!isRegularFile(c->path) || !std::ifstream(c->path)) {
+      error(inc.where, "module '" + inc.src + "': '" + c->path + "' is not a readable file", "D4.11");
+      return kMissing;
+    }
+    uint32_t index;
+    if (auto it = moduleByReal_.find(c->real); it != moduleByReal_.end()) {
+      index = it->second;  // R5.1: read once; cycles end here
+    } else {
+      const size_t errorsBefore = diags_.count(Severity::Error);
+      index = addModule(p, c->path, c->real, inc.src);
+      if (diags_.count(Severity::Error) > errorsBefore && p.modules[index].procedures.empty() &&
+          p.modules[index].tickLength == 0)
+        diags_.note(inc.where.fileName(), inc.where.line, inc.where.column,
+                    "'" + c->path + "' (included here) is not a valid PHA module", "D4.11");
+    }
+    p.moduleByName.emplace(inc.src, index);
+    return index;
+  }
+
+  uint32_t load(Program& p, const Load& ld) {
+    static const char* const kinds[] = {".skeleton.xml", ".skeleton", ".x3d"};
+    std::vector<Candidate> found;
+    for (const char* ext : kinds) {
+      bool refused = false;
+      auto c = find(p, ld.where, ld.src, ext, &refused);
+      if (refused) return kMissing;
+      if (c) found.push_back(*c);
+    }
+    if (found.empty()) {
+      const std::string base = joinPath(p.root, relativeOf(ld.src));
+      error(ld.where, "clip file '" + ld.src + "' not found: tried '" + base + ".skeleton.xml', '" + base +
+                          ".skeleton' and '" + base + ".x3d'", "R4.4");
+      return kMissing;
+    }
+    const Candidate& c = found.front();  // R4.4 decision: the first that exists, in that order, wins
+    if (found.size() > 1) {
+      std::string others;
+      for (size_t i = 1; i < found.size(); ++i) others += (i > 1 ? ", '" : "'") + found[i].source + "'";
+      diags_.note(ld.where.fileName(), ld.where.line, ld.where.column,
+                  "clip file '" + ld.src + "' is read from '" + c.source + "' (also present: " + others + ")", "R4.4");
+    }
+    if (auto it = clipByReal_.find(c.real); it != clipByReal_.end()) {
+      p.clipFileByName.emplace(ld.src, it->second);
+      return it->second;  // R5.2
+    }
+    LoadedClipFile f;
+    f.dottedName = ld.src;
+    f.source = c.source;
+    f.path = c.path;
+    try {
+      if (c.source.size() > 4 && c.source.compare(c.source.size() - 4, 4, ".x3d") == 0) {
+        if (!options_.x3dClips) {
+          error(ld.where, "clip file '" + c.path + "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only", "R4.4");
+        } else {
+          f.data = std::make_shared<const SkeletonFile>(options_.x3dClips(c.path));
+        }
+      } else if (c.source.size() > 9 && c.source.compare(c.source.size() - 9, 9, ".skeleton") == 0) {
+        error(ld.where, "clip file '" + c.path + "' is a binary OGRE .skeleton, which this build cannot read; convert it with OgreXMLConverter to .skeleton.xml", "R4.4");
+      } else {
+        f.data = std::make_shared<const SkeletonFile>(readSkeletonXmlFile(c.path));
+      }
+    } catch (const InputError& e) {
+      error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
+      diags_.items.push_back(e.diagnostic);
+      diags_.items.back().severity = Severity::Note;
+    } catch (const std::exception& e) {
+      error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
+    }
+    const uint32_t index = uint32_t(p.clipFiles.size());
+    p.clipFiles.push_back(std::move(f));
+    clipByReal_[c.real] = index;
+    p.clipFileByName.emplace(ld.src, index);
+    return index;
+  }
+
+  const LoadOptions& options_;
+  Diagnostics& diags_;
+  std::string realRoot_;
+  std::map<std::string, uint32_t> moduleByReal_, clipByReal_;
+};
+
+}  // namespace
+
+std::string dottedNameOf(const std::string& file, const std::string& root) {
+  const std::string realFile = realPath(file), realRoot = realPath(root);
+  std::string rel;
+  if (!realFile.empty() && !realRoot.empty() && isUnder(realFile, realRoot))
+    rel = realFile.substr(realRoot == "/" ? 1 : realRoot.size() + 1);
+  else
+    rel = file.substr(file.find_last_of('/') == std::string::npos ? 0 : file.find_last_of('/') + 1);
+  const size_t slash = rel.find_last_of('/');
+  const size_t dot = rel.find('.', slash == std::string::npos ? 0 : slash + 1);
+  if (dot != std::string::npos && dot > (slash == std::string::npos ? 0 : slash + 1)) rel.erase(dot);
+  for (char& c : rel)
+    if (c == '/') c = '.';
+  return rel;
+}
+
+Config readConfig(const std::string& path, Diagnostics& diags) {
+  Config c;
+  c.path = path;
+  XmlDocument doc;
+  try {
+    doc = XmlDocument::parseFile(path);
+  } catch (const InputError& e) {
+    diags.items.push_back(e.diagnostic);
+    return c;
+  }
+  const std::string dir = parentDir(path);
+  for (const xmlNode* n = doc.root() ? doc.root()->children : nullptr; n; n = n->next) {
+    if (n->type != XML_ELEMENT_NODE) continue;
+    const std::string name(nodeName(n));
+    static const std::vector<std::string> known = {"rootDir", "model", "material", "transition", "file"};
+    bool isKnown = false;
+    for (const std::string& k : known) isKnown = isKnown || k == name;
+    if (!isKnown) {
+      const auto near = nearestNames(name, known, 1);
+      diags.warning(path, lineOf(n), doc.columnOf(n),
+                    "unknown setting '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near[0] + "'?"), "R11.4");
+      continue;
+    }
+    auto value = attribute(n, "value");
+    if (!value) {
+      diags.error(path, lineOf(n), doc.columnOf(n), "'" + name + "' must carry its value in a value attribute", "R11.4");
+      continue;
+    }
+    if (name == "rootDir") {
+      c.rootDir = !value->empty() && (*value)[0] == '/' ? *value : joinPath(dir, *value);
+    } else if (name == "model") {
+      c.model = *value;
+    } else if (name == "material") {
+      c.material = *value;
+    } else if (name == "transition") {
+      if (*value == "1" || *value == "2" || *value == "3")
+        c.transition = (*value)[0] - '0';
+      else
+        diags.error(path, lineOf(n), doc.columnOf(n), "transition=\"" + *value + "\" must be 1, 2 or 3 (blend mode, R7.4)", "R11.4");
+    } else {
+      c.file = *value;
+    }
+  }
+  if (!c.file.empty() && c.file[0] != '/') c.file = joinPath(c.rootDir.empty() ? dir : c.rootDir, c.file);
+  return c;
+}
+
+Program loadProgram(const std::string& entryFile, const LoadOptions& options, Diagnostics& diags) {
+  return Loader(options, diags).run(entryFile);
+}
+
+}  // namespace hanim::pha

@@ -1,0 +1,84 @@
+// The module loader (pha-spec.md §4 R4.4/R4.5, §5 R5.1/R5.2; D4.5, D4.9, D4.10, D4.11): finds
+// ROOT, maps dotted names to files under it, reads every module and clip file once, and keeps the
+// resolved targets of every load/include for the linker.
+#pragma once
+
+#include "core/diagnostics.h"
+#include "core/ogre_xml.h"
+#include "pha/clip_source.h"
+#include "pha/module.h"
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hanim::pha {
+
+/// Settings read from `pha.config.xml` (R11.4). Every element carries its value in a `value`
+/// attribute: `<phaConfig><rootDir value="."/><model value="Man.mesh"/>...</phaConfig>` (the root
+/// element's name is not checked; unknown elements are warnings, so viewer-only settings added
+/// later do not break older tools). Empty string / 0 = not set.
+struct Config {
+  std::string path;      ///< the file read, "" when none
+  std::string rootDir;   ///< the animation root, resolved against the config file's folder
+  std::string model;     ///< mesh file name, no path
+  std::string material;  ///< material name
+  int transition = 0;    ///< blend mode 1|2 (R7.4); 0 = not set
+  std::string file;      ///< the PHA file, resolved against rootDir
+};
+
+/// Reads a configuration file. Problems (not XML, a `transition` other than 1/2/3, a missing value)
+/// are errors in `diags`; returns what was valid.
+Config readConfig(const std::string& path, Diagnostics& diags);
+
+struct LoadOptions {
+  /// ROOT (--root). "" = `rootDir` of `config` when set, else the entry file's folder.
+  std::string root;
+  /// Configuration already read (see readConfig); only rootDir is used here.
+  Config config;
+  /// Converter for `.x3d` clip files; empty = `.x3d` files are refused with a clear error.
+  X3dClipLoader x3dClips;
+};
+
+/// A clip file as loaded (R5.2: once, whatever the number of modules that load it).
+struct LoadedClipFile {
+  std::string dottedName;  ///< e.g. "feet_movements1.Steps"
+  std::string source;      ///< path relative to ROOT, e.g. "feet_movements1/Steps.skeleton.xml"
+  std::string path;        ///< the path opened (ROOT + "/" + source)
+  std::shared_ptr<const SkeletonFile> data;  ///< null when it could not be loaded (error reported)
+};
+
+/// Every module and clip file reachable from the entry, read once each.
+struct Program {
+  std::string root;  ///< ROOT as used in paths (as given or derived; no trailing '/')
+  std::string entryFile;  ///< the entry file as given
+  uint32_t entry = 0;     ///< index of the entry module in `modules`
+  std::vector<Module> modules;  ///< the entry first, then breadth-first include order
+  std::vector<LoadedClipFile> clipFiles;  ///< first-load order
+  /// Parallel to modules[i].includes / modules[i].loads: the module / clip-file index each names,
+  /// or UINT32_MAX where the target was missing or unreadable (the error was reported there).
+  std::vector<std::vector<uint32_t>> includeTargets, loadTargets;
+  /// Dotted name -> index (D4.10: two separate namespaces).
+  std::map<std::string, uint32_t> moduleByName, clipFileByName;
+};
+
+/// The entry file cannot be read at all (exit status 2, architecture.md §4).
+class UnreadableInput : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Loads the entry module and, iteratively (a chain of 10,000 includes uses no deeper stack than
+/// one), everything it includes and loads. Problems in modules and clip files are errors in
+/// `diags` (reported at the load/include element that named the target, D4.11); the loader goes on
+/// with the rest. Throws UnreadableInput when the entry file or ROOT cannot be opened.
+Program loadProgram(const std::string& entryFile, const LoadOptions& options, Diagnostics& diags);
+
+/// The dotted name of a file under ROOT (D4.9): "ROOT/a/b/File.pha" -> "a.b.File". A file outside
+/// ROOT gets its bare file name without extension (decision, recorded in docs/pha-language.md).
+std::string dottedNameOf(const std::string& file, const std::string& root);
+
+}  // namespace hanim::pha

@@ -1,0 +1,71 @@
+// `pha`: the PHA program tool. Subcommands register themselves (pha/cli.h); this file only
+// dispatches and turns exceptions into exit statuses (architecture.md §4).
+#include "pha/cli.h"
+
+#include <exception>
+#include <iostream>
+
+using namespace hanim::pha::cli;
+
+namespace {
+
+void usage(std::ostream& os) {
+  os << "usage: pha COMMAND [OPTIONS]\n\n"
+        "Links and plays PHA programs (procedural humanoid animation).\n\ncommands:\n";
+  for (const Subcommand& c : subcommands()) {
+    std::string head = "  " + c.name;
+    head.resize(std::max<size_t>(head.size() + 1, 12), ' ');
+    os << head << c.summary << "\n";
+  }
+  os << "\n'pha COMMAND --help' shows the options of a command. Exit status: 0 success, 1 the input has\n"
+        "problems, 2 usage error or unreadable file.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    usage(std::cerr);
+    return 2;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    usage(std::cout);
+    return 0;
+  }
+  if (args[0] == "--version") {
+    std::cout << "pha " << kVersion << "\n";
+    return 0;
+  }
+  const Subcommand* command = findSubcommand(args[0]);
+  if (!command) {
+    std::cerr << "pha: unknown command '" << args[0] << "'\n";
+    usage(std::cerr);
+    return 2;
+  }
+  args.erase(args.begin());
+  for (const std::string& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::cout << "usage: pha " << command->name << " " << command->usage << "\n\n" << command->summary << "\n";
+      if (!command->help.empty()) std::cout << "\noptions:\n" << command->help;
+      return 0;
+    }
+    if (a == "--version") {
+      std::cout << "pha " << kVersion << "\n";
+      return 0;
+    }
+  }
+  try {
+    return command->run(args);
+  } catch (const UsageError& e) {
+    std::cerr << "pha " << command->name << ": " << e.what() << "\nusage: pha " << command->name << " " << command->usage
+              << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "pha " << command->name << ": out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "pha " << command->name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
