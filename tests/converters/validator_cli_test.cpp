@@ -1,0 +1,211 @@
+// The hanim-validate program (architecture.md §4-§5): exit status, GCC-style text, the JSON shape,
+// several files where one is unreadable, malformed XML, usage errors, --fix never in place.
+#include "tests/converters/validator_test_util.h"
+
+#include <nlohmann/json.hpp>
+
+#include <regex>
+
+using namespace hanim;
+using namespace hanim::test;
+using nlohmann::json;
+
+namespace {
+
+std::string tool() {
+  for (const std::string p : {std::string(HANIM_BINARY_DIR) + "/converters/hanim-validate",
+                              std::string(HANIM_BINARY_DIR) + "/hanim-validate"})
+    if (fileExists(p)) return p;
+  return {};
+}
+
+RunResult validateRun(std::vector<std::string> args) {
+  args.insert(args.begin(), tool());
+  return run(args);
+}
+
+#define NEED(path) \
+  if (path.empty()) GTEST_SKIP() << "corpus not available"
+
+}  // namespace
+
+TEST(ValidatorCli, CleanFileExitsZeroWithASummary) {
+  ASSERT_FALSE(tool().empty());
+  const std::string f = corpusFile("x3d/HAnim2SpecificationLOA3Invisible.x3d");
+  NEED(f);
+  const RunResult r = validateRun({f});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("humanoid 'humanoid' version '2.0', loa 3 (complete 3), 94 joints: 0 errors, 0 warnings"),
+            std::string::npos)
+      << r.out;
+  // notes only (unknown feature points), each in GCC style
+  const std::regex gcc("^[^:]+:[0-9]+:[0-9]+: (error|warning|note): .+ \\[[a-z0-9.-]+\\]$");
+  size_t lines = 0;
+  for (size_t b = 0, e; b < r.err.size(); b = e + 1) {
+    e = r.err.find('\n', b);
+    const std::string line = r.err.substr(b, e - b);
+    EXPECT_TRUE(std::regex_match(line, gcc)) << line;
+    EXPECT_NE(line.find(": note: "), std::string::npos) << line;
+    ++lines;
+  }
+  EXPECT_GT(lines, 0u);
+}
+
+TEST(ValidatorCli, ErrorsExitOneAndWerrorCountsWarnings) {
+  const std::string bad = corpusFile("x3d/JoeKick.x3d"), warn = corpusFile("x3d/HAnim1SpecificationLOA3Animation.x3d");
+  NEED(bad);
+  EXPECT_EQ(validateRun({bad}).exitCode, 1);
+  // 1.x names: warnings only
+  EXPECT_EQ(validateRun({warn}).exitCode, 0);
+  EXPECT_EQ(validateRun({warn, "--werror"}).exitCode, 1);
+}
+
+TEST(ValidatorCli, JsonShape) {
+  const std::string f = corpusFile("x3d/JoeKick.x3d");
+  NEED(f);
+  const RunResult r = validateRun({"--format", "json", f});
+  EXPECT_EQ(r.exitCode, 1);
+  const json j = json::parse(r.out);
+  ASSERT_TRUE(j["files"].is_array());
+  ASSERT_EQ(j["files"].size(), 1u);
+  const json& e = j["files"][0];
+  EXPECT_EQ(e["file"], f);
+  EXPECT_EQ(e["humanoid"], "Kick");
+  EXPECT_EQ(e["version"], "2.0");
+  EXPECT_EQ(e["loa"]["declared"], 3);
+  // l_sternoclavicular has no standard name, so LOA 2 and up are incomplete: complete 1
+  EXPECT_EQ(e["loa"]["complete"], 1);
+  EXPECT_EQ(e["joints"], 94);
+  size_t errors = 0, warnings = 0, notes = 0;
+  bool mismatch = false;
+  for (const json& d : e["diagnostics"]) {
+    for (const char* key : {"severity", "rule", "line", "column", "message"}) EXPECT_TRUE(d.contains(key)) << key;
+    const std::string s = d["severity"];
+    errors += s == "error", warnings += s == "warning", notes += s == "note";
+    if (d["rule"] == "skin.count-mismatch") {
+      mismatch = true;
+      EXPECT_EQ(d["node"], "Joe_l_elbow");
+      EXPECT_GT(d["line"].get<int>(), 0);
+    }
+  }
+  EXPECT_TRUE(mismatch);
+  EXPECT_EQ(e["summary"]["errors"], errors);
+  EXPECT_EQ(e["summary"]["warnings"], warnings);
+  EXPECT_EQ(e["summary"]["notes"], notes);
+  EXPECT_TRUE(r.err.empty()) << "JSON mode keeps stderr for fix notes only: " << r.err;
+  // deterministic output
+  EXPECT_EQ(validateRun({"--format", "json", f}).out, r.out);
+}
+
+TEST(ValidatorCli, SeveralFilesOneUnreadable) {
+  const std::string a = corpusFile("x3d/JohnJoint.x3d"), b = corpusFile("x3d/KoreanCharacter09Ru.x3d");
+  NEED(a);
+  TempDir t;
+  const std::string missing = t.file("nope.x3d");
+  const RunResult r = validateRun({"--format", "json", a, missing, b});
+  EXPECT_EQ(r.exitCode, 2) << "an unreadable file wins over errors";
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["files"].size(), 3u);
+  EXPECT_EQ(j["files"][0]["summary"]["errors"], 0);
+  EXPECT_EQ(j["files"][1]["file"], missing);
+  ASSERT_EQ(j["files"][1]["diagnostics"].size(), 1u);
+  EXPECT_EQ(j["files"][1]["diagnostics"][0]["rule"], "io");
+  EXPECT_TRUE(j["files"][1]["humanoid"].is_null());
+  // the file after the unreadable one is still checked: Ru's hips are under the root
+  bool hips = false;
+  for (const json& d : j["files"][2]["diagnostics"]) hips |= d["rule"] == "hierarchy.parent";
+  EXPECT_TRUE(hips);
+}
+
+TEST(ValidatorCli, MalformedXmlIsOneErrorWithItsPlace) {
+  TempDir t;
+  const std::string f = t.file("broken.x3d");
+  writeText(f, "<X3D version='4.0'>\n<Scene>\n<HAnimHumanoid name='a'>\n</Scene>\n</X3D>\n");
+  const RunResult r = validateRun({f});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(f + ":4:"), std::string::npos) << r.err;  // the mismatched </Scene>
+  EXPECT_NE(r.err.find("[xml]"), std::string::npos);
+}
+
+TEST(ValidatorCli, NeitherX3dNorSkeleton) {
+  TempDir t;
+  const std::string f = t.file("mesh.xml");
+  writeText(f, "<mesh/>\n");
+  const RunResult r = validateRun({f});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("[input.kind]"), std::string::npos) << r.err;
+}
+
+TEST(ValidatorCli, UsageErrors) {
+  EXPECT_EQ(validateRun({}).exitCode, 2);
+  EXPECT_EQ(validateRun({"--loa", "7", "x.x3d"}).exitCode, 2);
+  EXPECT_EQ(validateRun({"--format", "xml", "x.x3d"}).exitCode, 2);
+  EXPECT_EQ(validateRun({"--bogus", "x.x3d"}).exitCode, 2);
+  EXPECT_EQ(validateRun({"--fix", "x.x3d"}).exitCode, 2) << "--fix needs -o";
+  EXPECT_EQ(validateRun({"--help"}).exitCode, 0);
+}
+
+TEST(ValidatorCli, LoaOption) {
+  const std::string f = corpusFile("x3d/HAnim2SpecificationLOA3Invisible.x3d");
+  NEED(f);
+  const RunResult r = validateRun({"--format", "json", "--loa", "4", f});
+  const json j = json::parse(r.out);
+  size_t incomplete = 0;
+  for (const json& d : j["files"][0]["diagnostics"]) incomplete += d["rule"] == "loa.incomplete";
+  EXPECT_EQ(incomplete, 1u);
+  EXPECT_EQ(r.exitCode, 0) << "warnings only";
+  EXPECT_EQ(validateRun({"--loa", "4", "--werror", f}).exitCode, 1);
+}
+
+TEST(ValidatorCli, FixWritesACorrectedCopyNeverInPlace) {
+  const std::string src = corpusFile("x3d/HAnim1SpecificationLOA3Animation.x3d");
+  NEED(src);
+  TempDir t;
+  const std::string in = t.file("old.x3d"), out = t.file("new.x3d");
+  writeText(in, readText(src));
+  EXPECT_EQ(validateRun({in, "--fix", "-o", in}).exitCode, 2) << "never in place";
+  EXPECT_EQ(readText(in), readText(src));
+  const RunResult r = validateRun({in, "--fix", "-o", out});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_TRUE(fileExists(out));
+  EXPECT_EQ(readText(in), readText(src)) << "input untouched";
+  EXPECT_NE(r.err.find("48 joint(s) renamed"), std::string::npos) << r.err;
+  // the copy has no alias left and no new problem: same counts minus the 48 name.alias warnings
+  const RunResult again = validateRun({"--format", "json", out});
+  const RunResult before = validateRun({"--format", "json", in});
+  const json a = json::parse(again.out), b = json::parse(before.out);
+  for (const json& d : a["files"][0]["diagnostics"]) EXPECT_NE(d["rule"], "name.alias") << d.dump();
+  EXPECT_EQ(a["files"][0]["summary"]["errors"], 0);
+  EXPECT_EQ(a["files"][0]["summary"]["warnings"].get<int>(), b["files"][0]["summary"]["warnings"].get<int>() - 48);
+  // the ROUTEs follow the renamed DEFs: the reader finds every ROUTE target (no x3d.route warning)
+  for (const json& d : a["files"][0]["diagnostics"]) EXPECT_NE(d["rule"], "x3d.route") << d.dump();
+  // an existing output is replaced only with --force
+  const std::string first = readText(out);
+  EXPECT_NE(validateRun({in, "--fix", "-o", out}).exitCode, 0);
+  EXPECT_EQ(readText(out), first);
+  EXPECT_EQ(validateRun({in, "--fix", "-o", out, "--force"}).exitCode, 0);
+  EXPECT_EQ(readText(out), first) << "deterministic";
+}
+
+TEST(ValidatorCli, SkeletonXmlInput) {
+  TempDir t;
+  const std::string f = t.file("Tiny.skeleton.xml");
+  writeText(f,
+            "<skeleton blendmode=\"average\">\n<bones>\n"
+            "<bone id=\"0\" name=\"humanoid_root\"><position x=\"0\" y=\"0.9\" z=\"0\"/><rotation angle=\"0.5\"><axis "
+            "x=\"0\" y=\"1\" z=\"0\"/></rotation></bone>\n"
+            "<bone id=\"1\" name=\"l_ankle\"><position x=\"0.1\" y=\"-0.8\" z=\"0\"/><rotation angle=\"0\"><axis "
+            "x=\"1\" y=\"0\" z=\"0\"/></rotation></bone>\n"
+            "</bones>\n<bonehierarchy>\n<boneparent bone=\"l_ankle\" "
+            "parent=\"humanoid_root\"/>\n</bonehierarchy>\n</skeleton>\n");
+  const RunResult r = validateRun({"--format", "json", f});
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["files"][0]["humanoid"], "Tiny");
+  EXPECT_TRUE(j["files"][0]["version"].is_null());
+  std::set<std::string> rules;
+  for (const json& d : j["files"][0]["diagnostics"]) rules.insert(d["rule"].get<std::string>());
+  EXPECT_TRUE(rules.count("pose.rotation")) << "0.5 rad bind rotation on the root (R3.3)";
+  EXPECT_TRUE(rules.count("name.alias")) << "l_ankle";
+  EXPECT_EQ(j["files"][0]["diagnostics"][0]["line"], 3) << "sorted by line: the root bone's line";
+}
