@@ -1,0 +1,549 @@
+// The X3D -> OGRE conversion job: bones, bind pose, clips (C++), then the stylesheets.
+#include "converters/x3d_to_ogre.h"
+
+#include "converters/x3d_animation.h"
+#include "converters/x3d_humanoid.h"
+#include "converters/x3d_mesh.h"
+#include "converters/xslt_runner.h"
+#include "core/hanim_tables.h"
+#include "core/quaternion.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <set>
+
+#ifndef HANIM_DEFAULT_XSLT_DIR
+#define HANIM_DEFAULT_XSLT_DIR "xslt"
+#endif
+
+namespace hanim::x3d {
+
+std::string defaultXsltDir() {
+  if (const char* e = std::getenv("HANIM_XSLT_DIR"); e && *e) return e;
+  return HANIM_DEFAULT_XSLT_DIR;
+}
+
+namespace {
+
+// ---- transforms -------------------------------------------------------------------------------
+
+/// A rotation field as a unit quaternion (zero axis with zero angle = identity).
+glm::dquat fieldQuat(const glm::dvec4& r, const Place& where) {
+  const glm::dvec3 axis(r);
+  if (glm::length(axis) < 1e-12) {
+    if (std::abs(r.w) < 1e-12) return glm::dquat(1, 0, 0, 0);
+    throw InputError(where.file, where.line, where.column, "rotation with a zero axis and a non-zero angle",
+                     "x3d.rotation");
+  }
+  return quatFromAxisAngle(axis, r.w);
+}
+
+/// TRS in double (the model stores float; composition is done in double, then rounded once).
+struct Trs {
+  glm::dvec3 t{0.0};
+  glm::dquat r{1, 0, 0, 0};
+  glm::dvec3 s{1.0};
+};
+
+Trs compose(const Trs& p, const Trs& l) { return {p.r * (p.s * l.t) + p.t, p.r * l.r, p.s * l.s}; }
+
+glm::dmat4 matrixOf(const Trs& x) {
+  return glm::translate(glm::dmat4(1.0), x.t) * glm::mat4_cast(x.r) * glm::scale(glm::dmat4(1.0), x.s);
+}
+
+Transform toFloat(const Trs& x) {
+  Transform t;
+  t.translation = glm::vec3(x.t);
+  t.rotation = glm::normalize(glm::quat(x.r));
+  t.scale = glm::vec3(x.s);
+  return t;
+}
+
+/// The humanoid's own transform as TRS: T(t) C R S C^-1 = translation t + c - R(S c) (scaleOrientation
+/// cannot be expressed and is warned about by the caller).
+Trs humanoidTrs(const TransformFields& f, const Place& where) {
+  Trs h;
+  h.r = fieldQuat(f.rotation, where);
+  h.s = f.scale;
+  h.t = f.translation + f.center - h.r * (f.scale * f.center);
+  return h;
+}
+
+/// Bone local transform of a joint with these field values (hanim.md §4.5): the bone frame is the
+/// joint frame moved to its pivot, so local = T(translation + center - parentCenter) R S.
+Trs jointLocal(const glm::dvec3& translation, const glm::dquat& rotation, const glm::dvec3& scale,
+               const glm::dvec3& center, const glm::dvec3& parentCenter) {
+  return {translation + center - parentCenter, rotation, scale};
+}
+
+// ---- names ------------------------------------------------------------------------------------
+
+std::vector<std::string> boneNames(const Humanoid& h, bool keepNames, Diagnostics& d) {
+  std::vector<std::string> out;
+  std::set<std::string> used;
+  for (size_t i = 0; i < h.joints.size(); ++i) {
+    const HumanoidJoint& j = h.joints[i];
+    const Place& p = j.node->place;
+    std::string name = j.name;
+    if (name.empty()) {
+      name = !j.node->def.empty() ? j.node->def : "joint_" + std::to_string(i);
+      d.warning(p.file, p.line, p.column, "joint without a name; its bone is named '" + name + "'", "name.empty").node =
+          j.node->def;
+    } else if (!keepNames) {
+      if (auto a = jointAlias(name)) {
+        d.note(p.file, p.line, p.column,
+               "joint '" + name + "' is an H-Anim 1.x/alias name; its bone is named '" + a->standard + "'",
+               "name.alias")
+            .suggestion = a->standard;
+        name = a->standard;
+      }
+    }
+    if (used.count(name)) {
+      std::string base = name;
+      int k = 2;
+      while (used.count(base + "_" + std::to_string(k))) ++k;
+      name = base + "_" + std::to_string(k);
+      d.warning(p.file, p.line, p.column, "a second joint is named '" + base + "'; its bone is named '" + name + "'",
+                "name.duplicate")
+          .node = j.node->def;
+    }
+    used.insert(name);
+    out.push_back(name);
+  }
+  return out;
+}
+
+// ---- channels sampled at merged key times -------------------------------------------------------
+
+/// Value of a channel at time t; `occurrence` picks among keys sharing exactly that time (steps).
+template <class T, class Lerp>
+T sampleAt(const std::vector<double>& times, const std::vector<T>& values, double t, size_t occurrence, Lerp lerp) {
+  auto lo = std::lower_bound(times.begin(), times.end(), t);
+  auto hi = std::upper_bound(times.begin(), times.end(), t);
+  if (lo != hi) return values[size_t(lo - times.begin()) + std::min(occurrence, size_t(hi - lo) - 1)];
+  if (hi == times.begin()) return values.front();
+  if (hi == times.end()) return values.back();
+  const size_t i = size_t(hi - times.begin());
+  return lerp(values[i - 1], values[i], (t - times[i - 1]) / (times[i] - times[i - 1]));
+}
+
+glm::dquat rotAt(const std::vector<double>& ts, const std::vector<glm::dquat>& vs, double t, size_t occ) {
+  return sampleAt(ts, vs, t, occ, [](const glm::dquat& a, const glm::dquat& b, double u) { return slerp(a, b, u); });
+}
+glm::dvec3 vecAt(const std::vector<double>& ts, const std::vector<glm::dvec3>& vs, double t, size_t occ) {
+  return sampleAt(ts, vs, t, occ, [](const glm::dvec3& a, const glm::dvec3& b, double u) { return a + (b - a) * u; });
+}
+
+/// Merged key times: every time of every channel; a time appears as often as the channel that
+/// repeats it most (a step), so steps survive the merge.
+std::vector<double> mergeTimes(const std::vector<const std::vector<double>*>& channels) {
+  std::map<double, size_t> count;
+  for (const auto* c : channels) {
+    std::map<double, size_t> mine;
+    for (double t : *c) ++mine[t];
+    for (auto& [t, n] : mine) count[t] = std::max(count[t], n);
+  }
+  std::vector<double> out;
+  for (auto& [t, n] : count) out.insert(out.end(), n, t);
+  return out;
+}
+
+struct BuiltSkeleton {
+  Skeleton skeleton;
+  std::vector<Trs> bindLocal;            // per bone
+  std::vector<Trs> restLocal;            // per bone: the file's default pose
+  std::vector<Trs> bindModel;            // per bone
+  Trs humanoid;                          // rest humanoid transform
+  std::vector<glm::dvec3> parentCenter;  // per bone
+  std::vector<glm::dquat> restRotation;  // per joint, as quaternions
+  bool skinBind = false;                 // bind = the skin's binding pose (BASIC), not the default pose
+};
+
+bool hasSkin(const Humanoid& h) {
+  if (!h.skinCoord) return false;
+  for (const HumanoidJoint& j : h.joints)
+    if (!j.skinCoordIndex.empty()) return true;
+  return false;
+}
+
+BuiltSkeleton buildSkeleton(const Humanoid& h, const std::vector<std::string>& names, Diagnostics& d) {
+  BuiltSkeleton b;
+  const Place& hp = h.node->place;
+  b.humanoid = humanoidTrs(h.transform, hp);
+  if (h.transform.scaleOrientation.w != 0.0 && h.transform.scale != glm::dvec3(h.transform.scale.x))
+    d.warning(hp.file, hp.line, hp.column,
+              "humanoid scaleOrientation with non-uniform scale cannot be expressed in OGRE; ignored", "ogre.scale");
+  // Skinned humanoids: the skin is given in the binding pose, which for skeletalConfiguration BASIC
+  // has identity joint transforms (hanim.md §4.4). OGRE skins relative to the bind pose, so the
+  // bind pose is that binding pose and every clip carries the default pose (docs/x3d2ogre.md).
+  b.skinBind = hasSkin(h);
+  if (b.skinBind && h.skeletalConfiguration != "BASIC")
+    d.warning(hp.file, hp.line, hp.column,
+              "skeletalConfiguration '" + h.skeletalConfiguration +
+                  "' (jointBinding*) is not supported; the skin is bound as for BASIC",
+              "hanim.binding");
+  for (size_t i = 0; i < h.joints.size(); ++i) {
+    const HumanoidJoint& j = h.joints[i];
+    const Place& p = j.node->place;
+    const glm::dvec3 pc = j.parent >= 0 ? h.joints[size_t(j.parent)].pose.center : glm::dvec3(0.0);
+    const glm::dquat rr = fieldQuat(j.pose.rotation, p);
+    if (j.pose.scaleOrientation.w != 0.0 && j.pose.scale != glm::dvec3(j.pose.scale.x))
+      d.warning(p.file, p.line, p.column,
+                "joint '" + j.name + "': scaleOrientation with non-uniform scale cannot be expressed in OGRE; ignored",
+                "ogre.scale");
+    Trs rest = jointLocal(j.pose.translation, rr, j.pose.scale, j.pose.center, pc);
+    Trs bind =
+        b.skinBind ? jointLocal(glm::dvec3(0.0), glm::dquat(1, 0, 0, 0), glm::dvec3(1.0), j.pose.center, pc) : rest;
+    if (j.parent < 0) {
+      rest = compose(b.humanoid, rest);
+      bind = compose(b.humanoid, bind);
+    }
+    b.parentCenter.push_back(pc);
+    b.restRotation.push_back(rr);
+    b.restLocal.push_back(rest);
+    b.bindLocal.push_back(bind);
+    b.bindModel.push_back(j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind);
+    Bone bone;
+    bone.name = names[i];
+    bone.parent = j.parent;
+    bone.bind = toFloat(bind);
+    b.skeleton.bones.push_back(bone);
+  }
+  return b;
+}
+
+bool differs(const Trs& a, const Trs& b) {
+  return glm::length(a.t - b.t) > 1e-9 || angleBetween(a.r, b.r) > 1e-9 || glm::length(a.s - b.s) > 1e-9;
+}
+
+/// One X3D clip -> an OGRE clip of absolute local poses.
+Clip buildClip(const X3dClip& xc, const Humanoid& h, const BuiltSkeleton& b, const ConvertOptions& opt) {
+  Clip clip;
+  clip.name = xc.name;
+  clip.length = float(xc.length);
+  const FieldTrack* humanoidTrack = nullptr;
+  std::map<int, const FieldTrack*> byJoint;
+  for (const FieldTrack& t : xc.tracks) {
+    if (t.joint < 0)
+      humanoidTrack = &t;
+    else
+      byJoint[t.joint] = &t;
+  }
+  static const std::vector<double> none;
+  for (size_t i = 0; i < h.joints.size(); ++i) {
+    const HumanoidJoint& j = h.joints[i];
+    const FieldTrack* ft = byJoint.count(int(i)) ? byJoint[int(i)] : nullptr;
+    const bool root = j.parent < 0;
+    const FieldTrack* ht = root ? humanoidTrack : nullptr;
+    // Bones without animation are written only when their default pose differs from the bind pose
+    // (skinned humanoids), so that every clip plays the file's pose.
+    if (!ft && !ht) {
+      if (!differs(b.restLocal[i], b.bindLocal[i])) continue;
+      Track t;
+      t.bone = b.skeleton.bones[i].name;
+      t.keys = {Key{0.0f, toFloat(b.restLocal[i])}, Key{clip.length, toFloat(b.restLocal[i])}};
+      clip.tracks.push_back(std::move(t));
+      continue;
+    }
+    std::vector<const std::vector<double>*> channels;
+    for (const FieldTrack* x : {ft, ht})
+      if (x) {
+        if (!x->rotationTimes.empty()) channels.push_back(&x->rotationTimes);
+        if (!x->translationTimes.empty()) channels.push_back(&x->translationTimes);
+        if (!x->scaleTimes.empty()) channels.push_back(&x->scaleTimes);
+      }
+    std::vector<double> times = mergeTimes(channels);
+    if (times.empty()) continue;
+    auto poseAt = [&](double t, size_t occ) {
+      glm::dvec3 tr = j.pose.translation, sc = j.pose.scale;
+      glm::dquat ro = b.restRotation[i];
+      if (ft && !ft->rotationTimes.empty()) ro = rotAt(ft->rotationTimes, ft->rotations, t, occ);
+      if (ft && !ft->translationTimes.empty()) tr = vecAt(ft->translationTimes, ft->translations, t, occ);
+      if (ft && !ft->scaleTimes.empty()) sc = vecAt(ft->scaleTimes, ft->scales, t, occ);
+      Trs local = jointLocal(tr, ro, sc, j.pose.center, b.parentCenter[i]);
+      if (root) {
+        TransformFields hf = h.transform;
+        if (ht && !ht->translationTimes.empty()) hf.translation = vecAt(ht->translationTimes, ht->translations, t, occ);
+        if (ht && !ht->scaleTimes.empty()) hf.scale = vecAt(ht->scaleTimes, ht->scales, t, occ);
+        Trs H = humanoidTrs(hf, h.node->place);
+        if (ht && !ht->rotationTimes.empty()) {
+          H.r = rotAt(ht->rotationTimes, ht->rotations, t, occ);
+          H.t = hf.translation + hf.center - H.r * (hf.scale * hf.center);
+        }
+        local = compose(H, local);
+      }
+      return local;
+    };
+    // Occurrence index per time (for steps), then densify long rotation steps.
+    std::vector<std::pair<double, size_t>> keys;
+    for (size_t k = 0; k < times.size(); ++k)
+      keys.push_back({times[k], k > 0 && times[k] == times[k - 1] ? keys.back().second + 1 : 0});
+    Track track;
+    track.bone = b.skeleton.bones[i].name;
+    Trs prev{};
+    for (size_t k = 0; k < keys.size(); ++k) {
+      const Trs pose = poseAt(keys[k].first, keys[k].second);
+      if (k > 0 && keys[k].first > keys[k - 1].first) {
+        const double angle = angleBetween(prev.r, pose.r);
+        const int steps = int(std::ceil(angle / opt.maxRotationStep));
+        for (int s = 1; s < steps; ++s) {
+          const double t = keys[k - 1].first + (keys[k].first - keys[k - 1].first) * double(s) / double(steps);
+          track.keys.push_back(Key{float(t), toFloat(poseAt(t, 0))});
+        }
+      }
+      track.keys.push_back(Key{float(keys[k].first), toFloat(pose)});
+      prev = pose;
+    }
+    // Float rounding of times must stay within [0, length] and sorted.
+    for (Key& k : track.keys) k.time = std::clamp(k.time, 0.0f, clip.length);
+    clip.tracks.push_back(std::move(track));
+  }
+  return clip;
+}
+
+// ---- the intermediate document and the stylesheets ------------------------------------------------
+
+void appendFloats(std::string& s, std::initializer_list<float> v) {
+  char buf[32];
+  bool first = true;
+  for (float x : v) {
+    if (!first) s += ' ';
+    first = false;
+    s.append(buf, formatFloatTo(buf, x));
+  }
+}
+
+std::string skeletonModelXml(const Skeleton& sk, const std::vector<Clip>& clips, const std::string& name) {
+  std::string s;
+  s.reserve(4096 + sk.bones.size() * 200);
+  s += "<hanim-model name=\"" + xmlEscape(name) + "\">\n <skeleton>\n";
+  for (size_t i = 0; i < sk.bones.size(); ++i) {
+    const Bone& b = sk.bones[i];
+    s += "  <bone id=\"" + std::to_string(i) + "\" name=\"" + xmlEscape(b.name) + "\"";
+    if (b.parent >= 0) s += " parent=\"" + xmlEscape(sk.bones[size_t(b.parent)].name) + "\"";
+    const Transform& t = b.bind;
+    s += " position=\"";
+    appendFloats(s, {t.translation.x, t.translation.y, t.translation.z});
+    s += "\" orientation=\"";
+    appendFloats(s, {t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z});
+    s += "\" scale=\"";
+    appendFloats(s, {t.scale.x, t.scale.y, t.scale.z});
+    s += "\"/>\n";
+  }
+  s += " </skeleton>\n <clips>\n";
+  for (const Clip& c : clips) {
+    s += "  <clip name=\"" + xmlEscape(c.name) + "\" length=\"" + formatFloat(c.length) + "\">\n";
+    for (const Track& tr : c.tracks) {
+      s += "   <track bone=\"" + xmlEscape(tr.bone) + "\">\n";
+      for (const Key& k : tr.keys) {
+        const Transform& t = k.pose;
+        s += "    <key time=\"" + formatFloat(k.time) + "\" position=\"";
+        appendFloats(s, {t.translation.x, t.translation.y, t.translation.z});
+        s += "\" orientation=\"";
+        appendFloats(s, {t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z});
+        s += "\" scale=\"";
+        appendFloats(s, {t.scale.x, t.scale.y, t.scale.z});
+        s += "\"/>\n";
+      }
+      s += "   </track>\n";
+    }
+    s += "  </clip>\n";
+  }
+  s += " </clips>\n</hanim-model>\n";
+  return s;
+}
+
+std::string meshModelXml(const Mesh& mesh) {
+  std::string s;
+  size_t est = 4096;
+  for (const SubMesh& sm : mesh.submeshes)
+    est += sm.geometry.vertexCount() * 160 + sm.indices.size() * 8 + sm.assignments.size() * 40;
+  s.reserve(est);
+  s += "<hanim-mesh";
+  if (!mesh.skeletonLink.empty()) s += " skeleton=\"" + xmlEscape(mesh.skeletonLink) + "\"";
+  s += ">\n";
+  char buf[32];
+  auto f = [&](const char* name, float v) {
+    s += ' ';
+    s += name;
+    s += "=\"";
+    s.append(buf, formatFloatTo(buf, v));
+    s += '"';
+  };
+  for (const SubMesh& sm : mesh.submeshes) {
+    const Geometry& g = sm.geometry;
+    s += " <submesh material=\"" + xmlEscape(sm.material) + "\" vertices=\"" + std::to_string(g.vertexCount()) +
+         "\" normals=\"" + (g.normals.empty() ? "false" : "true") + "\" uvsets=\"" + std::to_string(g.uvs.size()) +
+         "\" colours=\"" + (g.colours.empty() ? "false" : "true") + "\" wide-indices=\"" +
+         (g.vertexCount() > 65535 ? "true" : "false") + "\">\n";
+    for (size_t v = 0; v < g.vertexCount(); ++v) {
+      s += "  <v";
+      f("x", g.positions[v].x), f("y", g.positions[v].y), f("z", g.positions[v].z);
+      if (!g.normals.empty()) f("nx", g.normals[v].x), f("ny", g.normals[v].y), f("nz", g.normals[v].z);
+      if (!g.uvs.empty()) f("u", g.uvs[0][v].x), f("v", g.uvs[0][v].y);
+      if (!g.colours.empty()) {
+        s += " c=\"";
+        appendFloats(s, {g.colours[v].r, g.colours[v].g, g.colours[v].b, g.colours[v].a});
+        s += "\"";
+      }
+      s += "/>\n";
+    }
+    for (size_t t = 0; t + 2 < sm.indices.size(); t += 3)
+      s += "  <t a=\"" + std::to_string(sm.indices[t]) + "\" b=\"" + std::to_string(sm.indices[t + 1]) + "\" c=\"" +
+           std::to_string(sm.indices[t + 2]) + "\"/>\n";
+    for (const BoneAssignment& a : sm.assignments) {
+      s += "  <w v=\"" + std::to_string(a.vertex) + "\" bone=\"" + std::to_string(a.bone) + "\"";
+      f("weight", a.weight);
+      s += "/>\n";
+    }
+    s += " </submesh>\n";
+  }
+  s += "</hanim-mesh>\n";
+  return s;
+}
+
+std::string runStylesheet(const std::string& dir, const char* file, const std::string& modelXml,
+                          const std::string& what, const std::string& baseName) {
+  const std::string path = dir + "/" + file;
+  Stylesheet style = Stylesheet::load(path);
+  XmlDocument model = XmlDocument::parseMemory(modelXml, what);
+  return style.apply(model.get(), {{"name", baseName}});
+}
+
+std::string stemOf(const std::string& path) {
+  std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
+  for (const char* ext : {".x3d", ".X3D", ".xml"})
+    if (base.size() > std::strlen(ext) && base.compare(base.size() - std::strlen(ext), std::strlen(ext), ext) == 0) {
+      base = base.substr(0, base.size() - std::strlen(ext));
+      break;
+    }
+  return base;
+}
+
+}  // namespace
+
+Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagnostics& diags) {
+  Conversion out;
+  out.baseName = opt.name.empty() ? stemOf(path) : opt.name;
+  std::unique_ptr<Scene> scene = Scene::load(path, opt.load);
+  diags.append(scene->diagnostics);
+  std::vector<Humanoid> humanoids = findHumanoids(*scene, diags);
+  if (humanoids.empty())
+    throw InputError(path, 0, 0,
+                     "no humanoid in this file (no HAnimHumanoid node, nor an H-Anim 1.1 Humanoid prototype instance); "
+                     "nothing to convert",
+                     "hanim.nohumanoid");
+  const Humanoid& h = humanoids.front();
+  const Place& hp = h.node->place;
+  for (size_t i = 1; i < humanoids.size(); ++i) {
+    const Place& p = humanoids[i].node->place;
+    diags.warning(p.file, p.line, p.column,
+                  "only the first humanoid of a file is converted; '" + humanoids[i].name + "' is skipped",
+                  "hanim.multiple");
+  }
+  if (h.joints.empty())
+    throw InputError(hp.file, hp.line, hp.column,
+                     "humanoid '" + h.name + "' has no joints (its skeleton is empty); nothing to convert",
+                     "hanim.nojoints");
+  if (h.joints.size() > 65535) throw InputError(hp.file, hp.line, hp.column, "more than 65535 joints", "limit");
+
+  const std::vector<std::string> names = boneNames(h, opt.keepNames, diags);
+  BuiltSkeleton b = buildSkeleton(h, names, diags);
+
+  // Clips, uniquely named.
+  std::vector<X3dClip> xclips = findClips(*scene, h, diags);
+  std::vector<Clip> clips;
+  std::set<std::string> clipNames;
+  for (X3dClip& xc : xclips) {
+    Clip c = buildClip(xc, h, b, opt);
+    std::string name = c.name;
+    for (int k = 2; clipNames.count(name); ++k) name = c.name + "_" + std::to_string(k);
+    if (name != c.name)
+      diags.warning(xc.place.file, xc.place.line, xc.place.column,
+                    "a second clip is named '" + c.name + "'; this one is named '" + name + "'", "clip.duplicate");
+    c.name = name;
+    clipNames.insert(name);
+    if (c.tracks.empty()) continue;
+    ClipSummary cs;
+    cs.name = c.name;
+    cs.length = c.length;
+    cs.tracks = c.tracks.size();
+    cs.source = xc.source;
+    for (const Track& t : c.tracks) cs.keys += t.keys.size();
+    out.summary.clips.push_back(cs);
+    clips.push_back(std::move(c));
+  }
+  if (clips.empty())
+    diags.note(hp.file, hp.line, hp.column, "no animation reaches this humanoid's joints; the skeleton has no clips",
+               "clip.none");
+
+  const std::string xsltDir = opt.xsltDir.empty() ? defaultXsltDir() : opt.xsltDir;
+  out.skeletonXml = runStylesheet(xsltDir, "skeleton.xsl", skeletonModelXml(b.skeleton, clips, out.baseName),
+                                  path + " (skeleton model)", out.baseName);
+  try {
+    out.skeleton = readSkeletonXml(XmlDocument::parseMemory(out.skeletonXml, xsltDir + "/skeleton.xsl output"));
+  } catch (const InputError& e) {
+    throw InputError(xsltDir + "/skeleton.xsl", 0, 0,
+                     "the stylesheet's output is not a valid OGRE skeleton: " + e.diagnostic.format(), "xslt");
+  }
+
+  // Height and summary from the bind pose.
+  double ymin = 1e300, ymax = -1e300;
+  for (const Trs& m : b.bindModel) ymin = std::min(ymin, m.t.y), ymax = std::max(ymax, m.t.y);
+  out.summary.input = path;
+  out.summary.humanoid = !h.name.empty() ? h.name : h.node->def;
+  out.summary.joints = h.joints.size();
+  out.summary.bones = out.skeleton.skeleton.bones.size();
+
+  if (!opt.clipsOnly) {
+    BindFrames frames;
+    frames.humanoid = matrixOf(b.humanoid);
+    for (size_t i = 0; i < h.joints.size(); ++i)
+      frames.jointChildFrame.push_back(matrixOf(b.bindModel[i]) *
+                                       glm::translate(glm::dmat4(1.0), -h.joints[i].pose.center));
+    frames.rootBone = 0;
+    MeshBuild mb = buildHumanoidMesh(h, frames, out.baseName, opt, diags);
+    mb.mesh.skeletonLink = out.baseName + ".skeleton";
+    if (mb.mesh.submeshes.empty()) {
+      // OgreXMLConverter rejects a mesh without submeshes, so none is written.
+      diags.warning(hp.file, hp.line, hp.column,
+                    "humanoid '" + out.summary.humanoid +
+                        "' has no geometry; only the skeleton is written (no mesh, no material)",
+                    "mesh.empty");
+      out.summary.height = ymax > ymin ? ymax - ymin : 0.0;
+      return out;
+    }
+    for (const SubMesh& sm : mb.mesh.submeshes)
+      for (const glm::vec3& p : sm.geometry.positions)
+        ymin = std::min(ymin, double(p.y)), ymax = std::max(ymax, double(p.y));
+    out.meshXml = runStylesheet(xsltDir, "mesh.xsl", meshModelXml(mb.mesh), path + " (mesh model)", out.baseName);
+    try {
+      out.mesh = readMeshXml(XmlDocument::parseMemory(out.meshXml, xsltDir + "/mesh.xsl output"));
+    } catch (const InputError& e) {
+      throw InputError(xsltDir + "/mesh.xsl", 0, 0,
+                       "the stylesheet's output is not a valid OGRE mesh: " + e.diagnostic.format(), "xslt");
+    }
+    out.materials = mb.materials;
+    out.materialScript = writeMaterialScript(mb.materials);
+    out.summary.submeshes = out.mesh.submeshes.size();
+    for (const SubMesh& sm : out.mesh.submeshes) {
+      out.summary.vertices += out.mesh.geometryOf(sm).vertexCount();
+      out.summary.triangles += sm.indices.size() / 3;
+    }
+  }
+  out.summary.height = ymax > ymin ? ymax - ymin : 0.0;
+  return out;
+}
+
+SkeletonFile convertClipsFromX3d(const std::string& path, Diagnostics& diags) {
+  ConvertOptions opt;
+  opt.clipsOnly = true;
+  return convertX3d(path, opt, diags).skeleton;
+}
+
+}  // namespace hanim::x3d

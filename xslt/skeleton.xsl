@@ -1,0 +1,80 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  x3d2ogre: the converter's model of a humanoid skeleton (hanim-model, docs/x3d2ogre.md
+  "The intermediate document") -> OGRE 1.12 .skeleton.xml (ogre-xml.md §3).
+
+  The structural mapping is here: bones with ids in model order, the bone hierarchy from the
+  parent names, one animation per clip, one track per animated bone, one keyframe per key.
+  The maths is C++ (namespace urn:hanim:x3d2ogre, prefix h): keyframes are deltas from the bind
+  pose (h:delta-translate, h:delta-rotate, h:delta-scale), rotations become unit axis + angle
+  (h:axis-angle). Parameter `name`: the output base name (unused by default; for users' copies).
+-->
+<xsl:stylesheet version="1.0"
+    xmlns:xsl="http://www.w3.org/1999/XSL/Transform"
+    xmlns:h="urn:hanim:x3d2ogre"
+    xmlns:str="http://exslt.org/strings"
+    exclude-result-prefixes="h str">
+  <xsl:output method="xml" indent="yes" encoding="UTF-8"/>
+  <xsl:param name="name" select="''"/>
+  <xsl:key name="bone" match="/hanim-model/skeleton/bone" use="@name"/>
+
+  <xsl:template match="/hanim-model">
+    <skeleton blendmode="average">
+      <bones>
+        <xsl:apply-templates select="skeleton/bone"/>
+      </bones>
+      <!-- Always present: without it OgreXMLConverter 1.12 drops bone positions and animations. -->
+      <bonehierarchy>
+        <xsl:for-each select="skeleton/bone[@parent]">
+          <boneparent bone="{@name}" parent="{@parent}"/>
+        </xsl:for-each>
+      </bonehierarchy>
+      <xsl:if test="clips/clip">
+        <animations>
+          <xsl:apply-templates select="clips/clip"/>
+        </animations>
+      </xsl:if>
+    </skeleton>
+  </xsl:template>
+
+  <xsl:template match="bone">
+    <xsl:variable name="p" select="str:tokenize(@position, ' ')"/>
+    <xsl:variable name="r" select="str:tokenize(h:axis-angle(@orientation), ' ')"/>
+    <xsl:variable name="s" select="str:tokenize(@scale, ' ')"/>
+    <bone id="{@id}" name="{@name}">
+      <position x="{$p[1]}" y="{$p[2]}" z="{$p[3]}"/>
+      <rotation angle="{$r[1]}">
+        <axis x="{$r[2]}" y="{$r[3]}" z="{$r[4]}"/>
+      </rotation>
+      <scale x="{$s[1]}" y="{$s[2]}" z="{$s[3]}"/>
+    </bone>
+  </xsl:template>
+
+  <xsl:template match="clip">
+    <animation name="{@name}" length="{@length}">
+      <tracks>
+        <xsl:apply-templates select="track"/>
+      </tracks>
+    </animation>
+  </xsl:template>
+
+  <xsl:template match="track">
+    <xsl:variable name="bind" select="key('bone', @bone)"/>
+    <track bone="{@bone}">
+      <keyframes>
+        <xsl:for-each select="key">
+          <xsl:variable name="t" select="str:tokenize(h:delta-translate(@position, $bind/@position), ' ')"/>
+          <xsl:variable name="r" select="str:tokenize(h:delta-rotate(@orientation, $bind/@orientation), ' ')"/>
+          <xsl:variable name="s" select="str:tokenize(h:delta-scale(@scale, $bind/@scale), ' ')"/>
+          <keyframe time="{@time}">
+            <translate x="{$t[1]}" y="{$t[2]}" z="{$t[3]}"/>
+            <rotate angle="{$r[1]}">
+              <axis x="{$r[2]}" y="{$r[3]}" z="{$r[4]}"/>
+            </rotate>
+            <scale x="{$s[1]}" y="{$s[2]}" z="{$s[3]}"/>
+          </keyframe>
+        </xsl:for-each>
+      </keyframes>
+    </track>
+  </xsl:template>
+</xsl:stylesheet>
