@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sys/stat.h>
 #include <unordered_map>
 
 namespace hanim::pha {
@@ -235,6 +236,15 @@ private:
         for (size_t i = 1; i < k; ++i) prefix += "." + parts[i];
         bool known = p_.clipFileByName.count(prefix) > 0 || p_.moduleByName.count(prefix) > 0;
         for (const Module& other : p_.modules) known |= other.dottedName == prefix;
+        if (!known && dottedNameProblem(prefix).empty()) {
+          // A module or clip file that exists under ROOT but that no module reads.
+          std::string rel = prefix;
+          std::replace(rel.begin(), rel.end(), '.', '/');
+          for (const char* ext : {".pha", ".skeleton.xml", ".skeleton", ".x3d"}) {
+            struct stat st;
+            known |= ::stat((p_.root + "/" + rel + ext).c_str(), &st) == 0;
+          }
+        }
         if (known) {
           error(call.where, "'" + name + "': module '" + prefix + "' is not loaded or included by '" + mod.dottedName +
                                 "'; a qualified name must name a module the caller loads or includes (or the caller itself)",
