@@ -1,0 +1,111 @@
+// viewer/view_options: command line, pha.config.xml and resources.cfg (R11.4: options win).
+#include "viewer/view_options.h"
+
+#include "tests/support/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+namespace hanim::viewer {
+namespace {
+
+using hanim::test::TempDir;
+using hanim::test::writeText;
+
+CommandLine parse(std::vector<const char*> args) {
+  args.insert(args.begin(), "pha-view");
+  return parseCommandLine(int(args.size()), args.data());
+}
+
+TEST(ViewOptions, ArchitectureCommandLine) {
+  const CommandLine c = parse({"pha.config.xml", "main.pha", "--model", "a.mesh.xml", "--model", "b.mesh.xml", "--root",
+                               "anim", "--offscreen", "--time", "2.5", "--screenshot", "out.png"});
+  EXPECT_EQ(c.config, "pha.config.xml");
+  EXPECT_EQ(c.program.value_or(""), "main.pha");
+  EXPECT_EQ(c.models, (std::vector<std::string>{"a.mesh.xml", "b.mesh.xml"}));
+  EXPECT_EQ(c.root.value_or(""), "anim");
+  EXPECT_TRUE(c.offscreen);
+  EXPECT_EQ(c.time.value_or(-1), 2.5);
+  EXPECT_EQ(c.screenshot, "out.png");
+  const CommandLine f = parse({"--frames", "dir", "--fps", "12", "--from", "1", "--to", "3"});
+  EXPECT_TRUE(f.offscreen);  // --frames implies off-screen
+  EXPECT_EQ(f.fps, 12.0);
+  EXPECT_EQ(f.from.value_or(-1), 1.0);
+  EXPECT_EQ(f.to.value_or(-1), 3.0);
+}
+
+TEST(ViewOptions, UsageErrors) {
+  EXPECT_THROW(parse({"--bogus"}), UsageError);
+  EXPECT_THROW(parse({"--model"}), UsageError);
+  EXPECT_THROW(parse({"--transition", "4"}), UsageError);
+  EXPECT_THROW(parse({"--fps", "0"}), UsageError);
+  EXPECT_THROW(parse({"--from", "2", "--to", "1"}), UsageError);
+  EXPECT_THROW(parse({"--time", "1"}), UsageError);  // needs --screenshot
+  EXPECT_THROW(parse({"--screenshot", "a.png", "--frames", "d"}), UsageError);
+  EXPECT_THROW(parse({"--size", "10x10"}), UsageError);
+  EXPECT_THROW(parse({"a.pha", "b.pha"}), UsageError);
+}
+
+TEST(ViewOptions, ConfigAndResourcesWithOptionsWinning) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.file("models/jin"));
+  std::filesystem::create_directories(dir.file("anim/programs"));
+  writeText(dir.file("models/jin/Jin.mesh.xml"), "<mesh/>");
+  writeText(dir.file("anim/programs/Walks.pha"), "<pha/>");
+  writeText(dir.file("anim/Other.pha"), "<pha/>");
+  writeText(dir.file("pha.config.xml"), R"(<?xml version="1.0"?>
+<phaConfig>
+  <rootDir value="anim"/>
+  <model value="Jin.mesh.xml"/>
+  <material value="Jin/skin"/>
+  <transition value="1"/>
+  <file value="programs/Walks.pha"/>
+  <colour value="red"/>
+</phaConfig>
+)");
+  writeText(dir.file("resources.cfg"), "# model folders\n[General]\nFileSystem=models/jin\nZip=packs/a.zip\n");
+  Diagnostics d;
+  const ConfigFile cfg = readConfigFile(dir.file("pha.config.xml"), d);
+  ASSERT_EQ(d.items.size(), 2u) << d.format();  // <colour> unknown, Zip= unsupported
+  EXPECT_EQ(d.items[0].line, 8);
+  EXPECT_EQ(d.items[1].line, 4);
+  EXPECT_EQ(cfg.transition.value_or(0), 1);
+  ASSERT_EQ(cfg.resourceDirs.size(), 1u);
+
+  const ViewSettings s = mergeSettings(parse({}), &cfg);
+  EXPECT_EQ(s.program, dir.file("anim/programs/Walks.pha"));
+  EXPECT_EQ(s.root, dir.file("anim"));
+  ASSERT_EQ(s.models.size(), 1u);
+  EXPECT_EQ(s.models[0], dir.file("models/jin/Jin.mesh.xml"));
+  EXPECT_EQ(s.material, "Jin/skin");
+  EXPECT_EQ(s.play.blendMode, 1);
+
+  // every setting as an option wins; a relative PHA file that does not exist here is looked up in ROOT
+  const std::string other = "Other.pha";
+  const CommandLine c = parse({other.c_str(), "--transition", "2", "--material", "X", "--no-transitions"});
+  const ViewSettings o = mergeSettings(c, &cfg);
+  EXPECT_EQ(o.program, dir.file("anim/Other.pha"));
+  EXPECT_EQ(o.material, "X");
+  EXPECT_EQ(o.play.blendMode, 2);
+  EXPECT_FALSE(o.play.transitions);
+
+  const CommandLine missing = parse({"--model", "Nobody.mesh.xml"});
+  EXPECT_THROW(mergeSettings(missing, &cfg), UsageError);
+}
+
+TEST(ViewOptions, BadTransitionInConfigIsAnErrorWithItsLine) {
+  TempDir dir;
+  writeText(dir.file("c.xml"), "<phaConfig>\n  <transition value=\"7\"/>\n</phaConfig>\n");
+  Diagnostics d;
+  try {
+    readConfigFile(dir.file("c.xml"), d);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostic.line, 2);
+    EXPECT_EQ(e.diagnostic.rule, "R11.4");
+  }
+}
+
+}  // namespace
+}  // namespace hanim::viewer

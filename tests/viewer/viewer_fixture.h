@@ -1,0 +1,65 @@
+// Shared helpers of the viewer tests: an X display, a model on disk, small windows, pixel maths.
+#pragma once
+
+#include "core/atomic_file.h"
+#include "core/ogre_xml.h"
+#include "tests/support/test_util.h"
+#include "viewer/headless_display.h"
+#include "viewer/mannequin.h"
+#include "viewer/model_loader.h"
+#include "viewer/viewer.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace hanim::viewer::test {
+
+/// Every test that opens a window calls this first: DISPLAY as given (xvfb-run), else a private
+/// Xvfb started once for the whole test process.
+inline void requireDisplay() {
+  static const std::string why = ensureDisplay();
+  ASSERT_EQ(why, "");
+}
+
+/// Writes the mannequin as a converted model: DIR/mannequin.{mesh.xml,skeleton.xml,material}.
+/// Returns the mesh path.
+inline std::string writeMannequin(const std::string& dir, glm::vec3 suit = {0.25f, 0.35f, 0.75f},
+                                  glm::vec3 skin = {0.85f, 0.65f, 0.5f},
+                                  MannequinDetail detail = MannequinDetail::small()) {
+  const Mannequin m = makeMannequin(detail, suit, skin);
+  writeFileAtomic(dir + "/mannequin.mesh.xml", writeMeshXml(m.mesh, m.skeleton.bones.size()), true);
+  writeFileAtomic(dir + "/mannequin.skeleton.xml", writeSkeletonXml(m.skeleton, m.clips), true);
+  writeFileAtomic(dir + "/mannequin.material", m.materialScript, true);
+  return dir + "/mannequin.mesh.xml";
+}
+
+/// A small off-screen viewer (320x240 unless told) with the given models, camera framed.
+inline std::unique_ptr<Viewer> smallViewer(const std::vector<std::string>& meshes, int w = 320, int h = 240) {
+  ViewerOptions o;
+  o.width = w;
+  o.height = h;
+  o.offscreen = true;
+  auto v = std::make_unique<Viewer>(o);
+  Diagnostics report;
+  for (const std::string& m : meshes) v->addFigure(std::make_unique<Figure>(loadModel(m, {}, report), "", report));
+  return v;
+}
+
+/// Pixels that are not background: the background is a vertical gradient of greys/blues and the
+/// ground a light grey, all with low saturation; `isFigure` says which pixels count.
+template <class Pred>
+PixelBox boxOf(const Image& img, const PixelBox& within, Pred isFigure) {
+  PixelBox b{within.x1 + 1, within.y1 + 1, within.x0 - 1, within.y0 - 1};
+  for (int y = within.y0; y <= within.y1; ++y)
+    for (int x = within.x0; x <= within.x1; ++x)
+      if (isFigure(img.at(x, y))) {
+        b.x0 = std::min(b.x0, x);
+        b.x1 = std::max(b.x1, x);
+        b.y0 = std::min(b.y0, y);
+        b.y1 = std::max(b.y1, y);
+      }
+  return b;
+}
+
+}  // namespace hanim::viewer::test

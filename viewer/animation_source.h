@@ -1,0 +1,81 @@
+// What the viewer plays: anything that gives a local pose of one model's skeleton at a time t.
+// The viewer knows nothing of PHA or clips beyond this interface; ClipSource plays one low-level
+// clip (--clip), PhaSource plays a linked PHA program through the pha library's player.
+#pragma once
+
+#include "core/transform.h"
+
+#include <string>
+#include <vector>
+
+namespace hanim::viewer {
+
+/// Rotation x translation interpolation (pha-spec R7.7). Key I cycles the four combinations in
+/// the order of index(): (LERP, linear), (SLERP, linear), (LERP, spline), (SLERP, spline).
+struct Interpolation {
+  bool slerp = false;   ///< rotation: false = NLERP ("LERP", the default), true = SLERP
+  bool spline = false;  ///< translation: false = linear (default), true = Catmull-Rom spline
+  int index() const { return (slerp ? 1 : 0) + (spline ? 2 : 0); }
+  static Interpolation fromIndex(int i) { return {(i & 1) != 0, (i & 2) != 0}; }
+  Interpolation next() const { return fromIndex((index() + 1) % 4); }
+  /// "LERP/linear", "SLERP/spline", ...
+  std::string label() const;
+  bool operator==(const Interpolation& o) const { return slerp == o.slerp && spline == o.spline; }
+};
+
+/// Settings a source is asked to play with (keys I, M, T and the options behind them).
+struct PlaySettings {
+  Interpolation interpolation;
+  int blendMode = 2;        ///< R7.4: 1 (end of first segment), 2 (across the joint, default), 3 (insertion)
+  bool transitions = true;  ///< false = clips joined with no transition (R11.2 "without transitions")
+  bool operator==(const PlaySettings& o) const {
+    return interpolation == o.interpolation && blendMode == o.blendMode && transitions == o.transitions;
+  }
+};
+
+/// A clip instance on the timeline strip.
+struct TimelineBlock {
+  double start = 0.0;  ///< seconds from the program's start
+  double end = 0.0;    ///< seconds, >= start
+  std::string label;   ///< clip name as written in the program
+};
+
+/// A transition on the timeline strip: the interval in which it is blended in (R7.4).
+struct TimelineBand {
+  double start = 0.0, end = 0.0;  ///< seconds
+};
+
+struct TimelineView {
+  std::vector<TimelineBlock> clips;
+  std::vector<TimelineBand> transitions;
+};
+
+/// What the HUD shows about the animation at a time.
+struct HudInfo {
+  std::string program;            ///< PHA file (or clip file for --clip)
+  std::string procedure;          ///< entry procedure ("main"); empty for a single clip
+  std::string clip;               ///< clip playing at t (the one whose segment holds t)
+  std::vector<std::string> path;  ///< call path of that clip, outermost first (D6.4)
+  double tick = 0.0;              ///< t in ticks of the entry module (t / tickLength); t for a clip
+  double tickLength = 0.0;        ///< seconds per tick; 0 = no ticks (a single clip)
+  std::string transition;         ///< transition in progress at t ("left_step -> right_step 35%"); empty = none
+};
+
+class AnimationSource {
+ public:
+  virtual ~AnimationSource() = default;
+  /// Length in seconds, > 0 (the program's or the clip's).
+  virtual double length() const = 0;
+  /// Local pose of every bone of the model's skeleton at time t (seconds, clamped to [0, length]).
+  /// `local` is resized to the bone count; bones the animation does not drive keep their bind pose.
+  virtual void pose(double t, std::vector<Transform>& local) = 0;
+  virtual HudInfo info(double t) const = 0;
+  virtual TimelineView timeline() const = 0;
+  /// Applies new settings; a source that cannot honour one (e.g. blend modes for a single clip)
+  /// ignores it. May relink; throws hanim::InputError when that fails.
+  virtual void configure(const PlaySettings& settings) = 0;
+  /// Files whose change on disk should reload this source (program, modules, clip files).
+  virtual std::vector<std::string> watchedFiles() const = 0;
+};
+
+}  // namespace hanim::viewer

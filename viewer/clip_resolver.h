@@ -1,0 +1,18 @@
+// Where `pha-view --clip NAME` finds its clip.
+#pragma once
+
+#include "viewer/clip_source.h"
+#include "viewer/model_loader.h"
+
+#include <string>
+
+namespace hanim::viewer {
+
+/// An unqualified NAME is an animation of the model's own skeleton file. A dotted NAME is
+/// `module.clip` as in a PHA call (R4.4, D4.10): the module part, longest first, names
+/// ROOT/dir/File.skeleton.xml, and the rest is the animation in it; when no such file exists the
+/// model's skeleton is tried with the whole NAME. Throws InputError (rule R11.1) naming where it
+/// looked.
+ClipSource resolveClip(const std::string& name, const std::string& root, const ViewerModel& model);
+
+}  // namespace hanim::viewer

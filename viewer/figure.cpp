@@ -1,0 +1,255 @@
+#include "viewer/figure.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkImageReader2.h>
+#include <vtkImageReader2Factory.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTexture.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+namespace fs = std::filesystem;
+
+namespace hanim::viewer {
+
+namespace {
+
+vtkSmartPointer<vtkTexture> loadTexture(const ViewerMaterial& m, const std::vector<std::string>& dirs,
+                                        Diagnostics& report) {
+  std::string path = (fs::path(m.scriptDir) / m.texture).string();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    const std::string found = findInDirs(fs::path(m.texture).filename().string(), dirs);
+    if (found.empty()) {
+      report.warning(m.file, m.line, 0,
+                     "texture '" + m.texture + "' of material '" + m.name + "' not found; drawing its colour only",
+                     "material.texture");
+      return nullptr;
+    }
+    path = found;
+  }
+  vtkNew<vtkImageReader2Factory> factory;
+  vtkSmartPointer<vtkImageReader2> reader;
+  reader.TakeReference(factory->CreateImageReader2(path.c_str()));
+  if (!reader) {
+    report.warning(m.file, m.line, 0, "texture '" + path + "' is not an image VTK can read; drawing the colour only",
+                   "material.texture");
+    return nullptr;
+  }
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (reader->GetOutput()->GetNumberOfPoints() == 0) {
+    report.warning(m.file, m.line, 0, "texture '" + path + "' could not be decoded; drawing the colour only",
+                   "material.texture");
+    return nullptr;
+  }
+  auto tex = vtkSmartPointer<vtkTexture>::New();
+  tex->SetInputData(reader->GetOutput());
+  tex->InterpolateOn();
+  tex->RepeatOn();
+  tex->MipmapOn();
+  return tex;
+}
+
+void applyMaterial(vtkActor* actor, const ViewerMaterial* m) {
+  vtkProperty* p = actor->GetProperty();
+  p->SetInterpolationToPhong();
+  if (!m) {
+    p->SetColor(0.75, 0.75, 0.75);
+    p->SetAmbient(0.15);
+    p->SetDiffuse(0.85);
+    return;
+  }
+  p->SetDiffuseColor(m->diffuse.r, m->diffuse.g, m->diffuse.b);
+  p->SetAmbientColor(m->ambient.r, m->ambient.g, m->ambient.b);
+  p->SetAmbient(0.15);
+  p->SetDiffuse(0.85);
+  const double spec = std::max({m->specular.r, m->specular.g, m->specular.b});
+  p->SetSpecular(spec);
+  p->SetSpecularColor(m->specular.r, m->specular.g, m->specular.b);
+  p->SetSpecularPower(m->shininess > 0.0f ? m->shininess : 1.0);
+  p->SetOpacity(std::clamp(double(m->diffuse.a), 0.0, 1.0));
+}
+
+}  // namespace
+
+Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnostics& report) : model_(std::move(model)) {
+  const Skeleton& sk = model_.skeleton.skeleton;
+  bindModel_ = sk.bindModel();
+  local_ = sk.bindLocal();
+  poseModel_ = bindModel_;
+  skinningPalette(bindModel_, poseModel_, palette_);
+  const size_t boneCount = sk.bones.size();
+  std::vector<std::string> dirs{fs::path(model_.meshFile).parent_path().string()};
+
+  auto makeSkinned = [&](const Geometry& g, const std::vector<BoneAssignment>& a) {
+    Skinned s;
+    s.rig = SkinningRig(g, a, boneCount);
+    s.points = vtkSmartPointer<vtkPoints>::New();
+    s.points->SetDataTypeToFloat();
+    s.points->SetNumberOfPoints(vtkIdType(g.vertexCount()));
+    if (s.rig.hasNormals()) {
+      s.normals = vtkSmartPointer<vtkFloatArray>::New();
+      s.normals->SetNumberOfComponents(3);
+      s.normals->SetName("Normals");
+      s.normals->SetNumberOfTuples(vtkIdType(g.vertexCount()));
+    }
+    return s;
+  };
+  const bool anyShared = std::any_of(model_.mesh.submeshes.begin(), model_.mesh.submeshes.end(),
+                                     [](const SubMesh& s) { return s.useSharedVertices; });
+  int sharedIndex = -1;
+  if (anyShared) {
+    sharedIndex = int(geometries_.size());
+    geometries_.push_back(makeSkinned(model_.mesh.shared, model_.mesh.sharedAssignments));
+  }
+  bindMin_ = glm::vec3(std::numeric_limits<float>::max());
+  bindMax_ = glm::vec3(-std::numeric_limits<float>::max());
+  for (const SubMesh& sm : model_.mesh.submeshes) {
+    int gi = sharedIndex;
+    if (!sm.useSharedVertices) {
+      gi = int(geometries_.size());
+      geometries_.push_back(makeSkinned(sm.geometry, sm.assignments));
+    }
+    const Geometry& g = model_.mesh.geometryOf(sm);
+    for (const glm::vec3& p : g.positions) {
+      bindMin_ = glm::min(bindMin_, p);
+      bindMax_ = glm::max(bindMax_, p);
+    }
+    Skinned& s = geometries_[size_t(gi)];
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(s.points);
+    if (s.normals) pd->GetPointData()->SetNormals(s.normals);
+    // triangles as one offsets/connectivity pair (no per-cell insertion)
+    const vtkIdType nt = vtkIdType(sm.indices.size() / 3);
+    vtkNew<vtkIdTypeArray> offsets, conn;
+    offsets->SetNumberOfTuples(nt + 1);
+    conn->SetNumberOfTuples(nt * 3);
+    for (vtkIdType t = 0; t <= nt; ++t) offsets->SetValue(t, 3 * t);
+    for (vtkIdType k = 0; k < nt * 3; ++k) conn->SetValue(k, vtkIdType(sm.indices[size_t(k)]));
+    vtkNew<vtkCellArray> cells;
+    cells->SetData(offsets, conn);
+    pd->SetPolys(cells);
+
+    const std::string matName = materialOverride.empty() ? sm.material : materialOverride;
+    const ViewerMaterial* mat = model_.materials.find(matName);
+    if (!mat)
+      report.warning(model_.meshFile, 0, 0, "material '" + matName + "' not found in any .material file; drawn grey",
+                     "material.missing");
+    vtkSmartPointer<vtkTexture> tex;
+    if (mat && !mat->texture.empty()) {
+      if (g.uvs.empty() || g.uvs[0].size() != g.vertexCount()) {
+        report.warning(model_.meshFile, 0, 0,
+                       "material '" + matName + "' has a texture but the submesh has no texture coordinates",
+                       "material.texture");
+      } else {
+        tex = loadTexture(*mat, dirs, report);
+        if (tex) {
+          vtkNew<vtkFloatArray> tc;
+          tc->SetNumberOfComponents(2);
+          tc->SetName("TCoords");
+          tc->SetNumberOfTuples(vtkIdType(g.vertexCount()));
+          for (size_t v = 0; v < g.vertexCount(); ++v) {
+            // OGRE's v points down, OpenGL's up
+            tc->SetTypedComponent(vtkIdType(v), 0, g.uvs[0][v].x);
+            tc->SetTypedComponent(vtkIdType(v), 1, 1.0f - g.uvs[0][v].y);
+          }
+          pd->GetPointData()->SetTCoords(tc);
+        }
+      }
+    }
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(pd);
+    mapper->StaticOn();  // the pipeline never changes; only the arrays do (viewers.md §2)
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    applyMaterial(actor, mat);
+    if (tex) actor->SetTexture(tex);
+    actors_.push_back(actor);
+  }
+  if (bindMin_.x > bindMax_.x) bindMin_ = bindMax_ = glm::vec3(0.0f);
+  skin();
+}
+
+Figure::~Figure() = default;
+
+void Figure::pose(double t) {
+  const Skeleton& sk = skeleton();
+  if (source_) {
+    source_->pose(t, local_);
+    if (local_.size() != sk.bones.size()) local_.resize(sk.bones.size());
+    poseModel_ = sk.toModel(local_);
+  } else {
+    poseModel_ = bindModel_;
+  }
+  skinningPalette(bindModel_, poseModel_, palette_);
+}
+
+void Figure::skin() {
+  for (Skinned& s : geometries_) {
+    float* p = static_cast<float*>(s.points->GetVoidPointer(0));
+    float* n = s.normals ? s.normals->GetPointer(0) : nullptr;
+    s.rig.skin(palette_, p, n);
+    s.points->Modified();  // the VBO rebuild keys on the arrays' MTime (viewers.md §2)
+    if (s.normals) s.normals->Modified();
+  }
+}
+
+void Figure::setPlacement(double offsetX, double yawDeg, double pitchDeg) {
+  const glm::vec3 c = 0.5f * (bindMin_ + bindMax_);
+  glm::mat4 m(1.0f);
+  m = glm::translate(m, glm::vec3(float(offsetX), 0.0f, 0.0f) + c);
+  m = glm::rotate(m, glm::radians(float(yawDeg)), glm::vec3(0, 1, 0));
+  m = glm::rotate(m, glm::radians(float(pitchDeg)), glm::vec3(1, 0, 0));
+  m = glm::translate(m, -c);
+  placement_ = m;
+  vtkNew<vtkMatrix4x4> vm;
+  for (int r = 0; r < 4; ++r)
+    for (int col = 0; col < 4; ++col) vm->SetElement(r, col, m[col][r]);
+  for (auto& a : actors_) {
+    a->SetUserMatrix(vm);
+    a->Modified();
+  }
+}
+
+void Figure::addTo(vtkRenderer* renderer) {
+  for (auto& a : actors_) renderer->AddActor(a);
+}
+
+void Figure::setVisible(bool visible) {
+  for (auto& a : actors_) a->SetVisibility(visible ? 1 : 0);
+}
+
+std::vector<glm::vec3> Figure::worldVertices() const {
+  std::vector<glm::vec3> out;
+  for (const Skinned& s : geometries_) {
+    const float* p = static_cast<const float*>(s.points->GetVoidPointer(0));
+    for (vtkIdType v = 0; v < s.points->GetNumberOfPoints(); ++v)
+      out.push_back(glm::vec3(placement_ * glm::vec4(p[3 * v], p[3 * v + 1], p[3 * v + 2], 1.0f)));
+  }
+  return out;
+}
+
+size_t Figure::vertexCount() const {
+  size_t n = 0;
+  for (const Skinned& s : geometries_) n += s.rig.vertexCount();
+  return n;
+}
+
+}  // namespace hanim::viewer

@@ -1,0 +1,150 @@
+#include "viewer/pha_source.h"
+
+#include "viewer/viewer.h"
+
+#include <stdexcept>
+
+#ifdef HANIM_VIEWER_HAS_PHA
+#include "pha/cli.h"
+#include "pha/linker.h"
+#include "pha/loader.h"
+#include "pha/player.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#endif
+
+namespace hanim::viewer {
+
+#ifdef HANIM_VIEWER_HAS_PHA
+namespace {
+
+pha::PlayerSettings playerSettings(const PlaySettings& s) {
+  pha::PlayerSettings p;
+  p.mode = pha::BlendMode(std::clamp(s.blendMode, 1, 3));
+  p.interpolation.rotation =
+      s.interpolation.slerp ? pha::RotationInterpolation::Slerp : pha::RotationInterpolation::Nlerp;
+  p.interpolation.translation =
+      s.interpolation.spline ? pha::TranslationInterpolation::Spline : pha::TranslationInterpolation::Linear;
+  p.transitions = s.transitions;
+  return p;
+}
+
+class PhaSource : public AnimationSource {
+ public:
+  PhaSource(pha::Program program, pha::Timeline timeline, const Skeleton& skeleton, const PlaySettings& settings)
+      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton) {
+    configure(settings);
+  }
+
+  double length() const override { return player_->duration(); }
+
+  void pose(double t, std::vector<Transform>& local) override {
+    local.resize(player_->boneCount());
+    player_->pose(t, local.data());
+  }
+
+  // The instance of lane 0 whose (mode-3 adjusted) interval holds t.
+  uint32_t instanceAt(double t) const {
+    uint32_t best = pha::kNone, first = pha::kNone;
+    for (uint32_t i = 0; i < timeline_.instances.size(); ++i) {
+      if (timeline_.instances[i].lane != 0) continue;  // lane 0 instances are in time order
+      if (first == pha::kNone) first = i;
+      if (player_->instanceStart(i) > t + 1e-9) break;
+      best = i;
+    }
+    return best == pha::kNone ? first : best;
+  }
+
+  HudInfo info(double t) const override {
+    HudInfo h;
+    h.program = timeline_.program;
+    h.procedure = timeline_.procedure;
+    h.tickLength = timeline_.tickLength;
+    h.tick = timeline_.tickLength > 0.0 ? t / timeline_.tickLength : 0.0;
+    const uint32_t i = instanceAt(t);
+    if (i != pha::kNone) {
+      h.clip = timeline_.refOf(timeline_.instances[i]).name;
+      h.path = timeline_.pathOf(timeline_.instances[i]);
+    }
+    for (const pha::TransitionInfo& tr : player_->transitions()) {
+      if (tr.seconds <= 0.0 || t < tr.begin || t > tr.end) continue;
+      auto nameOf = [&](uint32_t inst) {
+        if (inst == pha::kNone) return std::string("(hold)");
+        const std::string& n = timeline_.refOf(timeline_.instances[inst]).name;
+        const size_t dot = n.rfind('.');
+        return dot == std::string::npos ? n : n.substr(dot + 1);
+      };
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s -> %s  %.0f%%  (%.2f s, %s)", nameOf(tr.from).c_str(), nameOf(tr.to).c_str(),
+                    100.0 * (t - tr.begin) / tr.seconds, tr.seconds, pha::originName(tr.origin));
+      h.transition = buf;
+      break;
+    }
+    return h;
+  }
+
+  TimelineView timeline() const override {
+    TimelineView v;
+    for (uint32_t i = 0; i < timeline_.instances.size(); ++i) {
+      if (timeline_.instances[i].lane != 0) continue;  // branches of a parallel: the main lane only
+      const double s = player_->instanceStart(i);
+      v.clips.push_back({s, s + player_->instanceSeconds(i), timeline_.refOf(timeline_.instances[i]).name});
+    }
+    for (const pha::TransitionInfo& tr : player_->transitions())
+      if (tr.lane == 0 && tr.seconds > 0.0) v.transitions.push_back({tr.begin, tr.end});
+    return v;
+  }
+
+  void configure(const PlaySettings& settings) override {
+    player_ = std::make_unique<pha::Player>(timeline_, skeleton_, playerSettings(settings));
+  }
+
+  std::vector<std::string> watchedFiles() const override {
+    std::vector<std::string> f;
+    for (const pha::Module& m : program_.modules) f.push_back(m.path);
+    for (const pha::LoadedClipFile& c : program_.clipFiles) f.push_back(c.path);
+    return f;
+  }
+
+ private:
+  pha::Program program_;
+  pha::Timeline timeline_;
+  Skeleton skeleton_;
+  std::unique_ptr<pha::Player> player_;
+};
+
+}  // namespace
+
+std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton& skeleton,
+                                               const PlaySettings& settings) {
+  Diagnostics diags;
+  pha::LoadOptions lo;
+  lo.root = spec.root;
+  lo.x3dClips = pha::cli::x3dClipLoader();
+  pha::Program program;
+  try {
+    program = pha::loadProgram(spec.file, lo, diags);
+  } catch (const pha::UnreadableInput& e) {
+    diags.error(spec.file, 0, 0, e.what(), "io");
+    throw SourceError(diags);
+  }
+  pha::LinkOptions opt;
+  opt.procedure = spec.procedure.empty() ? "main" : spec.procedure;
+  opt.mode = std::clamp(settings.blendMode, 1, 3);
+  std::optional<pha::Timeline> tl;
+  if (!diags.hasErrors()) tl = pha::link(program, opt, diags);
+  if (!tl || diags.hasErrors()) throw SourceError(diags);
+  return std::make_unique<PhaSource>(std::move(program), std::move(*tl), skeleton, settings);
+}
+
+#else
+
+std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton&, const PlaySettings&) {
+  throw std::runtime_error(spec.file + ": this pha-view was built without the pha library; only --clip works");
+}
+
+#endif
+
+}  // namespace hanim::viewer

@@ -1,0 +1,30 @@
+// AnimationSource for a PHA program: the pha library's loader and linker make the Timeline, its
+// Player blends it on the figure's skeleton (R11.1: clips attached by bone name).
+// Available when the pha library is part of the build (HANIM_VIEWER_HAS_PHA).
+#pragma once
+
+#if __has_include("pha/player.h") && __has_include("pha/linker.h")
+#define HANIM_VIEWER_HAS_PHA 1
+#endif
+
+#include "core/skeleton.h"
+#include "viewer/animation_source.h"
+
+#include <memory>
+#include <string>
+
+namespace hanim::viewer {
+
+struct PhaProgramSpec {
+  std::string file;                ///< the .pha file
+  std::string root;                ///< ROOT (R4.4); "" = the file's folder
+  std::string procedure = "main";  ///< entry procedure (R4.7)
+};
+
+/// Loads and links `spec` and binds it to `skeleton` with `settings`. Throws SourceError (every
+/// diagnostic) when loading or linking fails, or std::runtime_error when the viewer was built
+/// without the pha library.
+std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton& skeleton,
+                                               const PlaySettings& settings);
+
+}  // namespace hanim::viewer

@@ -1,0 +1,243 @@
+// pha-view: plays PHA programs (or one clip) on converted humanoids; see docs/viewer.md.
+#include "core/atomic_file.h"
+#include "core/ogre_xml.h"
+#include "viewer/clip_resolver.h"
+#include "viewer/frame_bench.h"
+#include "viewer/headless_display.h"
+#include "viewer/mannequin.h"
+#include "viewer/pha_source.h"
+#include "viewer/view_options.h"
+#include "viewer/viewer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace hanim;
+using namespace hanim::viewer;
+
+namespace {
+
+constexpr const char* kVersion = "0.1.0";
+
+void printDiagnostics(const Diagnostics& d) {
+  for (const Diagnostic& x : d.items) std::cerr << x.format() << "\n";
+}
+
+bool onPath(const char* program) {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::string p = path;
+  size_t b = 0;
+  while (b <= p.size()) {
+    size_t e = p.find(':', b);
+    if (e == std::string::npos) e = p.size();
+    const fs::path f = fs::path(p.substr(b, e - b)) / program;
+    std::error_code ec;
+    if (fs::is_regular_file(f, ec) && ::access(f.c_str(), X_OK) == 0) return true;
+    b = e + 1;
+  }
+  return false;
+}
+
+int writeFrames(Viewer& v, const CommandLine& cli) {
+  const double from = v.clock().from(), to = v.clock().to();
+  const long n = std::max(1L, std::lround((to - from) * cli.fps));
+  std::error_code ec;
+  fs::create_directories(cli.framesDir, ec);
+  if (ec) {
+    std::cerr << cli.framesDir << ": error: cannot create the folder: " << ec.message() << "\n";
+    return 2;
+  }
+  OutputSet out(cli.force);
+  for (long i = 0; i < n; ++i) {
+    v.clock().seek(from + double(i) / cli.fps);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05ld.png", i);
+    out.add((fs::path(cli.framesDir) / name).string(), Viewer::encodePng(v.capture()));
+  }
+  out.commit();
+  std::cout << "wrote " << n << " frames (" << from << " s to " << to << " s at " << cli.fps << " fps) to "
+            << cli.framesDir << "\n";
+  const std::string mp4 = (fs::path(cli.framesDir) / "animation.mp4").string();
+  if (!onPath("ffmpeg")) {
+    std::cout << "note: ffmpeg is not installed, so no " << mp4
+              << " was made (install ffmpeg, or encode the PNG frames with any tool)\n";
+    return 0;
+  }
+  if (fs::exists(mp4, ec) && !cli.force) {
+    std::cerr << mp4 << ": error: exists (use --force to replace it)\n";
+    return 1;
+  }
+  const std::string tmp = (fs::path(cli.framesDir) / ".animation.tmp.mp4").string();
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%g", cli.fps);
+  const std::string cmd = std::string("ffmpeg -loglevel error -y -framerate ") + fps + " -i '" + cli.framesDir +
+                          "/frame_%05d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + tmp + "'";
+  if (std::system(cmd.c_str()) != 0) {
+    fs::remove(tmp, ec);
+    std::cerr << mp4 << ": error: ffmpeg failed\n";
+    return 1;
+  }
+  fs::rename(tmp, mp4, ec);
+  std::cout << "wrote " << mp4 << "\n";
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  CommandLine cli;
+  try {
+    cli = parseCommandLine(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "pha-view: " << e.what() << "\n" << usageText();
+    return 2;
+  }
+  if (cli.help) {
+    std::cout << usageText();
+    return 0;
+  }
+  if (cli.version) {
+    std::cout << "pha-view " << kVersion << "\n";
+    return 0;
+  }
+  Diagnostics report;
+  std::optional<ConfigFile> config;
+  if (!cli.config.empty()) {
+    std::error_code ec;
+    if (!fs::is_regular_file(cli.config, ec)) {
+      std::cerr << cli.config << ": error: cannot read the configuration file [R11.4]\n";
+      return 2;
+    }
+    config = readConfigFile(cli.config, report);
+  }
+  ViewSettings settings;
+  try {
+    settings = mergeSettings(cli, config ? &*config : nullptr);
+  } catch (const UsageError& e) {
+    printDiagnostics(report);
+    std::cerr << "pha-view: " << e.what() << "\n";
+    return 2;
+  }
+  if (!settings.program.empty() && !fs::exists(settings.program)) {
+    std::cerr << settings.program << ": error: cannot read the PHA file [io]\n";
+    return 2;
+  }
+  if (settings.models.empty() && !cli.bench) {
+    std::cerr << "pha-view: no model: give --model M.mesh.xml (or `model` in pha.config.xml)\n";
+    return 2;
+  }
+
+  const bool headless = cli.offscreen || cli.bench;
+  if (const std::string why = headless ? ensureDisplay() : std::string(); !why.empty()) {
+    std::cerr << "pha-view: " << why << "\n";
+    return 2;
+  }
+  if (!headless && !std::getenv("DISPLAY")) {
+    std::cerr << "pha-view: no X display (DISPLAY is not set); use --offscreen --screenshot/--frames, or run under "
+                 "xvfb-run -a\n";
+    return 2;
+  }
+
+  ViewerOptions vo;
+  vo.offscreen = headless;
+  vo.width = cli.bench && !cli.sizeGiven ? 800 : cli.width;
+  vo.height = cli.bench && !cli.sizeGiven ? 600 : cli.height;
+  Viewer viewer(vo);
+
+  std::vector<ViewerModel> models;
+  for (const std::string& m : settings.models) models.push_back(loadModel(m, settings.resourceDirs, report));
+  if (cli.bench) {
+    // three humanoids: the given models repeated, or the built-in ~20k-vertex mannequin
+    std::vector<ViewerModel> three;
+    for (int i = 0; i < 3; ++i) {
+      if (!models.empty()) {
+        three.push_back(models[size_t(i) % models.size()]);
+        continue;
+      }
+      Mannequin q = makeMannequin();
+      ViewerModel vm;
+      vm.meshFile = "(built-in mannequin)";
+      vm.mesh = q.mesh;
+      vm.skeleton.skeleton = q.skeleton;
+      vm.skeleton.clips = q.clips;
+      Diagnostics ignore;
+      const std::string tmp = (fs::temp_directory_path() / "pha-view-mannequin.material").string();
+      writeFileAtomic(tmp, q.materialScript, true);
+      vm.materials.loadScript(tmp, ignore);
+      fs::remove(tmp);
+      three.push_back(vm);
+    }
+    models = three;
+  }
+  for (ViewerModel& m : models) viewer.addFigure(std::make_unique<Figure>(std::move(m), settings.material, report));
+
+  const std::string clip = cli.clip;
+  const std::string program = settings.program, root = settings.root, procedure = cli.procedure;
+  viewer.setSettings(settings.play);
+  viewer.setSourceFactory([=](const Figure& f, const PlaySettings& s) -> std::unique_ptr<AnimationSource> {
+    if (!clip.empty()) {
+      auto src = std::make_unique<ClipSource>(resolveClip(clip, root, f.model()));
+      src->configure(s);
+      return src;
+    }
+    if (!program.empty()) return makePhaSource({program, root, procedure}, f.skeleton(), s);
+    if (!f.model().skeleton.clips.empty()) {
+      const Clip& c = f.model().skeleton.clips[0];
+      auto src = std::make_unique<ClipSource>(c, f.skeleton(), f.skeleton(), f.model().skeletonFile);
+      src->configure(s);
+      return src;
+    }
+    return nullptr;
+  });
+  if (program.empty() && clip.empty() && viewer.figure(0).source())
+    report.note("", 0, 0,
+                "no program or --clip given: playing the model's first animation '" +
+                    viewer.figure(0).source()->info(0).clip + "'");
+  printDiagnostics(report);
+
+  viewer.clock().setSpeed(cli.speed);
+  if (cli.from || cli.to) viewer.clock().setRange(cli.from.value_or(0.0), cli.to.value_or(viewer.clock().length()));
+  viewer.clock().restart();
+  viewer.frameCamera();
+
+  if (cli.bench) {
+    const BenchStats st = runBench(viewer, cli.benchFrames);
+    std::cout << formatBench(st, viewer);
+    return 0;
+  }
+  if (!cli.screenshot.empty()) {
+    if (cli.time) viewer.clock().seek(*cli.time);
+    viewer.writeScreenshot(cli.screenshot, cli.force);
+    std::cout << "wrote " << cli.screenshot << " (t = " << viewer.clock().time() << " s)\n";
+    return 0;
+  }
+  if (!cli.framesDir.empty()) return writeFrames(viewer, cli);
+  if (cli.offscreen) {
+    std::cerr << "pha-view: --offscreen needs --screenshot OUT.png or --frames DIR\n";
+    return 2;
+  }
+  viewer.run();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const InputError& e) {
+    std::cerr << e.diagnostic.format() << "\n";
+    return e.diagnostic.rule == "io" ? 2 : 1;  // unreadable file: 2 (architecture.md §4)
+  } catch (const SourceError& e) {
+    std::cerr << e.what();
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "pha-view: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,181 @@
+// The viewer controller: a VTK window with the figures, ground, lights, HUD and timeline strip;
+// the playback clock; key handling (R11.3 plus the additions of issue 8); live reload; capture.
+//
+// Tests drive it like a user: keys go in through handleKey() or as injected VTK key events
+// (iren->SetKeyEventInformation + InvokeEvent(KeyPressEvent), which the viewer's interactor style
+// forwards to handleKey), clicks through clickTimeline() or injected button events.
+#pragma once
+
+#include "core/diagnostics.h"
+#include "viewer/animation_source.h"
+#include "viewer/figure.h"
+#include "viewer/file_watcher.h"
+#include "viewer/playback_clock.h"
+#include "viewer/timeline_strip.h"
+
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hanim::viewer {
+
+/// A failed program load or link: `what()` is every diagnostic, formatted one per line.
+class SourceError : public std::runtime_error {
+ public:
+  explicit SourceError(const Diagnostics& d) : std::runtime_error(d.format()), diagnostics(d) {}
+  Diagnostics diagnostics;
+};
+
+/// Builds the animation a figure plays, with the given settings. Throws SourceError or
+/// hanim::InputError when the program cannot be loaded or linked.
+using SourceFactory = std::function<std::unique_ptr<AnimationSource>(const Figure&, const PlaySettings&)>;
+
+struct ViewerOptions {
+  int width = 1024, height = 768;  ///< window size in pixels
+  bool offscreen = false;          ///< render into an off-screen buffer (still needs X, viewers.md §1)
+  double frameSeconds = 1.0 / 30;  ///< the interactive timer period and the , / . step, seconds
+  std::string title = "pha-view";
+};
+
+/// An RGB image, rows from the top.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;  ///< width * height * 3 bytes
+  const uint8_t* at(int x, int y) const { return &rgb[(size_t(y) * size_t(width) + size_t(x)) * 3]; }
+};
+
+/// A pixel rectangle, top-left origin, inclusive; empty when x0 > x1.
+struct PixelBox {
+  int x0 = 1, y0 = 1, x1 = 0, y1 = 0;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+};
+
+/// Wall-clock milliseconds of the last frame's phases.
+struct FrameTimes {
+  double pose = 0.0;    ///< sampling + blending + forward kinematics + skinning matrices, all figures
+  double skin = 0.0;    ///< CPU skinning into the drawn arrays, all figures
+  double render = 0.0;  ///< Render() until the GPU finished (WaitForCompletion)
+};
+
+class Viewer {
+ public:
+  explicit Viewer(const ViewerOptions& options);
+  ~Viewer();
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  /// Adds a figure; figures stand side by side along X, 1.3 x the widest figure apart, centred
+  /// on the origin.
+  void addFigure(std::unique_ptr<Figure> figure);
+  size_t figureCount() const { return figures_.size(); }
+  Figure& figure(size_t i) { return *figures_[i]; }
+
+  /// Sets how sources are made and builds every figure's source now (throws what the factory
+  /// throws). The clock takes the longest source's length; the watcher watches their files.
+  void setSourceFactory(SourceFactory factory);
+  const PlaySettings& settings() const { return settings_; }
+  /// Applies settings to every source (reconfigure); on failure keeps the old ones and shows the
+  /// error.
+  void setSettings(const PlaySettings& settings);
+
+  PlaybackClock& clock() { return clock_; }
+  const PlaybackClock& clock() const { return clock_; }
+
+  /// Points the camera at the figures' bind-pose bounds from the front (+Z, the humanoids face
+  /// +Z, R3.1), a little above their middle, at the distance that fits them with 15 % margin in a
+  /// 30 degree view angle.
+  void frameCamera();
+
+  /// Poses and skins every figure at the clock's time and refreshes HUD and timeline cursor.
+  void updateFrame();
+  /// Renders the window (and waits for the GPU, so FrameTimes::render is honest).
+  void render();
+  /// One interactive step: advance the clock by `wallSeconds`, poll for reload once per second
+  /// of wall time, update, render.
+  void tick(double wallSeconds);
+
+  /// A key by its VTK/X11 keysym ("b", "space", "Left", "Prior", "comma", ...; letters in either
+  /// case). Returns false for keys the viewer does not use. See keyHelpText().
+  bool handleKey(const std::string& keysym);
+  /// A left click at display position (x, y), VTK convention (origin bottom left). Inside the
+  /// timeline strip it seeks to the time under x and returns true.
+  bool clickTimeline(int x, int y);
+
+  /// Reloads when a watched file changed since the last check. Returns true when a reload was
+  /// tried. On failure the old sources keep playing and errorText() holds the diagnostic.
+  bool reloadIfChanged();
+  /// Rebuilds every source now (same rules as reloadIfChanged). Returns true on success.
+  bool reload();
+  const std::string& errorText() const { return error_; }
+  const std::string& statusText() const { return status_; }
+  std::string hudText() const;
+  bool helpVisible() const { return helpVisible_; }
+  /// Shows or hides the HUD text and the timeline strip (both shown by default).
+  void setOverlaysVisible(bool visible);
+  double modelYaw() const { return yaw_; }
+  double modelPitch() const { return pitch_; }
+  const TimelineStrip& timeline() const { return strip_; }
+
+  /// Renders and reads the window back.
+  Image capture();
+  /// Renders and writes a PNG atomically (without `overwrite` an existing file is an error).
+  void writeScreenshot(const std::string& path, bool overwrite);
+  /// Encodes an image as PNG bytes.
+  static std::string encodePng(const Image& image);
+
+  /// The pixel box (in capture() coordinates) of every skinned vertex projected through the
+  /// current camera: where the figures must appear.
+  PixelBox projectedFigureBox();
+  /// The 3D view's pixel rectangle in capture() coordinates (the window above the strip).
+  PixelBox viewBox() const;
+
+  /// Runs the interactive loop until the window is closed or Esc/Q is pressed.
+  void run();
+
+  const FrameTimes& frameTimes() const { return times_; }
+  vtkRenderWindow* window() const { return window_; }
+  vtkRenderWindowInteractor* interactor() const { return interactor_; }
+  vtkRenderer* renderer() const { return renderer_; }
+
+  /// The folder and prefix of S screenshots (default: current folder, "pha-view").
+  void setScreenshotPrefix(const std::string& prefix) { screenshotPrefix_ = prefix; }
+  /// Path of the last S screenshot ("" when none).
+  const std::string& lastScreenshot() const { return lastScreenshot_; }
+
+ private:
+  void placeFigures();
+  void rebuildTimeline();
+  void refreshClockLength();
+  void applySettings(const PlaySettings& s, const std::string& what);
+
+  ViewerOptions options_;
+  vtkSmartPointer<vtkRenderWindow> window_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
+  vtkSmartPointer<vtkTextActor> hud_, help_;
+  TimelineStrip strip_;
+  std::vector<std::unique_ptr<Figure>> figures_;
+  SourceFactory factory_;
+  PlaySettings settings_;
+  PlaybackClock clock_;
+  FileWatcher watcher_;
+  double sincePoll_ = 0.0;
+  std::string status_, error_;
+  bool helpVisible_ = false;
+  double yaw_ = 0.0, pitch_ = 0.0;
+  FrameTimes times_;
+  std::string screenshotPrefix_ = "pha-view";
+  std::string lastScreenshot_;
+  int screenshotCounter_ = 0;
+};
+
+}  // namespace hanim::viewer
