@@ -104,6 +104,24 @@ PolygonTriangulation triangulatePolygon(const std::vector<glm::dvec3>& polygon) 
     out.indices = {0, 1, 2};
     return out;
   }
+  if (n == 4) {
+    // Quads are most faces of real meshes: split along the shorter diagonal that leaves two
+    // counter-clockwise triangles (one of the two always does for a simple quad).
+    const glm::dvec3 &a = polygon[0], &b = polygon[1], &c = polygon[2], &d = polygon[3];
+    auto ccw = [&](const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r) {
+      return glm::dot(glm::cross(q - p, r - p), normal) > 1e-12 * extent * extent * len;
+    };
+    const bool ac = ccw(a, b, c) && ccw(a, c, d), bd = ccw(b, c, d) && ccw(b, d, a);
+    if (ac && (!bd || glm::length(c - a) <= glm::length(d - b))) {
+      out.indices = {0, 1, 2, 0, 2, 3};
+      return out;
+    }
+    if (bd) {
+      out.indices = {1, 2, 3, 1, 3, 0};
+      return out;
+    }
+    // a bow tie: the general path below does what can be done
+  }
 
   // Orthonormal basis (u, v) of the plane with u x v = normal: the projection is CCW.
   const glm::dvec3 w = normal / len;

@@ -175,39 +175,22 @@ TriangleMesh buildTriangles(const std::vector<SourceTriangle>& tris, size_t tria
   return buildTriangleMesh(faces, b, report);
 }
 
-// Checks index[p] against the coordinates; warns (once per position) when it is bad.
-bool validCoord(const PolygonInput& in, size_t p, const char* field, GeometryReporter& report) {
-  const int32_t i = in.coordIndex[p];
-  if (i >= 0 && static_cast<size_t>(i) < in.coords.size()) return true;
-  report.warn("x3d.geometry.index",
-              std::string(field) + "[" + str(p) + "] = " + std::to_string(i) +
-                  (i < 0 ? " is negative" : " is out of range (" + str(in.coords.size()) + " coordinates)") +
-                  "; the triangles using it are skipped");
-  return false;
-}
-
 enum class Connectivity { Strip, Fan };
 
-TriangleMesh stripsOrFans(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags, Connectivity kind) {
-  GeometryReporter report(where, diags,
-                          kind == Connectivity::Strip ? "IndexedTriangleStripSet" : "IndexedTriangleFanSet");
-  const std::vector<int32_t>& index = in.coordIndex;
-  std::vector<char> ok(index.size());
-  size_t used = 0;
-  for (size_t p = 0; p < index.size(); ++p)
-    if (index[p] != -1 && (ok[p] = validCoord(in, p, "index", report)))
-      used = std::max(used, static_cast<size_t>(index[p]) + 1);
+struct Run {
+  uint32_t begin, end;  ///< positions in an index list
+};
+
+// The triangles of strips or fans given as runs of `index`; `ok[p]` says whether index[p] is a
+// valid coordinate index. Per-face attributes count every triangle of every run in order.
+TriangleMesh stripsOrFans(const PolygonInput& in, const std::vector<int32_t>& index, const std::vector<char>& ok,
+                          const std::vector<Run>& runs, size_t usedCoordinates, Connectivity kind,
+                          GeometryReporter& report, const char* indexField) {
   std::vector<SourceTriangle> tris;
-  uint32_t number = 0;  // every triangle of every strip counts, for per-face attributes
-  size_t begin = 0;
-  for (size_t p = 0; p <= index.size(); ++p) {
-    if (p < index.size() && index[p] != -1) continue;
-    const size_t m = p - begin;
-    if (m > 0 && m < 3)
-      report.warn("x3d.geometry.face", std::string(kind == Connectivity::Strip ? "strip" : "fan") +
-                                           " at index position " + str(begin) + " has " + str(m) +
-                                           " vertices (3 needed); skipped");
-    for (size_t j = 0; m >= 3 && j + 2 < m; ++j, ++number) {
+  uint32_t number = 0;
+  for (const Run& r : runs) {
+    const size_t begin = r.begin, m = r.end - r.begin;
+    for (size_t j = 0; j + 2 < m; ++j, ++number) {
       size_t q[3];
       if (kind == Connectivity::Fan) {
         q[0] = begin, q[1] = begin + j + 1, q[2] = begin + j + 2;
@@ -222,9 +205,73 @@ TriangleMesh stripsOrFans(const PolygonInput& in, const GeometryPlace& where, Di
       if (a == b || b == c || a == c) continue;
       tris.push_back({{a, b, c}, number, static_cast<uint32_t>(begin + j)});
     }
+  }
+  return buildTriangles(tris, number, usedCoordinates, in, report, indexField);
+}
+
+// IndexedTriangleStripSet / IndexedTriangleFanSet: runs of `index` between -1s.
+TriangleMesh indexedStripsOrFans(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags,
+                                 Connectivity kind) {
+  GeometryReporter report(where, diags,
+                          kind == Connectivity::Strip ? "IndexedTriangleStripSet" : "IndexedTriangleFanSet");
+  const std::vector<int32_t>& index = in.coordIndex;
+  std::vector<char> ok(index.size(), 0);
+  std::vector<Run> runs;
+  size_t used = 0, begin = 0;
+  for (size_t p = 0; p <= index.size(); ++p) {
+    if (p < index.size() && index[p] != -1) {
+      const int32_t i = index[p];
+      if (i >= 0 && static_cast<size_t>(i) < in.coords.size()) {
+        ok[p] = 1;
+        used = std::max(used, static_cast<size_t>(i) + 1);
+      } else {
+        report.warn("x3d.geometry.index",
+                    "index[" + str(p) + "] = " + std::to_string(i) +
+                        (i < 0 ? " is negative" : " is out of range (" + str(in.coords.size()) + " coordinates)") +
+                        "; the triangles using it are skipped");
+      }
+      continue;
+    }
+    const size_t m = p - begin;
+    if (m >= 3) runs.push_back({static_cast<uint32_t>(begin), static_cast<uint32_t>(p)});
+    if (m > 0 && m < 3)
+      report.warn("x3d.geometry.face", std::string(kind == Connectivity::Strip ? "strip" : "fan") +
+                                           " at index position " + str(begin) + " has " + str(m) +
+                                           " vertices (3 needed); skipped");
     begin = p + 1;
   }
-  return buildTriangles(tris, number, used, in, report, "index");
+  return stripsOrFans(in, index, ok, runs, used, kind, report, "index");
+}
+
+// TriangleStripSet / TriangleFanSet: consecutive runs of the coordinates, vertexCount long.
+TriangleMesh countedStripsOrFans(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags,
+                                 Connectivity kind) {
+  const bool strip = kind == Connectivity::Strip;
+  GeometryReporter report(where, diags, strip ? "TriangleStripSet" : "TriangleFanSet");
+  const char* countField = strip ? "stripCount" : "fanCount";
+  std::vector<int32_t> index(in.coords.size());
+  for (size_t i = 0; i < index.size(); ++i) index[i] = static_cast<int32_t>(i);
+  const std::vector<char> ok(index.size(), 1);
+  std::vector<Run> runs;
+  size_t begin = 0;
+  for (size_t k = 0; k < in.vertexCount.size(); ++k) {
+    const int32_t m = in.vertexCount[k];
+    if (m < 3) {
+      report.warn("x3d.geometry.face", std::string(countField) + "[" + str(k) + "] = " + std::to_string(m) +
+                                           " (3 needed); " + (m > 0 ? "its coordinates are skipped" : "ignored"));
+      if (m > 0) begin += static_cast<size_t>(m);
+      continue;
+    }
+    if (begin + static_cast<size_t>(m) > index.size()) {
+      report.warn("x3d.geometry.count", std::string(countField) + " adds up to more than the " + str(index.size()) +
+                                            " coordinates (from " + countField + "[" + str(k) +
+                                            "] on); the rest is ignored");
+      break;
+    }
+    runs.push_back({static_cast<uint32_t>(begin), static_cast<uint32_t>(begin + m)});
+    begin += static_cast<size_t>(m);
+  }
+  return stripsOrFans(in, index, ok, runs, runs.empty() ? 0 : runs.back().end, kind, report, "coord");
 }
 
 }  // namespace
@@ -234,9 +281,6 @@ TriangleMesh indexedFaceSet(const PolygonInput& in, const GeometryPlace& where, 
   const std::vector<int32_t>& ci = in.coordIndex;
 
   // Faces are the non-empty runs between -1s (so "-1 -1" and a trailing -1 add none).
-  struct Run {
-    uint32_t begin, end;
-  };
   std::vector<Run> runs;
   size_t usedCoordinates = 0, lastCorner = 0;
   {
@@ -359,11 +403,19 @@ TriangleMesh triangleSet(const PolygonInput& in, const GeometryPlace& where, Dia
 }
 
 TriangleMesh indexedTriangleStripSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags) {
-  return stripsOrFans(in, where, diags, Connectivity::Strip);
+  return indexedStripsOrFans(in, where, diags, Connectivity::Strip);
 }
 
 TriangleMesh indexedTriangleFanSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags) {
-  return stripsOrFans(in, where, diags, Connectivity::Fan);
+  return indexedStripsOrFans(in, where, diags, Connectivity::Fan);
+}
+
+TriangleMesh triangleStripSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags) {
+  return countedStripsOrFans(in, where, diags, Connectivity::Strip);
+}
+
+TriangleMesh triangleFanSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags) {
+  return countedStripsOrFans(in, where, diags, Connectivity::Fan);
 }
 
 }  // namespace hanim::x3d

@@ -41,6 +41,10 @@ struct PolygonInput {
   /// t along the second longest (0..ratio of the two sides); ties prefer X, then Y, then Z.
   /// The caller sets it when the Shape has a texture. Default false: no uvs.
   bool generateTexCoords = false;
+  /// TriangleStripSet stripCount / TriangleFanSet fanCount: vertices per strip or fan, taken from
+  /// `coords` in order. Counts below 3 are skipped (with their vertices) with a warning; counts
+  /// adding up to more than coords.size() are cut there. Unused by the other nodes.
+  std::vector<int32_t> vertexCount;
 };
 
 /// Where a call came from, for diagnostics (file, line, column of the geometry node).
@@ -108,5 +112,9 @@ PolygonTriangulation triangulatePolygon(const std::vector<glm::dvec3>& polygon);
 
 /// IndexedTriangleFanSet (index with -1 between fans), same conventions as the strip set.
 TriangleMesh indexedTriangleFanSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags);
+/// TriangleStripSet and TriangleFanSet: `coords` in order, cut by `vertexCount` (stripCount,
+/// fanCount); per-vertex attributes are indexed like the coordinates, per-face ones by triangle.
+TriangleMesh triangleStripSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags);
+TriangleMesh triangleFanSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags);
 
 }  // namespace hanim::x3d

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -66,6 +65,23 @@ TEST(EarClip, EveryStartingVertexWorks) {
   }
 }
 
+TEST(EarClip, ConcaveQuadInEveryRotation) {
+  // A dart: (1, 0.5) is reflex (cross of (2,0)->(1,.5)->(0,2) = (-1)(2) - (.5)(-2) = -1), so only
+  // the diagonal from it to (0,0) works. Shoelace: 0 + (2*.5 - 1*0) + (1*2 - 0*.5) + 0 = 3.
+  const std::vector<glm::dvec2> dart = {{0, 0}, {2, 0}, {1, 0.5}, {0, 2}};
+  EXPECT_DOUBLE_EQ(shoelace2(dart), 3.0);
+  for (size_t r = 0; r < 4; ++r) {
+    std::vector<glm::dvec2> p;
+    for (size_t i = 0; i < 4; ++i) p.push_back(dart[(i + r) % 4]);
+    expectValidTriangulation(p, earClip(lift(p)));
+  }
+  // a convex quad splits along its shorter diagonal: here 1-3 (length 1) rather than 0-2 (length 3)
+  const std::vector<uint32_t> kite = earClip({{0, 0, 0}, {1.5, -0.5, 0}, {3, 0, 0}, {1.5, 0.5, 0}});
+  EXPECT_EQ(kite, (std::vector<uint32_t>{1, 2, 3, 1, 3, 0}));
+  // a bow tie is not a polygon; it must still come back without harm
+  for (uint32_t i : earClip({{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}})) EXPECT_LT(i, 4u);
+}
+
 TEST(EarClip, ClockwiseInputComesOutCounterClockwiseAboutItsNewellNormal) {
   std::vector<glm::dvec3> p = lift(kL);
   std::reverse(p.begin(), p.end());
@@ -117,9 +133,9 @@ TEST(EarClip, TenThousandVertexStarDoesNotHang) {
     const double r = radius(rng);
     p.push_back({r * std::cos(a), r * std::sin(a)});
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadSeconds();
   const PolygonTriangulation t = triangulatePolygon(lift(p));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = threadSeconds() - t0;  // CPU time
   EXPECT_LT(seconds, 2.0);
   EXPECT_FALSE(t.fanFallback);
   // centroid checks on 10k triangles would be quadratic in the test; check count, orientation, area
@@ -140,9 +156,9 @@ TEST(EarClip, SelfIntersectingGarbageTerminates) {
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<glm::dvec3> p;
   for (int i = 0; i < 10000; ++i) p.push_back({u(rng), u(rng), 0.01 * u(rng)});
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadSeconds();
   const PolygonTriangulation t = triangulatePolygon(p);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = threadSeconds() - t0;  // CPU time
   EXPECT_LT(seconds, 3.0);
   EXPECT_LE(t.indices.size(), 3 * (p.size() - 2));
   EXPECT_GT(t.indices.size(), 0u);

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <set>
 
 using namespace hanim;
@@ -395,9 +394,9 @@ TEST(IndexedFaceSet, HundredThousandVertexGridIsFast) {
       in.coordIndex.insert(in.coordIndex.end(), {j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i, -1});
   in.creaseAngle = 0.5;
   Diagnostics d;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = threadSeconds();
   const TriangleMesh m = indexedFaceSet(in, kPlace, d);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = threadSeconds() - t0;  // CPU time
   RecordProperty("seconds", std::to_string(seconds));
   EXPECT_LT(seconds, 2.0);  // about 0.1 s in Release on the project machine
   EXPECT_EQ(m.indices.size(), 6u * 316 * 316);

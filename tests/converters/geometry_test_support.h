@@ -7,12 +7,21 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ctime>
 #include <string>
 #include <vector>
 
 namespace geomtest {
 
 constexpr double kPi = 3.14159265358979323846;
+
+/// CPU seconds used by this thread so far: timing checks that other jobs on the machine do not
+/// disturb (wall-clock time would be flaky on a loaded machine).
+inline double threadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + t.tv_nsec * 1e-9;
+}
 
 inline glm::dvec3 triangleCross(const hanim::x3d::TriangleMesh& m, size_t t) {
   const glm::dvec3& a = m.positions[m.indices[3 * t]];

@@ -183,3 +183,40 @@ TEST(IndexedTriangleFanSet, FanAroundTheFirstIndex) {
   EXPECT_EQ(m.sourceCoord[m.indices[4]], 3);
   for (size_t t = 0; t < 2; ++t) EXPECT_NEAR(triangleCross(m, t).z, 1.0, 1e-15);
 }
+
+TEST(TriangleStripSet, StripCountCutsTheCoordinates) {
+  // stripCount 4 2 3 over 9 coordinates: strip 0 1 2 3 over the square (2 triangles), a strip of
+  // 2 (warned, its 2 coordinates skipped), and 6 7 8 = one triangle 1 unit up in Z.
+  PolygonInput in = squareCorners();
+  in.coords.insert(in.coords.end(), {{9, 9, 9}, {9, 9, 9}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}});
+  in.vertexCount = {4, 2, 3};
+  in.colorPerVertex = false;
+  in.colors = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};  // one per triangle, in order
+  Diagnostics d;
+  const TriangleMesh m = triangleStripSet(in, kPlace, d);
+  EXPECT_EQ(countRule(d, "x3d.geometry.face"), 1u) << d.format();
+  ASSERT_EQ(m.indices.size(), 9u);
+  EXPECT_NEAR(totalArea(m), 1.5, 1e-15);
+  expectFrontFacing(m);
+  EXPECT_EQ(m.sourceCoord[m.indices[6]], 6);
+  EXPECT_EQ(m.colours[m.indices[6]], glm::dvec4(0, 0, 1, 1));
+  // counts beyond the coordinates: cut with a warning
+  in.vertexCount = {4, 2, 3, 5};
+  Diagnostics d2;
+  EXPECT_EQ(triangleStripSet(in, kPlace, d2).indices.size(), 9u);
+  EXPECT_EQ(countRule(d2, "x3d.geometry.count"), 1u);
+}
+
+TEST(TriangleFanSet, FanCount) {
+  // one fan of 5 around (0,0,0): (0,1,2) (0,2,3) (0,3,4), a unit-square half-disc of 3 triangles
+  PolygonInput in;
+  in.coords = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 1, 0}};
+  in.vertexCount = {5};
+  Diagnostics d;
+  const TriangleMesh m = triangleFanSet(in, kPlace, d);
+  EXPECT_TRUE(d.items.empty()) << d.format();
+  ASSERT_EQ(m.indices.size(), 9u);
+  // areas 1/2 + 1/2 + 1/2
+  EXPECT_NEAR(totalArea(m), 1.5, 1e-15);
+  for (size_t t = 0; t < 3; ++t) EXPECT_GT(triangleCross(m, t).z, 0.0);
+}
