@@ -1,5 +1,6 @@
 // The hanim-validate program (architecture.md §4-§5): exit status, GCC-style text, the JSON shape,
 // several files where one is unreadable, malformed XML, usage errors, --fix never in place.
+#include "core/ogre_xml.h"
 #include "tests/converters/validator_test_util.h"
 
 #include <nlohmann/json.hpp>
@@ -208,4 +209,51 @@ TEST(ValidatorCli, SkeletonXmlInput) {
   EXPECT_TRUE(rules.count("pose.rotation")) << "0.5 rad bind rotation on the root (R3.3)";
   EXPECT_TRUE(rules.count("name.alias")) << "l_ankle";
   EXPECT_EQ(j["files"][0]["diagnostics"][0]["line"], 3) << "sorted by line: the root bone's line";
+}
+
+namespace {
+std::string converter() {
+  const std::string p = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
+  return fileExists(p) ? p : std::string();
+}
+}  // namespace
+
+TEST(ValidatorCli, ConvertedSkeletonOfACleanFileIsClean) {
+  const std::string src = corpusFile("x3d/HAnim2SpecificationLOA3Invisible.x3d");
+  NEED(src);
+  if (converter().empty()) GTEST_SKIP() << "x3d2ogre not built";
+  TempDir t;
+  ASSERT_EQ(run({converter(), src, "-o", t.path()}).exitCode, 0);
+  const std::string sk = t.file("HAnim2SpecificationLOA3Invisible.skeleton.xml");
+  const RunResult r = validateRun({"--werror", sk});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("94 joints: 0 errors, 0 warnings"), std::string::npos) << r.out;
+}
+
+TEST(ValidatorCli, FixedFileConvertsToTheSameJointPositions) {
+  const std::string src = corpusFile("x3d/HAnim1SpecificationLOA3Animation.x3d");
+  NEED(src);
+  if (converter().empty()) GTEST_SKIP() << "x3d2ogre not built";
+  TempDir t;
+  const std::string in = t.file("Figure.x3d"), fixedDir = t.file("fixed"), origDir = t.file("orig");
+  writeText(in, readText(src));
+  ASSERT_EQ(validateRun({in, "--fix", "-o", t.file("Fixed.x3d")}).exitCode, 0);
+  ASSERT_EQ(run({"mkdir", fixedDir, origDir}).exitCode, 0);
+  ASSERT_EQ(run({converter(), "--clips-only", in, "-o", origDir}).exitCode, 0);
+  ASSERT_EQ(run({converter(), "--clips-only", t.file("Fixed.x3d"), "-o", fixedDir}).exitCode, 0);
+  const SkeletonFile a = readSkeletonXmlFile(origDir + "/Figure.skeleton.xml");
+  const SkeletonFile b = readSkeletonXmlFile(fixedDir + "/Fixed.skeleton.xml");
+  ASSERT_EQ(a.skeleton.bones.size(), 94u);
+  ASSERT_EQ(b.skeleton.bones.size(), a.skeleton.bones.size());
+  // the converter maps 1.x names to 2.0 names itself, so both give the same bones and bind pose
+  const auto ma = a.skeleton.bindModel(), mb = b.skeleton.bindModel();
+  for (size_t i = 0; i < a.skeleton.bones.size(); ++i) {
+    const int j = b.skeleton.find(a.skeleton.bones[i].name);
+    ASSERT_GE(j, 0) << a.skeleton.bones[i].name;
+    EXPECT_EQ(ma[i].translation, mb[size_t(j)].translation) << a.skeleton.bones[i].name;
+  }
+  // and the clips reach the renamed DEFs through the rewritten ROUTEs: same clips, same tracks
+  ASSERT_EQ(a.clips.size(), b.clips.size());
+  for (size_t c = 0; c < a.clips.size(); ++c)
+    EXPECT_EQ(a.clips[c].tracks.size(), b.clips[c].tracks.size()) << a.clips[c].name;
 }

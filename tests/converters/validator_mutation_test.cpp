@@ -24,7 +24,7 @@ const char* kAnimation =
     "<ROUTE fromNode='Clock' fromField='fraction_changed' toNode='AnkleTurn' toField='set_fraction'/>\n"
     "<ROUTE fromNode='AnkleTurn' fromField='value_changed' toNode='hanim_l_talocrural' toField='set_rotation'/>\n";
 
-class Mutation : public ::testing::Test {
+class ValidatorMutation : public ::testing::Test {
  protected:
   void SetUp() override {
     const std::string path = corpusFile("x3d/HAnim2SpecificationLOA3Invisible.x3d");
@@ -61,13 +61,13 @@ std::string scaleCoordinates(const std::string& text, double k) {
 
 }  // namespace
 
-TEST_F(Mutation, UnmutatedFileIsClean) {
+TEST_F(ValidatorMutation, UnmutatedFileIsClean) {
   const auto r = validateText(clean_);
   EXPECT_EQ(countSeverity(r, Severity::Error), 0u) << dump(r);
   EXPECT_EQ(countSeverity(r, Severity::Warning), 0u) << dump(r);
 }
 
-TEST_F(Mutation, TypoInAJointName) {
+TEST_F(ValidatorMutation, TypoInAJointName) {
   const std::string m = replaceOnce(clean_, "name='l_elbow'", "name='l_elbw'");
   const int line = lineOf(m, "name='l_elbw'");
   const auto r = validateText(m);
@@ -80,7 +80,7 @@ TEST_F(Mutation, TypoInAJointName) {
   EXPECT_TRUE(hasAt(r, "def.other-joint", line));
 }
 
-TEST_F(Mutation, JointInsertedBetweenElbowAndWrist) {
+TEST_F(ValidatorMutation, JointInsertedBetweenElbowAndWrist) {
   // Wrap l_radiocarpal (and its subtree) in a new x_ joint; find its end tag by counting nesting.
   const std::string open = "<HAnimJoint DEF='hanim_l_radiocarpal'";
   const size_t start = clean_.find(open);
@@ -110,7 +110,7 @@ TEST_F(Mutation, JointInsertedBetweenElbowAndWrist) {
   EXPECT_TRUE(withRule(r, "hierarchy.parent").empty());
 }
 
-TEST_F(Mutation, NonStandardLeafBelowAStandardJointIsFine) {
+TEST_F(ValidatorMutation, NonStandardLeafBelowAStandardJointIsFine) {
   // R3.5: new joints may hang below standard ones (hair, nails).
   const std::string m = replaceOnce(clean_, "<HAnimSegment DEF='hanim_skull' name='skull'>",
                                     "<HAnimJoint DEF='hanim_x_ponytail' center='0 1.7 -0.1' name='x_ponytail'/>\n"
@@ -122,7 +122,7 @@ TEST_F(Mutation, NonStandardLeafBelowAStandardJointIsFine) {
   EXPECT_EQ(withRule(r, "joints.missing").size(), 1u);
 }
 
-TEST_F(Mutation, MirroredCenter) {
+TEST_F(ValidatorMutation, MirroredCenter) {
   const std::string m = replaceOnce(clean_, "center='0.2014 1.1357 -0.0682' name='l_elbow'",
                                     "center='-0.2014 1.1357 -0.0682' name='l_elbow'");
   const int line = lineOf(m, "name='l_elbow'");
@@ -132,14 +132,14 @@ TEST_F(Mutation, MirroredCenter) {
   EXPECT_TRUE(hasAt(r, "pose.symmetry", line));
 }
 
-TEST_F(Mutation, CenterBelowGround) {
+TEST_F(ValidatorMutation, CenterBelowGround) {
   const std::string m = replaceOnce(clean_, "center='0.1101 0.0656 -0.0736' name='l_talocrural'",
                                     "center='0.1101 -0.05 -0.0736' name='l_talocrural'");
   const auto r = validateText(m);
   EXPECT_TRUE(hasAt(r, "pose.ground", lineOf(m, "name='l_talocrural'"))) << dump(r);
 }
 
-TEST_F(Mutation, RotatedInTheRestPose) {
+TEST_F(ValidatorMutation, RotatedInTheRestPose) {
   const std::string m = replaceOnce(clean_, "name='l_knee'", "name='l_knee' rotation='1 0 0 0.3'");
   const auto r = validateText(m);
   auto d = withRule(r, "pose.rotation");
@@ -149,7 +149,7 @@ TEST_F(Mutation, RotatedInTheRestPose) {
   EXPECT_NE(d[0].message.find("17.19 degrees"), std::string::npos) << d[0].message;
 }
 
-TEST_F(Mutation, DuplicateName) {
+TEST_F(ValidatorMutation, DuplicateName) {
   const std::string m = replaceOnce(clean_, "name='r_knee'", "name='l_knee'");
   const int line = lineOf(m, "DEF='hanim_r_knee'");
   const auto r = validateText(m);
@@ -158,7 +158,7 @@ TEST_F(Mutation, DuplicateName) {
   EXPECT_TRUE(hasAt(r, "pose.side", line));  // an "l_" joint at x = -0.104
 }
 
-TEST_F(Mutation, BrokenDefPrefixAndItsFix) {
+TEST_F(ValidatorMutation, BrokenDefPrefixAndItsFix) {
   const std::string m = replaceAll(clean_, "hanim_l_hip", "joe_l_hip");  // DEF and its USE in 'joints'
   const auto r = validateText(m);
   auto d = withRule(r, "def.prefix");
@@ -172,7 +172,7 @@ TEST_F(Mutation, BrokenDefPrefixAndItsFix) {
   EXPECT_TRUE(fix.text == clean_) << "fix is byte-exact";
 }
 
-TEST_F(Mutation, AliasNameRoutesAndItsFix) {
+TEST_F(ValidatorMutation, AliasNameRoutesAndItsFix) {
   std::string m = replaceAll(clean_, "hanim_l_talocrural", "hanim_l_ankle");  // DEF, USE and ROUTE
   m = replaceOnce(m, "name='l_talocrural'", "name='l_ankle'");
   const auto r = validateText(m);
@@ -190,7 +190,7 @@ TEST_F(Mutation, AliasNameRoutesAndItsFix) {
   EXPECT_EQ(countSeverity(again, Severity::Warning), 0u) << dump(again);
 }
 
-TEST_F(Mutation, CentimetreFigure) {
+TEST_F(ValidatorMutation, CentimetreFigure) {
   const std::string m = scaleCoordinates(clean_, 100.0);
   const auto r = validateText(m);
   auto d = withRule(r, "pose.height");
@@ -206,7 +206,7 @@ TEST_F(Mutation, CentimetreFigure) {
   EXPECT_TRUE(withRule(back, "pose.height").empty()) << dump(back);
 }
 
-TEST_F(Mutation, DroppedWeight) {
+TEST_F(ValidatorMutation, DroppedWeight) {
   const std::string m = replaceOnce(clean_, "skinCoordWeight='0.5 1'", "skinCoordWeight='0.5'");
   const auto r = validateText(m);
   auto d = withRule(r, "skin.count-mismatch");
@@ -218,7 +218,7 @@ TEST_F(Mutation, DroppedWeight) {
   EXPECT_NE(u[0].message.find("1 of 4 skin vertices"), std::string::npos) << u[0].message;
 }
 
-TEST_F(Mutation, WeightSumAndRange) {
+TEST_F(ValidatorMutation, WeightSumAndRange) {
   // v2: 0.5 (knee) + 0.9 (ankle) = 1.4
   const std::string m =
       replaceOnce(clean_, "skinCoordIndex='2' skinCoordWeight='0.5'", "skinCoordIndex='2 7' skinCoordWeight='0.9 1.5'");
@@ -229,7 +229,7 @@ TEST_F(Mutation, WeightSumAndRange) {
   EXPECT_TRUE(hasAt(r, "skin.weight-range", lineOf(m, "name='l_talocrural'")));  // 1.5 > 1
 }
 
-TEST_F(Mutation, TranslationRoutedIntoAJoint) {
+TEST_F(ValidatorMutation, TranslationRoutedIntoAJoint) {
   const std::string route =
       "<ROUTE fromNode='Clock' fromField='fraction_changed' toNode='hanim_l_knee' toField='translation'/>";
   const std::string m = replaceOnce(clean_, "</Scene>", route + "\n</Scene>");
@@ -239,7 +239,7 @@ TEST_F(Mutation, TranslationRoutedIntoAJoint) {
   EXPECT_EQ(d[0].line, lineOf(m, route));
 }
 
-TEST_F(Mutation, TranslatedJointAndMissingCenter) {
+TEST_F(ValidatorMutation, TranslatedJointAndMissingCenter) {
   std::string m = replaceOnce(clean_, "name='r_knee'", "name='r_knee' translation='0 0.01 0'");
   m = replaceOnce(m, "center='0.104 0.4867 0.0308' name='l_knee'", "name='l_knee'");
   const auto r = validateText(m);
@@ -247,7 +247,7 @@ TEST_F(Mutation, TranslatedJointAndMissingCenter) {
   EXPECT_TRUE(hasAt(r, "pose.center", lineOf(m, "name='l_knee'")));
 }
 
-TEST_F(Mutation, LoaDeclaredAboveTheSkeletonOrRequestedBelowIt) {
+TEST_F(ValidatorMutation, LoaDeclaredAboveTheSkeletonOrRequestedBelowIt) {
   // loa 4 declared on the LOA-3 skeleton: incomplete (a missing joint is not a parent problem) ...
   const auto loa4 = validateText(replaceOnce(clean_, "loa='3'", "loa='4'"));
   auto inc = withRule(loa4, "loa.incomplete");
