@@ -1,5 +1,6 @@
 // The original's example (pha-spec.md §12) linked from the committed sample programs, on clip files
 // of known lengths (Steps 0.9 s, turn halves 1.0 s), so every number below is hand arithmetic.
+#include "pha/cli.h"
 #include "pha/timeline_format.h"
 #include "tests/pha/support/pha_fixture.h"
 
@@ -173,6 +174,8 @@ TEST(Example12, JsonFollowsTheContract) {
 TEST(Example12, CommittedSamplesLinkWithTheSameTotals) {
   // The committed samples (whatever clip files they ship) give the same structure: 32.1 ticks.
   LoadOptions lo;
+  lo.x3dClips = cli::x3dClipLoader();  // the samples ship X3D clips, converted on the fly (R4.4)
+  if (!lo.x3dClips) GTEST_SKIP() << "built without the X3D converter";
   Diagnostics d;
   Program p = loadProgram(sampleProgramsDir() + "/Walks.pha", lo, d);
   const auto tl = link(p, {}, d);
