@@ -233,11 +233,18 @@ ViewSettings mergeSettings(const CommandLine& cli, const ConfigFile* config) {
   std::vector<std::string> models = cli.models;
   if (models.empty() && config && config->model) models.push_back(*config->model);
   for (const std::string& m : models) {
-    if (exists(m)) {
+    if (exists(m) && !endsWith(m, ".mesh")) {
       s.models.push_back(m);
       continue;
     }
-    const std::string found = fs::path(m).has_parent_path() ? std::string() : findInDirs(m, s.resourceDirs);
+    std::string found = fs::path(m).has_parent_path() ? std::string() : findInDirs(m, s.resourceDirs);
+    // "Jin.mesh" (R11.4 names the OGRE mesh) is read in its XML form, Jin.mesh.xml
+    if (endsWith(m, ".mesh")) {
+      if (exists(m + ".xml"))
+        found = m + ".xml";
+      else if (found.empty() && !fs::path(m).has_parent_path())
+        found = findInDirs(m + ".xml", s.resourceDirs);
+    }
     if (found.empty())
       throw UsageError("model '" + m + "' not found (looked in the resource folders of resources.cfg)");
     s.models.push_back(found);

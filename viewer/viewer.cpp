@@ -294,7 +294,7 @@ void Viewer::tick(double wallSeconds) {
 
 bool Viewer::handleKey(const std::string& keysym) {
   std::string k = keysym;
-  if (k.size() == 1) k[0] = char(std::tolower(static_cast<unsigned char>(k[0])));
+  for (char& c : k) c = char(std::tolower(static_cast<unsigned char>(c)));  // "B", "Up", "Prior"
   vtkCamera* cam = renderer_->GetActiveCamera();
   char buf[96];
   if (k == "b") {
