@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 using namespace hanim;
@@ -30,7 +31,7 @@ TEST(AxisAngle, ZeroAxisZeroAngleIsIdentity) {
 TEST(AxisAngle, ZeroAxisNonZeroAngleIsAnError) {
   EXPECT_THROW(quatFromAxisAngle(glm::dvec3(0, 0, 0), 0.5), std::invalid_argument);
   EXPECT_THROW(quatFromAxisAngle(glm::dvec3(NAN, 0, 1), 0.5), std::invalid_argument);
-  EXPECT_THROW(quatFromAxisAngle(glm::dvec3(0, 0, 1), INFINITY), std::invalid_argument);
+  EXPECT_THROW(quatFromAxisAngle(glm::dvec3(0, 0, 1), std::numeric_limits<double>::infinity()), std::invalid_argument);
 }
 
 TEST(AxisAngle, AnglesBeyondTwoPiStayRotations) {
