@@ -342,7 +342,9 @@ void validateHumanoid(const x3d::Scene& scene, const x3d::Node* h, bool oneHuman
   checkDefs(fig, oneHumanoid);
   checkSegmentsAndSites(fig);
   checkHierarchy(fig);
-  checkLoa(fig, report.declaredLoa, options.loa);
+  // loa is an H-Anim 2.0 field: a 1.x humanoid (1.1 protos, version 1.0) gets no "undeclared" note.
+  const bool hanim1 = h->type != "HAnimHumanoid" || (report.version && *report.version == "1.0");
+  if (!hanim1 || report.declaredLoa || options.loa) checkLoa(fig, report.declaredLoa, options.loa);
   checkPose(fig);
   checkSkin(fig, b.skin_);
   b.checkJointsList();
