@@ -151,6 +151,10 @@ TriangleMesh buildTriangleMesh(const FaceList& faces, const BuildInput& in, Geom
   if (in.normals) {
     size_t bad = 0;
     for (size_t k = 0; k < kc.size(); ++k) {
+      if (kc[k].normal < 0) {  // a bad normalIndex, already warned
+        cornerNormal[k] = faceNormal[cornerFace[k]];
+        continue;
+      }
       const glm::dvec3 n = (*in.normals)[kc[k].normal];
       const double len = glm::length(n);
       if (len > 0 && std::isfinite(len)) {
@@ -239,13 +243,13 @@ TriangleMesh buildTriangleMesh(const FaceList& faces, const BuildInput& in, Geom
     uint64_t h = Hasher::mix(static_cast<uint64_t>(c.coord), Hasher::bits(n.x));
     h = Hasher::mix(Hasher::mix(h, Hasher::bits(n.y)), Hasher::bits(n.z));
     glm::dvec2 uv(0.0);
-    glm::dvec4 colour(0.0);
+    glm::dvec4 colour(1.0);  // the fallback for a bad colorIndex
     if (hasUv) {
-      uv = (*in.uvs)[c.uv];
+      if (c.uv >= 0) uv = (*in.uvs)[c.uv];
       h = Hasher::mix(Hasher::mix(h, Hasher::bits(uv.x)), Hasher::bits(uv.y));
     }
     if (hasColour) {
-      colour = (*in.colours)[c.colour];
+      if (c.colour >= 0) colour = (*in.colours)[c.colour];
       h = Hasher::mix(Hasher::mix(h, Hasher::bits(colour.x)), Hasher::bits(colour.y));
       h = Hasher::mix(Hasher::mix(h, Hasher::bits(colour.z)), Hasher::bits(colour.w));
     }

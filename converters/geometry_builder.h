@@ -35,7 +35,8 @@ class GeometryReporter {
   bool finished_ = false;
 };
 
-/// One polygon corner: indices into the input arrays, -1 = the attribute is absent.
+/// One polygon corner: indices into the input arrays. -1 where the node has the attribute means
+/// "bad index, use the fallback": the face normal, uv (0, 0), opaque white.
 struct Corner {
   int32_t coord = -1;
   int32_t normal = -1;
@@ -74,7 +75,7 @@ struct BuildInput {
   const char* indexField = "coordIndex";  ///< for messages: the field faceSource points into
 };
 
-/// The shared back end; every corner index must already be in range (the front-ends check).
+/// The shared back end; every corner index must be in range or -1 (the front-ends check).
 TriangleMesh buildTriangleMesh(const FaceList& faces, const BuildInput& in, GeometryReporter& report);
 
 /// X3D's default IndexedFaceSet texture mapping from the coordinates' bounding box (one uv per

@@ -74,9 +74,16 @@ class FaceSetAttribute {
 
   bool present() const { return mode_ != Mode::None; }
 
+  /// What a corner with a bad index gets (geometry_builder.cpp: Corner index -1).
+  std::string fallback() const {
+    const std::string f = field_;
+    return f == "normal" ? "the face normal" : f == "texCoord" ? "texture coordinate (0, 0)" : "opaque white";
+  }
+
   /// The attribute index of the corner at coordIndex position `p` of face number `face`, or -1
   /// after a warning when an explicit index is out of range.
-  int32_t at(size_t p, int32_t coord, size_t face, GeometryReporter& report) const {
+  /// `first`: the face's first corner (a per-face index is warned about once per face).
+  int32_t at(size_t p, int32_t coord, size_t face, bool first, GeometryReporter& report) const {
     int32_t i = -1;
     size_t pos = 0;
     switch (mode_) {
@@ -94,9 +101,11 @@ class FaceSetAttribute {
         break;
     }
     if (i >= 0 && static_cast<size_t>(i) < size_) return i;
+    if (mode_ == Mode::FaceExplicit && !first) return -1;
+    // A bad attribute index costs the corner its attribute, not the face its place in the skin.
     report.warn("x3d.geometry.index", std::string(indexField_) + "[" + str(pos) + "] = " + std::to_string(i) +
                                           (i < 0 ? " is negative" : " is out of range (" + str(size_) + " values)") +
-                                          "; face " + str(face) + " skipped");
+                                          "; face " + str(face) + " uses " + fallback() + " there");
     return -1;
   }
 
@@ -328,20 +337,13 @@ TriangleMesh indexedFaceSet(const PolygonInput& in, const GeometryPlace& where, 
                                            str(r.end - r.begin) + " vertices (3 needed); skipped");
       continue;
     }
-    const size_t mark = faces.corners.size();
-    for (uint32_t p = r.begin; p < r.end && !bad; ++p) {
+    for (uint32_t p = r.begin; p < r.end; ++p) {
       Corner k;
       k.coord = ci[p];
-      k.normal = normal.at(p, k.coord, f, report);
-      k.uv = texCoord.at(p, k.coord, f, report);
-      k.colour = colour.at(p, k.coord, f, report);
-      bad =
-          (normal.present() && k.normal < 0) || (texCoord.present() && k.uv < 0) || (colour.present() && k.colour < 0);
+      k.normal = normal.at(p, k.coord, f, p == r.begin, report);
+      k.uv = texCoord.at(p, k.coord, f, p == r.begin, report);
+      k.colour = colour.at(p, k.coord, f, p == r.begin, report);
       faces.corners.push_back(k);
-    }
-    if (bad) {
-      faces.corners.resize(mark);
-      continue;
     }
     faces.endFace(r.begin);
   }

@@ -67,9 +67,11 @@ struct TriangleMesh {
                                      ///< primitives); skin weights follow it
 };
 
-/// IndexedFaceSet. Out-of-range or negative (other than -1) indices, degenerate faces, faces with
-/// fewer than 3 vertices: skipped with a warning in `diags`; attribute index lists of the wrong
-/// length: warning, attribute dropped. Never throws on bad indices. Warnings carry `where` and a
+/// IndexedFaceSet. Out-of-range or negative (other than -1) coordIndex entries, degenerate faces,
+/// faces with fewer than 3 vertices: skipped with a warning in `diags`; a bad entry in
+/// normalIndex/texCoordIndex/colorIndex: warning, the face stays and that corner gets the face
+/// normal, uv (0, 0) or opaque white; attribute index lists of the wrong length: warning,
+/// attribute dropped (normals are then generated). Never throws on bad indices. Warnings carry `where` and a
 /// rule: x3d.geometry.index, .face, .degenerate, .count, .normal, .triangulation (the first 10 of
 /// each, then one note with the number left out); see docs/x3d-geometry.md §7.
 TriangleMesh indexedFaceSet(const PolygonInput& in, const GeometryPlace& where, Diagnostics& diags);

@@ -338,19 +338,38 @@ TEST(IndexedFaceSet, AttributeIndexListsOfTheWrongLengthAreDropped) {
   EXPECT_EQ(m2.indices.size(), 6u);
 }
 
-TEST(IndexedFaceSet, OutOfRangeAttributeIndexSkipsTheFace) {
+TEST(IndexedFaceSet, BadAttributeIndexKeepsTheFaceWithAFallback) {
+  // A texCoordIndex pointing past the texture coordinates (as KoreanCharacter09Ru's does): the
+  // face stays — a hole in a skin is worse than one wrong uv — and that corner gets (0, 0).
   PolygonInput in;
   in.coords = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   in.coordIndex = {0, 1, 2, -1, 0, 2, 3, -1};
   in.texCoords = {{0, 0}, {1, 0}, {1, 1}};
   in.texCoordIndex = {0, 1, 2, -1, 0, 2, 7, -1};  // 7: out of range
+  in.normals = {{0, 0, 1}};
+  in.normalPerVertex = false;
+  in.normalIndex = {0, -3};  // face 1: negative -> its face normal, (0,0,1) too
+  in.colors = {{1, 0, 0, 1}};
+  in.colorIndex = {0, 0, 0, -1, 0, 0, 5, -1};
   Diagnostics d;
   const TriangleMesh m = indexedFaceSet(in, kPlace, d);
-  EXPECT_EQ(m.indices.size(), 3u);
-  ASSERT_EQ(countRule(d, "x3d.geometry.index"), 1u);
-  EXPECT_NE(d.items[0].message.find("texCoordIndex[6] = 7 is out of range (3 values); face 1 skipped"),
-            std::string::npos)
-      << d.items[0].message;
+  ASSERT_EQ(m.indices.size(), 6u);
+  EXPECT_NEAR(totalArea(m), 1.0, 1e-15);
+  ASSERT_EQ(countRule(d, "x3d.geometry.index"), 3u) << d.format();
+  EXPECT_NE(
+      d.format().find("texCoordIndex[6] = 7 is out of range (3 values); face 1 uses texture coordinate (0, 0) there"),
+      std::string::npos)
+      << d.format();
+  EXPECT_NE(d.format().find("normalIndex[1] = -3 is negative; face 1 uses the face normal there"), std::string::npos);
+  EXPECT_NE(d.format().find("colorIndex[6] = 5 is out of range (1 values); face 1 uses opaque white there"),
+            std::string::npos);
+  // the corner at coordinate 3 (only in face 1) has the fallbacks
+  for (size_t v = 0; v < m.positions.size(); ++v) {
+    if (m.sourceCoord[v] != 3) continue;
+    EXPECT_EQ(m.uvs[v], glm::dvec2(0, 0));
+    EXPECT_EQ(m.colours[v], glm::dvec4(1, 1, 1, 1));
+    EXPECT_EQ(m.normals[v], glm::dvec3(0, 0, 1));
+  }
 }
 
 TEST(IndexedFaceSet, ZeroLengthGivenNormalFallsBackToTheFaceNormal) {
