@@ -1,0 +1,20 @@
+// `pha bake --format gltf`: the baked clip as glTF 2.0 binary (.glb) written with tinygltf: one node
+// per bone (bind pose TRS), a skin, one animation named after the entry procedure (LINEAR samplers:
+// rotation and, where it moves, translation), and the skinned mesh when a mesh is given.
+// Checked by the Khronos gltf-validator in tests (viewers.md §7: joint index 0 where weight is 0).
+#pragma once
+
+#include "core/clip.h"
+#include "core/mesh.h"
+#include "core/skeleton.h"
+
+#include <string>
+
+namespace hanim::pha {
+
+/// The .glb bytes. `mesh` may be null (skeleton and animation only); its bone indices refer to
+/// `skeleton`'s bones, at most 4 weights per vertex are kept (renormalised), a vertex without any
+/// weight is bound to bone 0. Throws std::invalid_argument on a bone index out of range.
+std::string bakeGlb(const Skeleton& skeleton, const Clip& baked, const Mesh* mesh);
+
+}  // namespace hanim::pha

@@ -1,0 +1,113 @@
+#include "pha/player_options.h"
+
+#include "core/ogre_xml.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+namespace hanim::pha {
+
+namespace {
+std::string value(const std::vector<std::string>& args, size_t& i) {
+  if (i + 1 >= args.size()) throw std::invalid_argument("option " + args[i] + " needs a value");
+  i += 2;
+  return args[i - 1];
+}
+bool exists(const std::string& p) { return std::ifstream(p).good(); }
+bool endsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+}  // namespace
+
+bool parsePlayerOption(const std::vector<std::string>& args, size_t& i, PlayerSettings& s) {
+  const std::string& a = args[i];
+  if (a == "--weight") {
+    const std::string v = value(args, i);
+    const auto f = parseWeightFunction(v);
+    if (!f) throw std::invalid_argument("--weight must be linear, cosine, circular or cubic, not '" + v + "'");
+    s.weight = *f;
+  } else if (a == "--slerp") {
+    s.interpolation.rotation = RotationInterpolation::Slerp;
+    ++i;
+  } else if (a == "--spline") {
+    s.interpolation.translation = TranslationInterpolation::Spline;
+    ++i;
+  } else if (a == "--pair-only") {
+    s.transition.pairOnly = true;
+    ++i;
+  } else if (a == "--no-transitions") {
+    s.transitions = false;
+    ++i;
+  } else if (a == "--speed-floor") {
+    const std::string v = value(args, i);
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end || !(d > 0.0) || !(d < 1e6))
+      throw std::invalid_argument("--speed-floor must be a number of degrees per second > 0, not '" + v + "'");
+    s.transition.speedFloor = d * 3.14159265358979323846 / 180.0;
+  } else if (a == "--root-motion") {
+    const std::string v = value(args, i);
+    if (v == "accumulate")
+      s.rootMotion = RootMotion::Accumulate;
+    else if (v == "absolute")
+      s.rootMotion = RootMotion::Absolute;
+    else
+      throw std::invalid_argument("--root-motion must be accumulate or absolute, not '" + v + "'");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::string playerOptionsHelp() {
+  return "  --weight F         transition weight function: linear, cosine (default), circular, cubic (R7.6)\n"
+         "  --slerp            spherical rotation interpolation (default NLERP, R7.7)\n"
+         "  --spline           Catmull-Rom translation between keys (default linear, R7.7)\n"
+         "  --pair-only        transitions pair only bones animated in both clips (R7.2, original)\n"
+         "  --speed-floor D    floor of the mean speed for automatic lengths, deg/s (default 30, R7.3)\n"
+         "  --root-motion M    accumulate (default) or absolute (§8)\n"
+         "  --no-transitions   join clips with no transitions\n";
+}
+
+Model loadModel(const std::string& path) {
+  if (!exists(path)) throw std::runtime_error(path + ": cannot read the model file");
+  Model m;
+  if (endsWith(path, ".mesh.xml")) {
+    m.mesh = readMeshXmlFile(path);
+    const size_t slash = path.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+    std::string link = m.mesh->skeletonLink;
+    if (link.empty())
+      throw InputError(path, 0, 0, "the mesh has no <skeletonlink>; pass its .skeleton.xml with --model");
+    std::string sk = dir + link;
+    if (!endsWith(sk, ".xml")) sk += ".xml";
+    if (!exists(sk))
+      throw std::runtime_error(sk + ": cannot read the mesh's skeleton (from <skeletonlink " + link + ">)");
+    m.skeletonPath = sk;
+  } else {
+    m.skeletonPath = path;
+  }
+  m.skeleton = readSkeletonXmlFile(m.skeletonPath).skeleton;
+  const std::string problem = m.skeleton.validate();
+  if (!problem.empty()) throw InputError(m.skeletonPath, 0, 0, "invalid skeleton: " + problem);
+  return m;
+}
+
+Diagnostics fillTransitionLengths(Timeline& tl, const Skeleton* model, PlayerSettings settings) {
+  if (tl.instances.empty()) return {};
+  const Skeleton* s = model;
+  if (!s) {
+    for (const ClipFile& f : tl.files)
+      if (f.data && !f.data->skeleton.bones.empty()) {
+        s = &f.data->skeleton;
+        break;
+      }
+  }
+  if (!s) return {};
+  const Player p(tl, *s, std::move(settings));
+  p.annotate(tl);
+  return p.diagnostics();
+}
+
+}  // namespace hanim::pha
