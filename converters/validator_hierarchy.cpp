@@ -31,6 +31,13 @@ void checkHierarchy(const Figure& f) {
   for (const FigureJoint& j : f.joints)
     if (!j.standard.empty()) present.insert(j.standard);
 
+  if (f.joints.empty()) {
+    f.emit("hierarchy.root", f.where,
+           std::string("the ") + (f.ogre ? "skeleton has no bones" : "humanoid has no skeleton") +
+               "; it needs at least a humanoid_root " + what,
+           {});
+    return;
+  }
   // Top joints.
   std::vector<int> tops;
   for (size_t i = 0; i < f.joints.size(); ++i)

@@ -35,8 +35,11 @@ void checkLoa(const Figure& f, std::optional<int> declared, std::optional<int> f
   if (!target) {
     if (!declared && !f.ogre)
       f.emit("loa.undeclared", f.where,
-             "the humanoid declares no loa; its joints make a complete LOA " + std::to_string(complete) +
-                 (complete >= 0 ? " (write loa='" + std::to_string(complete) + "')" : ""),
+             complete >= 0
+                 ? "the humanoid declares no loa; its joints make a complete LOA " + std::to_string(complete) +
+                       " (write loa='" + std::to_string(complete) + "')"
+                 : std::string(
+                       "the humanoid declares no loa, and its joints make no complete LOA (there is no humanoid_root)"),
              {}, complete >= 0 ? std::to_string(complete) : "");
     return;
   }

@@ -23,9 +23,13 @@ std::string formatSummary(const std::vector<FileReport>& reports) {
       r += h.file + ": ";
       if (f.unreadable)
         r += "unreadable";
-      else if (!h.humanoid)
-        r += "no humanoid";
-      else {
+      else if (!h.humanoid) {
+        // a file that could not be parsed vs. one that parsed but holds no humanoid
+        const std::string first = h.diagnostics.items.empty() ? std::string() : h.diagnostics.items.front().rule;
+        const bool parsed =
+            first != "xml" && first != "xml.entity" && first != "limit" && first != "x3d" && first != "input.kind";
+        r += parsed ? "no humanoid" : "not read";
+      } else {
         r += "humanoid '" + *h.humanoid + "'";
         if (h.version) r += " version '" + *h.version + "'";
         r += ", loa " + (h.declaredLoa ? std::to_string(*h.declaredLoa) : std::string("undeclared")) + " (complete " +

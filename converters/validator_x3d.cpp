@@ -257,8 +257,10 @@ class Builder {
     for (size_t i = 0; i < fig_.joints.size(); ++i)
       if (!listed.count(static_cast<int>(i)))
         fig_.emit("joints.missing", fig_.joints[i].where,
-                  "joint '" + fig_.joints[i].name + "' is not in the humanoid's joints list; add <HAnimJoint USE='" +
-                      fig_.joints[i].def + "' containerField='joints'/>",
+                  "joint '" + fig_.joints[i].name + "' is not in the humanoid's joints list; " +
+                      (fig_.joints[i].def.empty()
+                           ? std::string("give it a DEF and USE it in 'joints'")
+                           : "add <HAnimJoint USE='" + fig_.joints[i].def + "' containerField='joints'/>"),
                   Figure::nodeOf(fig_.joints[i]));
   }
 

@@ -257,3 +257,38 @@ TEST(ValidatorCli, FixedFileConvertsToTheSameJointPositions) {
   for (size_t c = 0; c < a.clips.size(); ++c)
     EXPECT_EQ(a.clips[c].tracks.size(), b.clips[c].tracks.size()) << a.clips[c].name;
 }
+
+TEST(ValidatorCli, MessyInputGivesDiagnosticsNotACrash) {
+  TempDir t;
+  const std::string f = t.file("odd.x3d");
+  writeText(f, R"X3D(<X3D version='4.0' profile='Interchange'><Scene>
+<HAnimHumanoid name='odd' loa='abc' version='2.0'>
+<HAnimJoint DEF='hanim_humanoid_root' name='humanoid_root' containerField='skeleton' center='0 nan 0' rotation='0 0 0 5'>
+ <HAnimJoint DEF='hanim_sacroiliac' name='sacroiliac' center='0 1 0' skinCoordIndex='-1 5' skinCoordWeight='1 x'>
+  <HAnimJoint USE='hanim_humanoid_root'/>
+  <HAnimSegment name='pelvis'><HAnimJoint name='l_hip' center='0.1 0.9 0'/><HAnimSegment name='x_seg'/></HAnimSegment>
+  <Transform/>
+ </HAnimJoint>
+</HAnimJoint>
+<HAnimJoint USE='hanim_sacroiliac' containerField='joints'/>
+<HAnimJoint USE='hanim_sacroiliac' containerField='joints'/>
+<HAnimSite name='nosuffix' containerField='skeleton' translation='0 -1 0'/>
+<HAnimHumanoid name='inner'/>
+</HAnimHumanoid>
+<HAnimMotion/>
+</Scene></X3D>
+)X3D");
+  writeText(t.file("empty.x3d"), "");
+  const RunResult r = validateRun({"--format", "json", f, t.file("empty.x3d")});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["files"].size(), 3u) << "two humanoids in odd.x3d, one entry for empty.x3d";
+  std::set<std::string> rules;
+  for (const json& e : j["files"])
+    for (const json& d : e["diagnostics"]) rules.insert(d["rule"].get<std::string>());
+  for (const char* id :
+       {"x3d.number", "skin.count-mismatch", "skin.no-coord", "hierarchy.use", "hierarchy.joint-in-segment",
+        "hierarchy.segment-in-segment", "hierarchy.child", "joints.duplicate", "site.suffix", "pose.ground",
+        "humanoid.nested", "hierarchy.root", "component.missing", "xml"})
+    EXPECT_TRUE(rules.count(id)) << id;
+}
