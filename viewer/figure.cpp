@@ -246,6 +246,13 @@ std::vector<glm::vec3> Figure::worldVertices() const {
   return out;
 }
 
+glm::vec3 Figure::rootWorld() const {
+  const Skeleton& sk = skeleton();
+  for (size_t i = 0; i < sk.bones.size() && i < poseModel_.size(); ++i)
+    if (sk.bones[i].parent < 0) return glm::vec3(placement_ * glm::vec4(poseModel_[i].translation, 1.0f));
+  return glm::vec3(placement_[3]);
+}
+
 size_t Figure::vertexCount() const {
   size_t n = 0;
   for (const Skinned& s : geometries_) n += s.rig.vertexCount();

@@ -59,6 +59,9 @@ class Figure {
   const glm::mat4& placement() const { return placement_; }
   /// Skinned vertex positions in world space (after placement), for tests and camera checks.
   std::vector<glm::vec3> worldVertices() const;
+  /// World position of the root bone (the first bone without parent) in the last pose; the
+  /// camera follows it (root motion, pha-spec §8). The placement's origin when there are no bones.
+  glm::vec3 rootWorld() const;
   size_t vertexCount() const;
 
  private:

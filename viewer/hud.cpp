@@ -66,6 +66,7 @@ std::string keyHelpText() {
          "J / L        turn the models about Y (15 deg)\n"
          "K / O        turn the models about X (15 deg)\n"
          "S            screenshot (pha-view-NNN.png)\n"
+         "F            camera follows the figures on / off\n"
          "H            this help       Esc / Q  quit\n"
          "Mouse: left drag orbit, wheel / right drag zoom,\n"
          "middle drag pan; click the timeline to seek";

@@ -34,8 +34,24 @@ pha::PlayerSettings playerSettings(const PlaySettings& s) {
 class PhaSource : public AnimationSource {
  public:
   PhaSource(pha::Program program, pha::Timeline timeline, const Skeleton& skeleton, const PlaySettings& settings)
-      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton) {
+      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton), bind_(skeleton.bindLocal()) {
     configure(settings);
+    // R3.7 retargeting: the clips' keys are absolute local poses of the skeleton they were made
+    // on. Only the root may translate, so every other bone keeps this model's own bone offsets
+    // (a clip made on a shorter figure must not shrink the model), and the root's trajectory is
+    // moved by the difference of the two skeletons' root bind positions (pelvis height). Scales
+    // stay the model's.
+    root_ = player_->rootBone();
+    if (root_ >= 0) {
+      const std::string& name = skeleton_.bones[size_t(root_)].name;
+      for (const pha::ClipFile& f : timeline_.files) {
+        if (!f.data) continue;
+        const int b = f.data->skeleton.find(name);
+        if (b < 0) continue;
+        rootOffset_ = bind_[size_t(root_)].translation - f.data->skeleton.bones[size_t(b)].bind.translation;
+        break;
+      }
+    }
   }
 
   double length() const override { return player_->duration(); }
@@ -43,6 +59,11 @@ class PhaSource : public AnimationSource {
   void pose(double t, std::vector<Transform>& local) override {
     local.resize(player_->boneCount());
     player_->pose(t, local.data());
+    for (size_t i = 0; i < local.size() && i < bind_.size(); ++i) {
+      if (int(i) != root_) local[i].translation = bind_[i].translation;
+      local[i].scale = bind_[i].scale;  // clips do not scale; a model may (JinLOA4's root: 0.0225)
+    }
+    if (root_ >= 0 && size_t(root_) < local.size()) local[size_t(root_)].translation += rootOffset_;
   }
 
   // The instance of lane 0 whose (mode-3 adjusted) interval holds t.
@@ -112,6 +133,9 @@ class PhaSource : public AnimationSource {
   pha::Program program_;
   pha::Timeline timeline_;
   Skeleton skeleton_;
+  std::vector<Transform> bind_;  // the model's bind pose, local
+  int root_ = -1;
+  glm::vec3 rootOffset_{0.0f};
   std::unique_ptr<pha::Player> player_;
 };
 

@@ -248,6 +248,26 @@ void Viewer::frameCamera() {
   cam->SetViewUp(0, 1, 0);
   cam->OrthogonalizeViewUp();
   renderer_->ResetCameraClippingRange();
+  // framed for the bind pose; following starts from the bind pose's root
+  followRef_ = glm::vec3(0.0f);
+  for (auto& f : figures_) {
+    const Skeleton& sk = f->skeleton();
+    const std::vector<Transform> bind = sk.bindModel();
+    glm::vec3 r(f->placement()[3]);
+    for (size_t i = 0; i < sk.bones.size(); ++i)
+      if (sk.bones[i].parent < 0) {
+        r = glm::vec3(f->placement() * glm::vec4(bind[i].translation, 1.0f));
+        break;
+      }
+    followRef_ += r;
+  }
+  if (!figures_.empty()) followRef_ /= float(figures_.size());
+}
+
+glm::vec3 Viewer::rootCentroid() const {
+  glm::vec3 c(0.0f);
+  for (auto& f : figures_) c += f->rootWorld();
+  return figures_.empty() ? c : c / float(figures_.size());
 }
 
 void Viewer::updateFrame() {
@@ -255,6 +275,19 @@ void Viewer::updateFrame() {
   auto t0 = Clock::now();
   for (auto& f : figures_) f->pose(t);
   times_.pose = msSince(t0);
+  if (follow_) {
+    // move the camera with the figures' horizontal root motion (X, Z); height stays
+    const glm::vec3 now = rootCentroid(), d = now - followRef_;
+    if (d.x != 0.0f || d.z != 0.0f) {
+      vtkCamera* cam = renderer_->GetActiveCamera();
+      double p[3], f[3];
+      cam->GetPosition(p);
+      cam->GetFocalPoint(f);
+      cam->SetPosition(p[0] + d.x, p[1], p[2] + d.z);
+      cam->SetFocalPoint(f[0] + d.x, f[1], f[2] + d.z);
+    }
+    followRef_ = now;
+  }
   t0 = Clock::now();
   for (auto& f : figures_) f->skin();
   times_.skin = msSince(t0);
@@ -330,6 +363,10 @@ bool Viewer::handleKey(const std::string& keysym) {
     PlaySettings s = settings_;
     s.transitions = !s.transitions;
     applySettings(s, s.transitions ? "transitions on" : "transitions off");
+  } else if (k == "f") {
+    follow_ = !follow_;
+    followRef_ = rootCentroid();
+    status_ = follow_ ? "camera follows the figures" : "camera fixed";
   } else if (k == "h" || k == "question") {
     helpVisible_ = !helpVisible_;
   } else if (k == "left" || k == "right") {

@@ -119,6 +119,9 @@ class Viewer {
   const std::string& statusText() const { return status_; }
   std::string hudText() const;
   bool helpVisible() const { return helpVisible_; }
+  /// Key F: whether the camera follows the figures' root motion horizontally (default on), so a
+  /// figure walking five strides stays in view.
+  bool following() const { return follow_; }
   /// Shows or hides the HUD text and the timeline strip (both shown by default).
   void setOverlaysVisible(bool visible);
   double modelYaw() const { return yaw_; }
@@ -172,6 +175,9 @@ class Viewer {
   std::string status_, error_;
   bool helpVisible_ = false;
   double yaw_ = 0.0, pitch_ = 0.0;
+  bool follow_ = true;
+  glm::vec3 followRef_{0.0f};  // root centroid the camera was last placed for
+  glm::vec3 rootCentroid() const;
   FrameTimes times_;
   std::string screenshotPrefix_ = "pha-view";
   std::string lastScreenshot_;
