@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <set>
+#include <unordered_map>
 
 namespace hanim::pha {
 
@@ -125,10 +126,43 @@ public:
   }
 
 private:
-  Location where(const xmlNode* n) const { return Location{file_, lineOf(n), doc_.columnOf(n)}; }
+  Location where(const xmlNode* n) { return Location{file_, lineOf(n), column(n)}; }
 
   void error(const xmlNode* n, const std::string& message, const std::string& rule) {
-    diags_.error(*file_, lineOf(n), doc_.columnOf(n), message, rule);
+    diags_.error(*file_, lineOf(n), column(n), message, rule);
+  }
+
+  // The column of an element's start tag. XmlDocument::columnOf scans all earlier siblings for
+  // each element, which is quadratic in a procedure of 10,000 calls; the parser visits start tags
+  // in document order, so it keeps, per line, where the last tag found on it ended and searches on
+  // from there (linear). Results are cached per node (an element may be asked for twice).
+  int column(const xmlNode* n) {
+    if (auto it = columns_.find(n); it != columns_.end()) return it->second;
+    const int line = lineOf(n);
+    int col = 0;
+    const std::string& text = doc_.text();
+    if (lineStarts_.empty()) {
+      lineStarts_.push_back(0);
+      for (size_t i = 0; i < text.size(); ++i)
+        if (text[i] == '\n') lineStarts_.push_back(i + 1);
+    }
+    if (line > 0 && size_t(line) <= lineStarts_.size() && n->name) {
+      const size_t start = lineStarts_[size_t(line) - 1];
+      const size_t end = size_t(line) < lineStarts_.size() ? lineStarts_[size_t(line)] : text.size();
+      size_t& from = searchFrom_[line];
+      if (from < start) from = start;
+      const std::string tag = "<" + std::string(nodeName(n));
+      for (size_t pos = text.find(tag, from); pos != std::string::npos && pos < end; pos = text.find(tag, pos + 1)) {
+        const char after = pos + tag.size() < text.size() ? text[pos + tag.size()] : ' ';
+        if (after == ' ' || after == '\t' || after == '\n' || after == '\r' || after == '>' || after == '/') {
+          col = int(pos - start) + 1;
+          from = pos + tag.size();
+          break;
+        }
+      }
+    }
+    columns_.emplace(n, col);
+    return col;
   }
 
   static std::string didYouMean(std::string_view name, const std::vector<std::string>& valid) {
@@ -358,6 +392,9 @@ private:
   const XmlDocument& doc_;
   Diagnostics& diags_;
   std::shared_ptr<const std::string> file_;
+  std::vector<size_t> lineStarts_;
+  std::unordered_map<int, size_t> searchFrom_;
+  std::unordered_map<const xmlNode*, int> columns_;
 };
 
 }  // namespace

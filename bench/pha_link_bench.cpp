@@ -1,0 +1,116 @@
+// Linking and flattening a large PHA program (issue 5 target: 100,000 calls over 1,000 modules in
+// under 1 s, memory proportional to the timeline). The program is generated once into a temporary
+// ROOT: Entry.pha includes M0..M999; each module has 10 procedures of 9 calls (clips of one shared
+// clip file, and p_j calls p_{j-1} once), and main calls all 10,000 procedures:
+// 10,000 + 1,000 x 10 x 9 = 100,000 calls, expanding to 1,000 x sum_j (9 + 8j) = 450,000 clips.
+#include "core/ogre_xml.h"
+#include "pha/linker.h"
+#include "pha/loader.h"
+
+#include <benchmark/benchmark.h>
+#include <glm/gtc/quaternion.hpp>
+#include <malloc.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+using namespace hanim;
+using namespace hanim::pha;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kModules = 1000, kProcedures = 10, kCallsPerProcedure = 9;
+
+std::string writeProgram() {
+  static std::string root;
+  if (!root.empty()) return root;
+  char tmpl[] = "/tmp/pha-link-bench-XXXXXX";
+  root = mkdtemp(tmpl);
+  fs::create_directories(root + "/lib");
+  fs::create_directories(root + "/m");
+  Skeleton sk;
+  sk.bones.push_back(Bone{"humanoid_root", -1, {}});
+  std::vector<Clip> clips;
+  for (int c = 0; c < 4; ++c) {
+    Clip clip;
+    clip.name = "c" + std::to_string(c);
+    clip.length = 1.0f + float(c);
+    Track t;
+    t.bone = "humanoid_root";
+    t.keys = {Key{0.0f, {}}, Key{clip.length, {}}};
+    clip.tracks.push_back(t);
+    clips.push_back(clip);
+  }
+  std::ofstream(root + "/lib/Clips.skeleton.xml") << writeSkeletonXml(sk, clips);
+  std::string entry = "<pha tickLength=\"0.5\">\n";
+  std::string mainBody = "<procedure name=\"main\">\n";
+  for (int i = 0; i < kModules; ++i) {
+    const std::string name = "M" + std::to_string(i);
+    entry += "<include src=\"m." + name + "\"/>\n";
+    std::string m = "<pha tickLength=\"1\">\n<load src=\"lib.Clips\"/>\n";
+    for (int j = 0; j < kProcedures; ++j) {
+      m += "<procedure name=\"p" + std::to_string(j) + "\">\n";
+      for (int k = 0; k < kCallsPerProcedure; ++k) {
+        const bool sub = j > 0 && k == 4;
+        m += "  <call name=\"" + (sub ? "p" + std::to_string(j - 1) : "c" + std::to_string((i + j + k) % 4)) +
+             "\" duration=\"" + std::to_string(1 + (k % 3)) + "\"" + (k % 2 ? " transition=\"0.25\"" : "") + "/>\n";
+      }
+      m += "</procedure>\n";
+      mainBody += "  <call name=\"m." + name + ".p" + std::to_string(j) + "\" duration=\"2\"/>\n";
+    }
+    std::ofstream(root + "/m/" + name + ".pha") << m << "</pha>\n";
+  }
+  std::ofstream(root + "/Entry.pha") << entry << mainBody << "</procedure>\n</pha>\n";
+  return root;
+}
+
+const Program& loaded() {
+  static Program p = [] {
+    Diagnostics d;
+    LoadOptions lo;
+    Program r = loadProgram(writeProgram() + "/Entry.pha", lo, d);
+    if (d.hasErrors()) {
+      std::fprintf(stderr, "%s", d.format().c_str());
+      std::abort();
+    }
+    return r;
+  }();
+  return p;
+}
+
+void BM_LinkAndFlatten(benchmark::State& state) {
+  const Program& p = loaded();
+  size_t instances = 0, heap = 0;
+  for (auto _ : state) {
+    Diagnostics d;
+    const size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;  // heap + mmap-ed blocks
+    std::optional<Timeline> tl = link(p, {}, d);
+    heap = mallinfo2().uordblks + mallinfo2().hblkhd - before;  // what the Timeline keeps (the linker's scratch is freed)
+    if (!tl) state.SkipWithError(d.format().c_str());
+    instances = tl ? tl->instances.size() : 0;
+    benchmark::DoNotOptimize(tl);
+  }
+  state.counters["clips"] = double(instances);
+  state.counters["timeline_MB"] = double(heap) / 1e6;
+  state.counters["bytes_per_clip"] = instances ? double(heap) / double(instances) : 0;
+}
+BENCHMARK(BM_LinkAndFlatten)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_LoadParseAndLink(benchmark::State& state) {
+  const std::string root = writeProgram();
+  for (auto _ : state) {
+    Diagnostics d;
+    LoadOptions lo;
+    Program p = loadProgram(root + "/Entry.pha", lo, d);
+    std::optional<Timeline> tl = link(p, {}, d);
+    benchmark::DoNotOptimize(tl);
+  }
+  state.counters["modules"] = double(kModules + 1);
+}
+BENCHMARK(BM_LoadParseAndLink)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
