@@ -129,25 +129,37 @@ TEST(Analyze, QualityOnAWalkOfTwoSteps) {
   EXPECT_LT(a.maxFrameTurnDeg, 180.0);
 }
 
-// The same bar on the sample walk program when the samples have been built (OGRE XML clips under
-// the build folder, see samples/build.cmake): every transition with a length at least halves the
-// jump, none makes it worse, and no frame-to-frame turn exceeds 180 deg.
+// The same bar on the sample walk program (samples/programs/Walks.pha, X3D clips converted on the
+// fly) on the sample humanoid Mira converted by x3d2ogre: every transition with a length at least
+// halves the jump, none makes it worse, and no frame-to-frame turn exceeds 180 deg. (The sample's
+// step clips join seamlessly, so most boundaries compute length 0 by R7.3's 0.5 deg rule; only the
+// turns get transitions.)
 TEST(Analyze, QualityOnTheSampleWalkProgram) {
-  const std::string root = std::string(HANIM_BINARY_DIR) + "/samples/programs";
-  const std::string model = std::string(HANIM_BINARY_DIR) + "/samples/humanoids/Mira.skeleton.xml";
+  const std::string src = HANIM_SOURCE_DIR;
+  const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
   const std::string pha = std::string(HANIM_BINARY_DIR) + "/pha/pha";
-  if (!test::fileExists(root + "/Walks.pha") || !test::fileExists(model) || !test::fileExists(pha))
-    GTEST_SKIP() << "the built samples (" << root << ", " << model << ") are not there";
-  const test::RunResult r = test::run({pha, "analyze", root + "/Walks.pha", "--model", model, "--json"});
+  if (!test::fileExists(x3d2ogre) || !test::fileExists(pha) || !test::fileExists(src + "/samples/humanoids/Mira.x3d"))
+    GTEST_SKIP() << "x3d2ogre, pha or the sample humanoid is missing";
+  test::TempDir dir;
+  test::RunResult r = test::run({x3d2ogre, src + "/samples/humanoids/Mira.x3d", "-o", dir.path()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = test::run(
+      {pha, "analyze", src + "/samples/programs/Walks.pha", "--model", dir.file("Mira.skeleton.xml"), "--json"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_FALSE(j["transitions"].empty());
+  int blended = 0;
   for (const auto& t : j["transitions"]) {
     const double with = t["velocityJump"]["withBlending"], without = t["velocityJump"]["withoutBlending"];
-    EXPECT_LE(with, without + 1e-3);
-    if (double(t["seconds"]) > 0.0) EXPECT_LE(with, 0.5 * without + 1e-3) << t.dump();
+    EXPECT_LE(with, without + 1e-3) << t.dump();
+    if (double(t["seconds"]) > 0.0) {
+      ++blended;
+      EXPECT_LE(with, 0.5 * without + 1e-3) << t.dump();
+    }
   }
+  EXPECT_GE(blended, 3);
   EXPECT_LT(double(j["maxFrameTurnDeg"]), 180.0);
+  EXPECT_GT(double(j["rootPathLength"]), 5.0);  // root motion: the figure walks on (§8)
 }
 
 TEST(Analyze, JsonShapeAndPlot) {
