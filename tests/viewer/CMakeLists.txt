@@ -7,3 +7,7 @@ if(VIEWER_TESTS AND TARGET hanim_viewer)
     add_dependencies(viewer_tests pha-view)
   endif()
 endif()
+# The corpus test converts a real humanoid with the converter of this build.
+if(TARGET viewer_tests AND TARGET x3d2ogre)
+  add_dependencies(viewer_tests x3d2ogre)
+endif()

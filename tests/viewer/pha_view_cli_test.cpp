@@ -1,0 +1,174 @@
+// The pha-view program (architecture.md §4): off-screen pictures and frame sequences on the
+// sample program, exit statuses, no partial or replaced output; and a converted corpus humanoid
+// playing the sample walk.
+#include "tests/viewer/viewer_fixture.h"
+
+#include "viewer/pha_source.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+
+#include <filesystem>
+
+namespace hanim::viewer::test {
+namespace {
+
+using hanim::test::fileExists;
+using hanim::test::listDir;
+using hanim::test::readText;
+using hanim::test::run;
+using hanim::test::TempDir;
+using hanim::test::writeText;
+
+const std::string kPhaView = std::string(HANIM_BINARY_DIR) + "/viewer/pha-view";
+const std::string kWalks = std::string(HANIM_SOURCE_DIR) + "/samples/programs/Walks.pha";
+
+// Distinct colours of a PNG, read back with VTK's reader (an independent decoder of our output).
+size_t distinctColours(const std::string& png, int* w = nullptr, int* h = nullptr) {
+  vtkNew<vtkPNGReader> r;
+  r->SetFileName(png.c_str());
+  r->Update();
+  vtkImageData* img = r->GetOutput();
+  int d[3];
+  img->GetDimensions(d);
+  if (w) *w = d[0];
+  if (h) *h = d[1];
+  std::vector<uint32_t> c;
+  const auto* p = static_cast<const uint8_t*>(img->GetScalarPointer());
+  const int n = img->GetNumberOfScalarComponents();
+  for (int i = 0; i < d[0] * d[1]; ++i)
+    c.push_back(uint32_t(p[i * n]) << 16 | uint32_t(p[i * n + 1]) << 8 | p[i * n + 2]);
+  std::sort(c.begin(), c.end());
+  return size_t(std::unique(c.begin(), c.end()) - c.begin());
+}
+
+TEST(PhaViewCli, ScreenshotOfTheSampleProgramMidWalk) {
+  if (!fileExists(kWalks)) GTEST_SKIP() << "samples missing";
+  requireDisplay();
+  TempDir dir;
+  const std::string mesh = writeMannequin(dir.path());
+  const std::string out = dir.file("walk.png");
+  const auto r =
+      run({kPhaView, kWalks, "--model", mesh, "--offscreen", "--time", "3", "--screenshot", out, "--size", "320x240"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote " + out), std::string::npos);
+  int w = 0, h = 0;
+  EXPECT_GT(distinctColours(out, &w, &h), 200u);
+  EXPECT_EQ(w, 320);
+  EXPECT_EQ(h, 240);
+  // an existing output is never replaced without --force, and stays as it was
+  const std::string before = readText(out);
+  const auto again =
+      run({kPhaView, kWalks, "--model", mesh, "--offscreen", "--time", "5", "--screenshot", out, "--size", "320x240"});
+  EXPECT_EQ(again.exitCode, 1);
+  EXPECT_NE(again.err.find(out), std::string::npos) << again.err;
+  EXPECT_EQ(readText(out), before);
+  EXPECT_EQ(listDir(dir.path()).size(), 4u);  // mesh, skeleton, material, png: no temporary left
+}
+
+TEST(PhaViewCli, SampleConfigWithTheModelGivenAsOption) {
+  const std::string config = std::string(HANIM_SOURCE_DIR) + "/samples/programs/pha.config.xml";
+  if (!fileExists(config)) GTEST_SKIP() << "samples missing";
+  requireDisplay();
+  TempDir dir;
+  const std::string mesh = writeMannequin(dir.path());
+  // the config names Walks.pha (file) and mode 2; --model wins over its `model` (R11.4)
+  const auto r = run({kPhaView, config, "--model", mesh, "--offscreen", "--time", "1", "--screenshot",
+                      dir.file("c.png"), "--size", "160x120"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fileExists(dir.file("c.png")));
+}
+
+TEST(PhaViewCli, FramesOfAFragment) {
+  requireDisplay();
+  TempDir dir;
+  const std::string mesh = writeMannequin(dir.path());
+  const std::string frames = dir.file("frames");
+  // the mannequin's own walk (no program: its first animation), 0.2..0.7 s at 10 fps = 5 frames
+  const auto r = run({kPhaView, "--model", mesh, "--frames", frames, "--fps", "10", "--from", "0.2", "--to", "0.7",
+                      "--size", "160x120"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::vector<std::string> files = listDir(frames);
+  std::sort(files.begin(), files.end());
+  const bool ffmpeg = std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
+  std::vector<std::string> want{"frame_00000.png", "frame_00001.png", "frame_00002.png", "frame_00003.png",
+                                "frame_00004.png"};
+  if (ffmpeg) want.insert(want.begin(), "animation.mp4");
+  EXPECT_EQ(files, want);
+  if (!ffmpeg) EXPECT_NE(r.out.find("note: ffmpeg is not installed"), std::string::npos) << r.out;
+  EXPECT_NE(readText(frames + "/frame_00000.png"), readText(frames + "/frame_00002.png"));
+}
+
+TEST(PhaViewCli, ExitStatuses) {
+  TempDir dir;
+  EXPECT_EQ(run({kPhaView, "--bogus"}).exitCode, 2);
+  EXPECT_EQ(run({kPhaView, "--help"}).exitCode, 0);
+  EXPECT_EQ(run({kPhaView, "--version"}).exitCode, 0);
+  EXPECT_EQ(run({kPhaView, "--offscreen", "--screenshot", dir.file("x.png")}).exitCode, 2);  // no model
+  EXPECT_EQ(
+      run({kPhaView, "--model", dir.file("none.mesh.xml"), "--offscreen", "--screenshot", dir.file("x.png")}).exitCode,
+      2);
+  requireDisplay();
+  const std::string mesh = writeMannequin(dir.path());
+  EXPECT_EQ(run({kPhaView, dir.file("missing.pha"), "--model", mesh, "--offscreen", "--screenshot", dir.file("x.png")})
+                .exitCode,
+            2);
+  writeText(dir.file("Bad.pha"),
+            "<pha tickLength=\"1\">\n  <procedure name=\"main\">\n    <call name=\"nowhere\" "
+            "duration=\"1\"/>\n  </procedure>\n</pha>\n");
+  const auto bad =
+      run({kPhaView, dir.file("Bad.pha"), "--model", mesh, "--offscreen", "--screenshot", dir.file("x.png")});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("Bad.pha:3:"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fileExists(dir.file("x.png")));
+}
+
+// Mask of the figure: pixels that change when it is hidden.
+std::vector<uint8_t> maskOf(Viewer& v, size_t i) {
+  const Image a = v.capture();
+  v.figure(i).setVisible(false);
+  const Image b = v.capture();
+  v.figure(i).setVisible(true);
+  std::vector<uint8_t> m(a.rgb.size() / 3, 0);
+  for (size_t k = 0; k < m.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(a.rgb[3 * k + size_t(c)]) - int(b.rgb[3 * k + size_t(c)])) > 24) m[k] = 1;
+  return m;
+}
+
+#ifdef HANIM_VIEWER_HAS_PHA
+TEST(PhaViewCorpus, ConvertedJinPlaysTheSampleWalk) {
+  const std::string jin = hanim::test::corpusFile("x3d/JinLOA4.x3d");
+  const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
+  if (jin.empty() || !fileExists(x3d2ogre) || !fileExists(kWalks))
+    GTEST_SKIP() << "corpus, converter or samples missing";
+  requireDisplay();
+  TempDir dir;
+  const auto conv = run({x3d2ogre, jin, "-o", dir.path()});
+  ASSERT_EQ(conv.exitCode, 0) << conv.err;
+  auto v = smallViewer({dir.file("JinLOA4.mesh.xml")});
+  const std::string root = std::string(HANIM_SOURCE_DIR) + "/samples/programs";
+  v->setSourceFactory([&](const Figure& f, const PlaySettings& s) {
+    return makePhaSource({kWalks, root, "main"}, f.skeleton(), s);
+  });
+  EXPECT_NEAR(v->clock().length(), 25.68, 1e-6);  // pha-spec §12: 32.1 ticks * 0.8 s
+  v->setOverlaysVisible(false);
+  v->frameCamera();
+  v->clock().seek(2.0);
+  const std::vector<uint8_t> a = maskOf(*v, 0);
+  const PixelBox want = v->projectedFigureBox();
+  v->clock().seek(2.4);  // half a step (0.72 s per step at this point) later
+  const std::vector<uint8_t> b = maskOf(*v, 0);
+  size_t on = 0, diff = 0;
+  for (size_t k = 0; k < a.size(); ++k) on += a[k], diff += a[k] != b[k];
+  EXPECT_GT(on, 2000u) << "the figure is not on screen";
+  EXPECT_GT(diff, on / 20) << "the figure did not move";
+  // the model stays whole: its projection has a humanoid's proportions, taller than wide
+  EXPECT_GT(want.y1 - want.y0, 2 * (want.x1 - want.x0) / 3);
+  EXPECT_LT(want.y1 - want.y0, 240);
+}
+#endif
+
+}  // namespace
+}  // namespace hanim::viewer::test
