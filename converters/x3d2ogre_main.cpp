@@ -246,6 +246,10 @@ Result convertOne(const std::string& input, const Options& o) {
   try {
     Conversion c = convertX3d(input, co, r.diags);
     r.summary = c.summary;
+    if (r.diags.hasErrors()) {
+      r.exit = 1;  // broken references: nothing is written
+      return r;
+    }
     std::vector<std::pair<std::string, std::string>> files;  // name, content
     files.push_back({c.baseName + ".skeleton.xml", c.skeletonXml});
     if (!o.clipsOnly && !c.meshXml.empty()) {

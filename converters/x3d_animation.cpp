@@ -359,7 +359,7 @@ std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostic
           const bool isRot = s.interp->type == "OrientationInterpolator";
           if (isRot != (e.field == "rotation")) {
             warnAt(d, *s.interp, label(*s.interp) + " is routed to '" + e.field + "', which has another type; ignored",
-                   "x3d.route");
+                   "x3d.route.type");
             continue;
           }
           auto key = std::make_pair(j->second, e.field);
@@ -368,7 +368,7 @@ std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostic
                    label(*s.interp) +
                        " drives a joint field that another interpolator of the same TimeSensor drives too; the later "
                        "one is used",
-                   "x3d.route");
+                   "clip.conflict");
           targets[key] = s.interp;
           continue;
         }

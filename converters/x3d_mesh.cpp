@@ -22,6 +22,16 @@ struct ShapeRef {
   int bone;          ///< rigid bone, or -1 for skin shapes (weighted per vertex)
 };
 
+/// The `children` of a node, including those an expanded ProtoBody node receives through
+/// IS/connect (`<connect nodeField='children' protoField='children'/>`).
+std::vector<const Node*> childrenOf(const Node* n) {
+  std::vector<const Node*> out = n->childrenIn("children");
+  for (const IsConnect& c : n->connects)
+    if (c.nodeField == "children" && c.instance)
+      for (const Node* k : c.instance->childrenIn(c.protoField)) out.push_back(k);
+  return out;
+}
+
 /// Collects Shapes below `n` with the accumulated transform; grouping nodes are entered, H-Anim
 /// joints are not (they are their own bones), Switch follows whichChoice, LOD its first level.
 void collectShapes(const Node* n, const glm::dmat4& m, int bone, std::vector<ShapeRef>& out,
@@ -34,11 +44,11 @@ void collectShapes(const Node* n, const glm::dmat4& m, int bone, std::vector<Sha
     // not geometry of this part
   } else if (n->type == "Transform" || isSiteNode(*n)) {
     const glm::dmat4 local = transformMatrix(readTransformFields(*n), n->place);
-    for (const Node* c : n->childrenIn("children")) collectShapes(c, m * local, bone, out, stack, d);
+    for (const Node* c : childrenOf(n)) collectShapes(c, m * local, bone, out, stack, d);
   } else if (n->type == "Switch") {
     int which = -1;
     if (const Field* f = n->field("whichChoice")) which = parseSFInt32(*f);
-    auto kids = n->childrenIn("children");
+    auto kids = childrenOf(n);
     if (which >= 0 && size_t(which) < kids.size()) collectShapes(kids[size_t(which)], m, bone, out, stack, d);
   } else if (n->type == "LOD") {
     auto kids = n->childrenIn("children");
@@ -50,7 +60,7 @@ void collectShapes(const Node* n, const glm::dmat4& m, int bone, std::vector<Sha
     if (!body.empty()) collectShapes(body.front(), m, bone, out, stack, d);
   } else {
     // Group, StaticGroup, Collision, Billboard (taken unrotated), Anchor, Inline, Segment...
-    for (const Node* c : n->childrenIn("children")) collectShapes(c, m, bone, out, stack, d);
+    for (const Node* c : childrenOf(n)) collectShapes(c, m, bone, out, stack, d);
   }
   stack.erase(n);
 }

@@ -425,6 +425,23 @@ std::string stemOf(const std::string& path) {
   return base;
 }
 
+/// Texture/normal/colour index problems are repaired by the geometry functions (a default value is
+/// used); only coordinate indices that point nowhere lose geometry.
+bool attributeIndex(const std::string& message) {
+  return message.find("texCoordIndex") != std::string::npos || message.find("normalIndex") != std::string::npos ||
+         message.find("colorIndex") != std::string::npos;
+}
+
+/// References that point nowhere (a ROUTE to a missing node, a coordinate or skin index outside its
+/// array) mean the file is broken: they are errors for the converter (issue 3: "exit 1"), although
+/// the scene loader and the geometry functions report them as warnings and carry on.
+void promoteBrokenReferences(Diagnostics& d) {
+  for (Diagnostic& x : d.items)
+    if (x.severity == Severity::Warning && (x.rule == "x3d.route" || x.rule == "skin.index" ||
+                                            (x.rule == "x3d.geometry.index" && !attributeIndex(x.message))))
+      x.severity = Severity::Error;
+}
+
 }  // namespace
 
 Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagnostics& diags) {
@@ -516,6 +533,7 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
                         "' has no geometry; only the skeleton is written (no mesh, no material)",
                     "mesh.empty");
       out.summary.height = ymax > ymin ? ymax - ymin : 0.0;
+      promoteBrokenReferences(diags);
       return out;
     }
     for (const SubMesh& sm : mb.mesh.submeshes)
@@ -537,6 +555,7 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
     }
   }
   out.summary.height = ymax > ymin ? ymax - ymin : 0.0;
+  promoteBrokenReferences(diags);
   return out;
 }
 

@@ -68,7 +68,10 @@ struct Conversion {
 /// Converts the first humanoid of an X3D file. Throws InputError for unreadable input, input that
 /// is not X3D, a file without a humanoid (rule "hanim.nohumanoid"), malformed numbers, or a
 /// stylesheet that fails or produces OGRE XML the reader rejects (rule "xslt"). Warnings and notes
-/// go to `diags` (the scene's own diagnostics are appended first).
+/// go to `diags` (the scene's own diagnostics are appended first). Broken references — a ROUTE
+/// naming a missing node ("x3d.route"), a coordinate index outside its array ("x3d.geometry.index"; texture, normal and
+/// colour index problems stay warnings: a default is used), a skinCoordIndex outside skinCoord ("skin.index") — are
+/// reported as errors: the Conversion is still returned, and the CLI then writes nothing and exits 1.
 Conversion convertX3d(const std::string& path, const ConvertOptions& options, Diagnostics& diags);
 
 /// The skeleton and clips of an X3D file exactly as `x3d2ogre --clips-only` writes them (used by
