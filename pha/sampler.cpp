@@ -3,6 +3,7 @@
 #include "core/quaternion.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace hanim::pha {
@@ -113,7 +114,38 @@ Transform BoundClip::sampleTrack(size_t trackIndex, float t, Interpolation inter
 
 void BoundClip::sample(float t, Interpolation interp, SampleCursor& cursor, Transform* pose) const {
   if (cursor.interval.size() != tracks_.size()) cursor = makeCursor();
-  for (size_t k = 0; k < tracks_.size(); ++k) pose[tracks_[k].bone] = sampleTrack(k, t, interp, &cursor.interval[k]);
+  if (interp.rotation != RotationInterpolation::Nlerp || interp.translation != TranslationInterpolation::Linear) {
+    for (size_t k = 0; k < tracks_.size(); ++k) pose[tracks_[k].bone] = sampleTrack(k, t, interp, &cursor.interval[k]);
+    return;
+  }
+  // The default (NLERP, linear) inlined: no Transform temporaries, one reciprocal square root.
+  for (size_t k = 0; k < tracks_.size(); ++k) {
+    const TrackRange& tr = tracks_[k];
+    const float* time = times_.data() + tr.first;
+    Transform& o = pose[tr.bone];
+    size_t i = tr.first;
+    if (tr.count == 1 || t <= time[0]) {
+    } else if (t >= time[tr.count - 1]) {
+      i += tr.count - 1;
+    } else {
+      const uint32_t c = findInterval(tr, t, &cursor.interval[k]);
+      i += c;
+      const float span = time[c + 1] - time[c];
+      const float u = span > 0.0f ? (t - time[c]) / span : 0.0f;
+      o.translation = translations_[i] + (translations_[i + 1] - translations_[i]) * u;
+      o.scale = scales_[i] + (scales_[i + 1] - scales_[i]) * u;
+      const glm::quat& a = rotations_[i];
+      glm::quat b = rotations_[i + 1];
+      if (a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0.0f) b = -b;  // keys are continuous; cheap guard
+      glm::quat q(a.w + (b.w - a.w) * u, a.x + (b.x - a.x) * u, a.y + (b.y - a.y) * u, a.z + (b.z - a.z) * u);
+      const float inv = 1.0f / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+      o.rotation = glm::quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
+      continue;
+    }
+    o.translation = translations_[i];
+    o.rotation = rotations_[i];
+    o.scale = scales_[i];
+  }
 }
 
 }  // namespace hanim::pha
