@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
       writeFileAtomic(out, r.text, force);
       fixNotes = r.notes;
       fixNotes.note(out, 0, 0,
-                    "wrote " + out + ": " + std::to_string(r.renamed) + " joint(s) renamed, " +
+                    "wrote " + out + ": " + std::to_string(r.renamed) + " name(s) renamed, " +
                         std::to_string(r.redefined) + " DEF(s) changed",
                     "fix.applied");
     } catch (const InputError& e) {

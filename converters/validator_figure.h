@@ -74,6 +74,8 @@ void checkLoa(const Figure& f, std::optional<int> declared, std::optional<int> f
 void checkPose(const Figure& f);                                                         ///< validator_pose.cpp
 /// Segment and site names, duplicates, segment placement (X3D only).
 void checkSegmentsAndSites(const Figure& f);  ///< validator_parts.cpp
+/// The 2.0 name of a 1.x segment name, "" when `name` is none (validator_parts.cpp).
+std::string segmentAlias(const std::string& name);
 /// DEF = common prefix + name (R3.4); X3D only. `oneHumanoid`: the file holds a single humanoid.
 void checkDefs(const Figure& f, bool oneHumanoid);  ///< validator_defs.cpp
 /// The DEF prefix most joints use (DEF = prefix + name), "" if none has one.

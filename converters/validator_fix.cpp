@@ -98,6 +98,14 @@ void collectJoints(const Node* n, std::vector<const Node*>& out, std::set<const 
   }
 }
 
+void collectSegments(const Node* n, std::vector<const Node*>& out, std::set<const Node*>& seen) {
+  for (const Node* c : n->children) {
+    if (c->use || c->containerField == x3d::kProtoBodyField) continue;
+    if ((c->type == "HAnimSegment" || c->type == "Segment") && seen.insert(c).second) out.push_back(c);
+    collectSegments(c, out, seen);
+  }
+}
+
 std::string nameOf(const Node* n) {
   const x3d::Field* f = n->field("name");
   return f ? f->value : std::string();
@@ -129,6 +137,41 @@ FixResult fixScene(const x3d::Scene& scene) {
     r.notes.add(rule(id).severity, file, n->place.line, n->place.column, msg, id).node = n->def;
   };
   auto editable = [&](const Node* n) { return n->scope == 0 && n->element && n->element->doc == scene.document.get(); };
+
+  // Renames the node's name (attribute, or the ProtoInstance's fieldValue).
+  auto rename = [&](const Node* n, const std::string& oldName, const std::string& newName) {
+    if (!n->fromProto) return ed.replace(n->element, "name", oldName, newName);
+    bool ok = false;
+    for (const xmlNode* fv = n->element->children; fv; fv = fv->next)
+      if (fv->type == XML_ELEMENT_NODE && nodeName(fv) == "fieldValue" && attribute(fv, "name").value_or("") == "name")
+        ok = ed.replace(fv, "value", oldName, newName);
+    return ok;
+  };
+  // Changes a DEF and every USE / ROUTE naming it.
+  auto redefine = [&](const Node* n, const std::string& oldDef, const std::string& newDef) {
+    if (newDef == oldDef) return;
+    if (defsInUse.count(newDef)) {
+      note("fix.skipped", n, "DEF '" + oldDef + "' not changed to '" + newDef + "': that DEF is already used");
+      return;
+    }
+    if (!ed.replace(n->element, "DEF", oldDef, newDef)) {
+      note("fix.skipped", n, "DEF '" + oldDef + "' could not be located in the text");
+      return;
+    }
+    defsInUse.erase(oldDef);
+    defsInUse.insert(newDef);
+    int refs = 0;
+    for (const xmlNode* e : elements)
+      for (const char* attr : {"USE", "fromNode", "toNode"})
+        if (attribute(e, attr).value_or("") == oldDef) refs += ed.replace(e, attr, oldDef, newDef);
+    ++r.redefined;
+    note("fix.applied", n,
+         "DEF '" + oldDef + "' -> '" + newDef + "' (" + std::to_string(refs) + " USE/ROUTE reference" +
+             (refs == 1 ? "" : "s") + " updated)");
+  };
+  auto endsWith = [](const std::string& s, const std::string& x) {
+    return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+  };
 
   for (const Node* h : findHumanoids(scene)) {
     std::vector<const Node*> joints;
@@ -173,49 +216,37 @@ FixResult fixScene(const x3d::Scene& scene) {
       const std::string oldName = nameOf(j), newName = finalName[j];
       // The name.
       if (newName != oldName) {
-        bool ok = false;
-        if (j->fromProto) {
-          for (const xmlNode* fv = j->element->children; fv; fv = fv->next)
-            if (fv->type == XML_ELEMENT_NODE && nodeName(fv) == "fieldValue" &&
-                attribute(fv, "name").value_or("") == "name")
-              ok = ed.replace(fv, "value", oldName, newName);
-        } else {
-          ok = ed.replace(j->element, "name", oldName, newName);
-        }
-        if (!ok) {
+        if (!rename(j, oldName, newName)) {
           note("fix.skipped", j, "'" + oldName + "' not renamed: its name attribute could not be located in the text");
           continue;
         }
         ++r.renamed;
         note("fix.applied", j, "renamed joint '" + oldName + "' to '" + newName + "'");
       }
-      // The DEF: prefix + the final name, when the DEF already was some prefix + the old name.
-      if (j->def.empty()) continue;
-      const std::string oldDef = j->def;
-      std::string newDef = oldDef;
-      if (oldDef.size() >= oldName.size() &&
-          oldDef.compare(oldDef.size() - oldName.size(), oldName.size(), oldName) == 0) {
-        newDef = prefix + newName;
-      }
-      if (newDef == oldDef) continue;
-      if (defsInUse.count(newDef)) {
-        note("fix.skipped", j, "DEF '" + oldDef + "' not changed to '" + newDef + "': that DEF is already used");
+      // The DEF: common prefix + the final name, when the DEF already was some prefix + the old name.
+      if (!j->def.empty() && endsWith(j->def, oldName)) redefine(j, j->def, prefix + newName);
+    }
+
+    // Segments with 1.x names (hanim.md §2.4): renamed like the joints, keeping their own DEF prefix.
+    std::vector<const Node*> segments;
+    collectSegments(h, segments, seen);
+    std::set<std::string> segmentNames;
+    for (const Node* g : segments) segmentNames.insert(nameOf(g));
+    for (const Node* g : segments) {
+      const std::string oldName = nameOf(g);
+      const std::string newName = segmentAlias(oldName);
+      if (newName.empty() || !editable(g)) continue;
+      if (segmentNames.count(newName)) {
+        note("fix.skipped", g,
+             "segment '" + oldName + "' not renamed to '" + newName + "': another segment has that name");
         continue;
       }
-      if (!ed.replace(j->element, "DEF", oldDef, newDef)) {
-        note("fix.skipped", j, "DEF '" + oldDef + "' could not be located in the text");
-        continue;
-      }
-      defsInUse.erase(oldDef);
-      defsInUse.insert(newDef);
-      int refs = 0;
-      for (const xmlNode* e : elements)
-        for (const char* attr : {"USE", "fromNode", "toNode"})
-          if (attribute(e, attr).value_or("") == oldDef) refs += ed.replace(e, attr, oldDef, newDef);
-      ++r.redefined;
-      note("fix.applied", j,
-           "DEF '" + oldDef + "' -> '" + newDef + "' (" + std::to_string(refs) + " USE/ROUTE reference" +
-               (refs == 1 ? "" : "s") + " updated)");
+      if (!rename(g, oldName, newName)) continue;
+      segmentNames.insert(newName);
+      ++r.renamed;
+      note("fix.applied", g, "renamed segment '" + oldName + "' to '" + newName + "'");
+      if (!g->def.empty() && endsWith(g->def, oldName))
+        redefine(g, g->def, g->def.substr(0, g->def.size() - oldName.size()) + newName);
     }
   }
   r.text = ed.result();

@@ -1,4 +1,4 @@
-// hanim-validate --fix: a corrected copy of an X3D file where fixing is mechanical — joint aliases
+// hanim-validate --fix: a corrected copy of an X3D file where fixing is mechanical — joint and segment aliases
 // renamed to their 2.0 names (with their DEFs and every USE and ROUTE naming those DEFs), and joint
 // DEF prefixes made the humanoid's common prefix (R3.4). Everything else stays byte for byte: the
 // edits replace attribute values in the source text, nothing is re-serialised.
@@ -16,7 +16,7 @@ namespace hanim::validate {
 
 struct FixResult {
   std::string text;   ///< the corrected file (== the input when nothing was fixable)
-  int renamed = 0;    ///< joints renamed from an alias
+  int renamed = 0;    ///< joints and segments renamed from an alias
   int redefined = 0;  ///< DEFs changed (each also rewrites the USEs and ROUTEs naming it)
   Diagnostics notes;  ///< fix.applied / fix.skipped notes, with places in the input
 };

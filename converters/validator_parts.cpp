@@ -34,6 +34,13 @@ bool endsWith(const std::string& s, const char* suffix) {
 
 }  // namespace
 
+std::string segmentAlias(const std::string& name) {
+  const SegmentTables& t = segmentTables();
+  if (t.jointOf.count(name)) return {};
+  auto a = t.alias.find(name);
+  return a == t.alias.end() ? std::string() : a->second;
+}
+
 void checkSegmentsAndSites(const Figure& f) {
   const SegmentTables& t = segmentTables();
   std::map<std::string, int> seen;

@@ -170,14 +170,18 @@ TEST(ValidatorCli, FixWritesACorrectedCopyNeverInPlace) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   ASSERT_TRUE(fileExists(out));
   EXPECT_EQ(readText(in), readText(src)) << "input untouched";
-  EXPECT_NE(r.err.find("48 joint(s) renamed"), std::string::npos) << r.err;
-  // the copy has no alias left and no new problem: same counts minus the 48 name.alias warnings
+  EXPECT_NE(r.err.find("96 name(s) renamed"), std::string::npos) << r.err;  // 48 joints + their 48 segments
+  // the copy has no alias left and no new problem: same counts minus the 48 name.alias and the 48
+  // segment.name warnings
   const RunResult again = validateRun({"--format", "json", out});
   const RunResult before = validateRun({"--format", "json", in});
   const json a = json::parse(again.out), b = json::parse(before.out);
-  for (const json& d : a["files"][0]["diagnostics"]) EXPECT_NE(d["rule"], "name.alias") << d.dump();
+  for (const json& d : a["files"][0]["diagnostics"]) {
+    EXPECT_NE(d["rule"], "name.alias") << d.dump();
+    EXPECT_NE(d["rule"], "segment.name") << d.dump();
+  }
   EXPECT_EQ(a["files"][0]["summary"]["errors"], 0);
-  EXPECT_EQ(a["files"][0]["summary"]["warnings"].get<int>(), b["files"][0]["summary"]["warnings"].get<int>() - 48);
+  EXPECT_EQ(a["files"][0]["summary"]["warnings"].get<int>(), b["files"][0]["summary"]["warnings"].get<int>() - 96);
   // the ROUTEs follow the renamed DEFs: the reader finds every ROUTE target (no x3d.route warning)
   for (const json& d : a["files"][0]["diagnostics"]) EXPECT_NE(d["rule"], "x3d.route") << d.dump();
   // an existing output is replaced only with --force
