@@ -14,8 +14,9 @@
 namespace hanim::x3d {
 namespace {
 
-// Containment tests allowed per polygon before falling back to a fan (~0.1 s of work).
-constexpr size_t kWorkBudget = 30'000'000;
+// Grid cells and containment tests allowed per polygon before falling back to a fan (about
+// 0.05 s of work on the project machine).
+constexpr size_t kWorkBudget = 10'000'000;
 
 struct Vec2 {
   double x, y;
@@ -53,11 +54,13 @@ class ReflexGrid {
   }
 
   /// Calls f(vertex) for every stored vertex in cells overlapping [a, b]; stops when f is true.
+  /// Adds the cells visited to `work`.
   template <class F>
-  bool any(Vec2 a, Vec2 b, F&& f) const {
+  bool any(Vec2 a, Vec2 b, size_t& work, F&& f) const {
     const int x0 = cx(a.x), x1 = cx(b.x), y0 = cy(a.y), y1 = cy(b.y);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
+        ++work;
         const size_t c = static_cast<size_t>(y) * nx_ + x;
         for (uint32_t k = start_[c]; k < start_[c + 1]; ++k)
           if (f(items_[k])) return true;
@@ -159,7 +162,7 @@ PolygonTriangulation triangulatePolygon(const std::vector<glm::dvec3>& polygon) 
     const Vec2 lo{std::min({pa.x, pb.x, pc.x}), std::min({pa.y, pb.y, pc.y})};
     const Vec2 hi{std::max({pa.x, pb.x, pc.x}), std::max({pa.y, pb.y, pc.y})};
     auto same = [](const Vec2& s, const Vec2& t) { return s.x == t.x && s.y == t.y; };
-    return !grid.any(lo, hi, [&](uint32_t r) {
+    return !grid.any(lo, hi, work, [&](uint32_t r) {
       ++work;
       if (!alive[r] || !reflex[r] || r == a || r == b || r == c) return false;
       const Vec2& q = p[r];

@@ -393,6 +393,28 @@ TEST(IndexedFaceSet, ThousandsOfBadFacesGiveTenWarningsAndOneNote) {
   EXPECT_NE(d.items.back().message.find("990 more"), std::string::npos);
 }
 
+TEST(IndexedFaceSet, HugeSelfIntersectingFaceIsFannedWithAWarning) {
+  // 10,000 random points as one face: no simple polygon, so ear clipping cannot finish within its
+  // budget; the face still becomes n - 2 triangles and the user is told.
+  PolygonInput in;
+  uint32_t seed = 12345;
+  auto next = [&] {  // a small LCG: the test does not depend on <random>'s distributions
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / double(1 << 24) * 2 - 1;
+  };
+  for (int i = 0; i < 10000; ++i) {
+    in.coords.push_back({next(), next(), 0});
+    in.coordIndex.push_back(i);
+  }
+  Diagnostics d;
+  const double t0 = threadSeconds();
+  const TriangleMesh m = indexedFaceSet(in, kPlace, d);
+  EXPECT_LT(threadSeconds() - t0, 2.0);
+  EXPECT_EQ(countRule(d, "x3d.geometry.triangulation"), 1u) << d.format();
+  EXPECT_LE(m.indices.size(), 3u * 9998);
+  EXPECT_GT(m.indices.size(), 3u * 9000);
+}
+
 TEST(IndexedFaceSet, EmptyInputGivesAnEmptyMesh) {
   Diagnostics d;
   PolygonInput in;
