@@ -1,6 +1,7 @@
 // The X3D polygon nodes' index conventions (ISO/IEC 19775-1, 13.3 Rendering and 11.4 Geometry3D)
 // turned into corner lists for the shared back end (geometry_builder.h). Each front end checks its
-// indices here, so the back end only sees valid ones: a face with a bad index is skipped, an
+// indices here, so the back end only sees valid ones: a face with a bad coordinate index is
+// skipped, a bad attribute index costs only that corner its attribute (a fallback value), an
 // attribute whose index list has the wrong length is dropped — with a warning, never a throw.
 #include "converters/geometry_builder.h"
 
