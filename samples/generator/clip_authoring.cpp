@@ -114,7 +114,9 @@ double placeFoot(const std::vector<JointDef>& joints, const BodyProportions& bod
   const double l1 = glm::length(cKnee - cHip), l2 = glm::length(cAnkle - cKnee);
   const SolePoints sole = solePoints(body, left);
   const glm::dquat footWorld = rotY(target.yaw) * rotX(target.pitch);
-  const glm::dvec3 ankleWanted = target.pivotWorld + footWorld * (cAnkle - solePointRest(sole, target.pivot));
+  const glm::dvec3 pivotRest =
+      target.pivot == FootTarget::Pivot::BallJoint ? joints[size_t(toe)].center : solePointRest(sole, target.pivot);
+  const glm::dvec3 ankleWanted = target.pivotWorld + footWorld * (cAnkle - pivotRest);
   // The rest leg is not exactly straight and vertical: solve for the direction from hip to
   // ankle relative to the rest direction.
   const glm::dvec3 restDir = glm::normalize(cAnkle - cHip);

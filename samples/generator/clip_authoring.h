@@ -54,7 +54,9 @@ double smoothstep(double x);
 /// `pitch` degrees (positive: heel up, toes down), rigidly about one of its sole points, which is
 /// placed at `pivotWorld`. `toePitch` is the toes' own pitch in the world (0 = flat).
 struct FootTarget {
-  enum class Pivot { Heel, Ball, Toe } pivot = Pivot::Ball;
+  /// The point the foot turns about: a sole point, or the centre of the ball-of-foot joint
+  /// (metatarsophalangeal_2), about which the foot rolls onto the toes while they stay flat.
+  enum class Pivot { Heel, Ball, Toe, BallJoint } pivot = Pivot::Ball;
   glm::dvec3 pivotWorld{0.0};
   double yaw = 0.0;
   double pitch = 0.0;

@@ -6,6 +6,7 @@
 // sinking); the angles above are what comes out (README lists the measured ranges).
 #include "samples/generator/clip_library.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,8 +41,7 @@ ClipDef mirrorClip(const ClipDef& c, const std::string& name, const std::string&
 }
 
 void requireReached(double miss, const std::string& clip) {
-  if (miss > 1e-3)
-    throw std::logic_error(clip + ": a planted foot misses its place by " + std::to_string(miss) + " m");
+  if (miss > 1e-3) throw std::logic_error(clip + ": a planted foot misses its place by " + std::to_string(miss) + " m");
 }
 
 // A foot planted at its default place, optionally turned about the root's vertical axis.
@@ -66,6 +66,8 @@ FootTarget gaitFoot(const std::vector<JointDef>& joints, const BodyProportions& 
   const SolePoints sole = solePoints(body, left);
   const double toBall = sole.ball.z - sole.heel.z;
   const glm::dvec3 ankleRest = joints[size_t(findJoint(joints, std::string(left ? "l_" : "r_") + "talocrural"))].center;
+  const glm::dvec3 ballJoint =
+      joints[size_t(findJoint(joints, std::string(left ? "l_" : "r_") + "metatarsophalangeal_2"))].center;
   FootTarget t;
   if (psi < g.stance) {
     if (psi < g.heelRise) {
@@ -74,8 +76,8 @@ FootTarget gaitFoot(const std::vector<JointDef>& joints, const BodyProportions& 
       t.pitch = -g.pitchStrike * (1.0 - smoothstep(psi / g.heelFlat));
       t.toePitch = t.pitch;
     } else {
-      t.pivot = FootTarget::Pivot::Ball;
-      t.pivotWorld = {sole.ball.x, 0.0, heelZ + toBall};
+      t.pivot = FootTarget::Pivot::BallJoint;
+      t.pivotWorld = {ballJoint.x, ballJoint.y, heelZ + toBall};
       t.pitch = g.pitchOff * smoothstep((psi - g.heelRise) / (g.stance - g.heelRise));
       t.toePitch = 0.0;
     }
@@ -83,15 +85,17 @@ FootTarget gaitFoot(const std::vector<JointDef>& joints, const BodyProportions& 
   }
   // Swing: the ankle travels on a cycloid-like path from toe off to the next heel strike.
   const double s = (psi - g.stance) / (1.0 - g.stance);
-  const glm::dvec3 a0 = glm::dvec3(sole.ball.x, 0.0, heelZ + toBall) + rotX(g.pitchOff) * (ankleRest - sole.ball);
+  const glm::dvec3 a0 =
+      glm::dvec3(ballJoint.x, ballJoint.y, heelZ + toBall) + rotX(g.pitchOff) * (ankleRest - ballJoint);
   const glm::dvec3 a1 = glm::dvec3(sole.heel.x, 0.0, heelZ + stride) + rotX(-g.pitchStrike) * (ankleRest - sole.heel);
   // Hermite ease: leaves at about the body's speed, arrives gently for the heel strike.
   const double m0 = 0.7, m1 = 0.15;
   const double e = (s * s * s - 2 * s * s + s) * m0 + (-2 * s * s * s + 3 * s * s) + (s * s * s - s * s) * m1;
   glm::dvec3 ankle = a0 + (a1 - a0) * e;
   ankle.y += g.clearance * std::pow(std::sin(M_PI * s), 1.5);
-  t.pitch = g.pitchOff + (-g.pitchStrike - g.pitchOff) * smoothstep((s - 0.1) / 0.85);
-  t.toePitch = t.pitch * smoothstep(s / 0.35);
+  t.pitch = g.pitchOff + (-g.pitchStrike - g.pitchOff) * smoothstep((s - 0.05) / 0.8);
+  // The toes stay level while the foot is still pointing down, then line up with it.
+  t.toePitch = std::min(0.0, t.pitch);
   t.pivot = FootTarget::Pivot::Ball;
   t.pivotWorld = ankle - rotX(t.pitch) * (ankleRest - sole.ball);
   return t;
@@ -126,6 +130,11 @@ Pose gaitPose(const std::vector<JointDef>& joints, const BodyProportions& body, 
     const double psi = lambda - landing;
     const double heelZ = w.stride * (offset + landing) + w.heelAhead;
     requireReached(placeFoot(joints, body, left, gaitFoot(joints, body, left, psi, heelZ, w.stride, g.feet), p), clip);
+    const SolePoints sole = worldSole(joints, body, left, p);
+    if (std::min({sole.heel.y, sole.ball.y, sole.toe.y}) < -0.002)
+      throw std::logic_error(clip + ": a foot goes below the floor at phase " + std::to_string(phi) + " (heel " +
+                             std::to_string(sole.heel.y) + ", ball " + std::to_string(sole.ball.y) + ", toe " +
+                             std::to_string(sole.toe.y) + ")");
     // The arm swings against the leg of its side: forward while that leg is back.
     const std::string s = left ? "l_" : "r_";
     const double swing = std::cos(kTwoPi * (psi - 0.5 - 0.04));
@@ -202,7 +211,7 @@ std::vector<ClipDef> runClips(const std::vector<JointDef>& joints, const BodyPro
   g.w.bob = 0.030;
   g.w.heelAhead = 0.10;
   g.w.drop = 0.045;
-  g.feet = {0.36, 0.05, 0.16, 8.0, 55.0, 0.20};
+  g.feet = {0.36, 0.04, 0.07, 5.0, 55.0, 0.20};  // forefoot running: the heel lifts early
   g.lean = 8.0;
   g.elbowSwing = 0.12;
   g.bobPhase = 0.18;
@@ -286,8 +295,10 @@ ClipDef jumpClip(const std::vector<JointDef>& joints, const BodyProportions& bod
   const EaseCurve armFlex(
       {{0.0, 0.0}, {0.30, -45.0}, {0.42, 150.0}, {0.52, 160.0}, {0.64, 60.0}, {0.74, 20.0}, {1.0, 0.0}});
   const EaseCurve lean({{0.0, 0.0}, {0.30, 28.0}, {0.42, 0.0}, {0.52, -4.0}, {0.62, 5.0}, {0.72, 22.0}, {1.0, 0.0}});
+  const EaseCurve envelope({{0.0, 0.0}, {0.2, 1.0}, {0.85, 1.0}, {1.0, 0.0}});
   return sampleClip("jump", 1.8, 46, "crouch, jump straight up, land softly and stand up", [&](double u) {
     Pose p;
+    const double env = envelope(u);
     p.rootTranslation = {0.0, rootY(u), -0.35 * std::max(0.0, -rootY(u))};
     p.rotations["humanoid_root"] = rotX(lean(u));
     p.rotations["vl5"] = rotX(0.3 * lean(u));
@@ -306,8 +317,8 @@ ClipDef jumpClip(const std::vector<JointDef>& joints, const BodyProportions& bod
       placeFoot(joints, body, left, t, p);
       const std::string s = left ? "l_" : "r_";
       const double sign = left ? 1.0 : -1.0;
-      p.rotations[s + "shoulder"] = glm::normalize(rotZ(sign * 6.0) * rotX(-armFlex(u)));
-      p.rotations[s + "elbow"] = rotX(-(10.0 + 0.1 * std::fabs(armFlex(u))));
+      p.rotations[s + "shoulder"] = glm::normalize(rotZ(sign * 6.0 * env) * rotX(-armFlex(u)));
+      p.rotations[s + "elbow"] = rotX(-(10.0 * env + 0.1 * std::fabs(armFlex(u))));
     }
     return p;
   });
@@ -420,7 +431,7 @@ ClipDef armCirclesClip() {
 ClipDef sideBendClip(bool left) {
   const EaseCurve bend({{0.0, 0.0}, {0.40, 1.0}, {0.60, 1.0}, {1.0, 0.0}});
   const double sign = left ? 1.0 : -1.0;  // bending towards +X (the left) is a negative turn about Z
-  const std::string up = left ? "r_" : "l_", down = left ? "l_" : "r_";
+  const std::string up = left ? "r_" : "l_";
   return sampleClip(std::string("side_bend_") + (left ? "left" : "right"), 2.4, 37,
                     std::string("bend the trunk to the ") + (left ? "left" : "right") + ", the other arm over the head",
                     [=](double u) {
@@ -431,9 +442,9 @@ ClipDef sideBendClip(bool left) {
                       p.rotations["vl1"] = rotZ(-sign * 5.0 * b);
                       p.rotations["vt10"] = rotZ(-sign * 4.0 * b);
                       p.rotations["skullbase"] = rotZ(sign * 8.0 * b);
-                      p.rotations[up + "shoulder"] = rotZ(sign * 160.0 * b);
+                      // The far arm abducts over the head (a negative turn about Z for the right arm).
+                      p.rotations[up + "shoulder"] = rotZ(-sign * 160.0 * b);
                       p.rotations[up + "elbow"] = rotX(-20.0 * b);
-                      p.rotations[down + "shoulder"] = rotZ(-sign * 10.0 * b);
                       return p;
                     });
 }

@@ -32,8 +32,8 @@ std::string v3(const glm::dvec3& v) {
 }
 
 // A closed tapered capsule from a (radius ra) to b (radius rb), flattened by `flat` across the
-// body's X axis, as an IndexedFaceSet with per-vertex normals (smooth shading).
-std::string capsule(const glm::dvec3& a, const glm::dvec3& b, double ra, double rb, double flatX) {
+// body's Z axis (depth), as an IndexedFaceSet with per-vertex normals (smooth shading).
+std::string capsule(const glm::dvec3& a, const glm::dvec3& b, double ra, double rb, double flatZ) {
   const int around = 16, rings = 4;
   const glm::dvec3 axis = glm::normalize(b - a);
   glm::dvec3 u = glm::normalize(glm::cross(axis, std::fabs(axis.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0)));
@@ -50,10 +50,10 @@ std::string capsule(const glm::dvec3& a, const glm::dvec3& b, double ra, double 
         const double t = 2.0 * M_PI * k / around;
         glm::dvec3 dir = std::cos(phi) * (std::cos(t) * u + std::sin(t) * w) + std::sin(phi) * axis;
         glm::dvec3 p = c + dir * rad;
-        p.x = c.x + (p.x - c.x) * flatX;
+        p.z = c.z + (p.z - c.z) * flatZ;
         pts.push_back(p);
         glm::dvec3 n = dir;
-        n.x /= flatX;
+        n.z /= flatZ;
         nor.push_back(glm::normalize(n));
       }
     }
@@ -138,12 +138,18 @@ std::map<int, std::string> buildSegmentShapes(const std::vector<JointDef>& joint
   const double hipY = p.hipHeight * H;
   primitive("humanoid_root", {0, hipY + 0.01 * H, -0.01 * H}, {1.0, 0.55, 0.7},
             "<Sphere radius='" + formatNumber(0.06 * H, 4) + "'/>", trousers);
-  primitive("sacroiliac", {0, hipY + 0.03 * H, -0.012 * H}, {1.0, 1.0, 1.0},
-            "<Box size='" + v3(glm::dvec3(2 * p.hipsHalfWidth, 0.09, 2 * p.hipsDepth) * H) + "'/>", trousers);
-  capsuleShape("vl5", {0, c("vl5").y + 0.01 * H, -0.01 * H}, {0, c("skullbase").y - 0.075 * H, -0.01 * H},
-               p.waistHalfWidth * H, p.chestHalfWidth * H, 1.0, shirt);
-  primitive("skullbase", c("skullbase") + glm::dvec3(0, 0.05 * H, 0.008 * H), {0.9, 1.12, 1.0},
-            "<Sphere radius='" + formatNumber(p.headRadius * H * 1.05, 4) + "'/>", skin);
+  // Pelvis: a capsule across the hips; trunk: a capsule from the waist to below the chin, both
+  // flattened front to back.
+  const double pelvisR = 0.060 * H;
+  capsuleShape("sacroiliac", {-(p.hipsHalfWidth * H - pelvisR), hipY + 0.025 * H, -0.010 * H},
+               {p.hipsHalfWidth * H - pelvisR, hipY + 0.025 * H, -0.010 * H}, pelvisR, pelvisR, 0.75, trousers);
+  const double chestR = p.chestHalfWidth * H * 0.9;
+  capsuleShape("vl5", {0, c("vl5").y + 0.02 * H, -0.012 * H}, {0, p.shoulderHeight * H - 0.045 * H, -0.012 * H},
+               p.waistHalfWidth * H, chestR, 0.62, shirt);
+  // Neck and head as one tapered capsule whose top is the stature exactly.
+  const double headR = p.headRadius * H * 1.08;
+  capsuleShape("skullbase", {0, p.shoulderHeight * H + 0.02 * H, -0.012 * H}, {0, H - headR, 0.004 * H}, 0.030 * H,
+               headR, 1.0, skin);
   for (int side = 0; side < 2; ++side) {
     const std::string s = side == 0 ? "l_" : "r_";
     capsuleShape(s + "hip", c(s + "hip"), c(s + "knee"), p.thighRadius * H, p.calfRadius * 1.1 * H, 1.0, trousers);
