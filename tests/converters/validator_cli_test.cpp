@@ -14,7 +14,7 @@ using nlohmann::json;
 namespace {
 
 std::string tool() {
-  for (const std::string p : {std::string(HANIM_BINARY_DIR) + "/converters/hanim-validate",
+  for (const std::string& p : {std::string(HANIM_BINARY_DIR) + "/converters/hanim-validate",
                               std::string(HANIM_BINARY_DIR) + "/hanim-validate"})
     if (fileExists(p)) return p;
   return {};
