@@ -61,8 +61,11 @@ TEST(ValidatorOgre, TestModelBindRotationsAreFlagged) {
   }
   // composite l_shoulder: cos(a/2) = cos(10)cos(45) - (sin10 * -y).(sin45 * z) = 0.696364 -> a = 2 acos(0.696364)
   // = 91.728 deg
-  for (const Diagnostic& d : rot)
-    if (d.node == "l_shoulder") EXPECT_NE(d.message.find("91.73 degrees"), std::string::npos) << d.message;
+  for (const Diagnostic& d : rot) {
+    if (d.node == "l_shoulder") {
+      EXPECT_NE(d.message.find("91.73 degrees"), std::string::npos) << d.message;
+    }
+  }
   // its clips translate only the root (R3.7 allows that)
   EXPECT_TRUE(withRule(r, "anim.translation").empty()) << dump(r);
   // the bones are standard and their parents right (vl5 stands in for the absent spine and clavicles)
