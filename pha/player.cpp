@@ -264,6 +264,8 @@ void Player::buildBoundaries() {
         info.origin = given > 0.0 ? TransitionOrigin::Given : TransitionOrigin::None;
       }
       bd.weight = settings_.weight;
+      if (decided && decided->weightFunction >= 0 && decided->weightFunction <= 3)
+        bd.weight = WeightFunction(decided->weightFunction);  // the call's weight="..." (R7.6 extension)
       if (decided && decided->call < settings_.callWeights.size() && settings_.callWeights[decided->call])
         bd.weight = *settings_.callWeights[decided->call];
       info.weight = bd.weight;

@@ -33,8 +33,9 @@ struct PlayerSettings {
   std::optional<BlendMode> mode;
   /// R7.6 default weight function of the program (configuration / --weight).
   WeightFunction weight = WeightFunction::Cosine;
-  /// Per-call override (the `weight="cubic"` attribute on `call`, Extension): indexed like
-  /// Timeline::calls, applies to the transition that call decides; empty or nullopt = `weight`.
+  /// Per-call override, indexed like Timeline::calls, for the transition that call decides; wins
+  /// over Transition::weightFunction (the call's own `weight="cubic"`, R7.6 extension, which in
+  /// turn wins over `weight`). Empty or nullopt = no override.
   std::vector<std::optional<WeightFunction>> callWeights;
   /// R7.7 rotation NLERP/SLERP and translation linear/spline (also used for blending, D7.7).
   Interpolation interpolation;

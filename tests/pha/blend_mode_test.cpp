@@ -102,6 +102,13 @@ TEST(BlendMode, Mode2AcrossTheJointD7_5) {
   // Linear weights at t = 0.85: peak 0.25 -> 11.25 * 0.25 = 2.8125 deg.
   Player lin(f.tl, f.s, slerpSettings(WeightFunction::Linear));
   EXPECT_NEAR(f.at(lin, 0.85), 2.8125, 2e-3);
+  // Per call (weight="cubic" on the call, R7.6 extension): cubic(0.25) = 0.15625 ->
+  // 11.25 * 0.15625 = 1.7578 deg, whatever the program default.
+  Timeline perCall = f.tl;
+  perCall.instances[0].transition.weightFunction = int8_t(WeightFunction::Cubic);
+  Player cubic(perCall, f.s, slerpSettings(WeightFunction::Linear));
+  EXPECT_EQ(cubic.transitions()[0].weight, WeightFunction::Cubic);
+  EXPECT_NEAR(f.at(cubic, 0.85), 1.7578, 2e-3);
 }
 
 // Mode 1: window [0.6, 1.0]; at t = 0.7 (x = 0.25): transition 22.5 deg weighted 0.1464466 ->
