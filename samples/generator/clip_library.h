@@ -11,7 +11,7 @@ namespace hanim::samples {
 
 /// The style of a walk (sizes for the 1.65 m clip skeleton).
 struct WalkStyle {
-  double stride = 1.24;           ///< metres per full cycle (two steps)
+  double stride = 1.12;           ///< metres per full cycle (two steps)
   double cycle = 1.10;            ///< seconds per full cycle; each half clip lasts cycle / 2
   double armSwing = 20.0;         ///< shoulder flexion amplitude, degrees (+ forward / - back)
   double elbow = 18.0;            ///< mean elbow flexion, degrees
@@ -20,9 +20,9 @@ struct WalkStyle {
   double bob = 0.012;             ///< root bob amplitude, metres (peak to mean)
   double heelStrikePitch = 14.0;  ///< foot angle (toes up) at heel strike, degrees
   double toeOffPitch = 48.0;      ///< foot angle (heel up) at toe off, degrees
-  double clearance = 0.04;        ///< extra ankle lift in mid swing, metres
+  double clearance = 0.03;        ///< extra ankle lift in mid swing, metres
   double stanceFraction = 0.62;   ///< share of the cycle a foot is on the ground (0.5..0.7 walks)
-  double heelAhead = 0.225;       ///< heel ahead of the root at heel strike, metres
+  double heelAhead = 0.215;       ///< heel ahead of the root at heel strike, metres
   double drop = 0.025;            ///< mean root lowering against the straight-legged default pose
 };
 WalkStyle normalWalk();
