@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <string>
 
@@ -171,6 +172,7 @@ TEST(SampleClips, WalkStanceFootDoesNotSlideAndNoFootSinks) {
         for (const char* side : {"l_", "r_"})
           for (const SolePoint& s : sole(f, side)) lowest = std::min(lowest, world(model, f, s).y);
       }
+      std::printf("  %s %s: stance ball drift %.4f m, lowest sole point %.4f m\n", file, name, drift, lowest);
       EXPECT_LT(drift, 0.02);
       EXPECT_GT(lowest, -0.005) << "a foot sinks into the floor";
       EXPECT_LT(lowest, 0.005) << "both feet in the air in a walk";
