@@ -20,6 +20,7 @@
 #include <vtkTexture.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 

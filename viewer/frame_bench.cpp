@@ -27,6 +27,7 @@ BenchStats runBench(Viewer& viewer, int frames) {
     s.pose.push_back(t.pose);
     s.skin.push_back(t.skin);
     s.render.push_back(t.render);
+    s.renderCpu.push_back(t.renderCpu);
     s.total.push_back(total);
   }
   return s;
@@ -58,6 +59,7 @@ std::string formatBench(const BenchStats& s, Viewer& viewer) {
   out += row("sampling + blending + FK", s.pose);
   out += row("CPU skinning", s.skin);
   out += row("render (until GPU done)", s.render);
+  out += row("render, process CPU time", s.renderCpu);
   out += row("whole frame", s.total);
   std::vector<double> t = s.total;
   std::sort(t.begin(), t.end());

@@ -10,7 +10,7 @@ class Viewer;
 
 struct BenchStats {
   /// Per-frame milliseconds, one entry per measured frame.
-  std::vector<double> pose, skin, render, total;
+  std::vector<double> pose, skin, render, renderCpu, total;
   size_t vertices = 0, figures = 0;
   int width = 0, height = 0;
 };

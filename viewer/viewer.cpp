@@ -9,7 +9,7 @@
 #include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkLightKit.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPNGWriter.h>
@@ -28,6 +28,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 
@@ -37,6 +39,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double cpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 constexpr double kTurnStepDeg = 15.0;   // J/L, K/O
 constexpr double kOrbitStepDeg = 10.0;  // Left/Right
@@ -109,10 +116,21 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
   renderer_->GradientBackgroundOn();
   renderer_->SetBackground(0.93, 0.94, 0.96);  // bottom
   renderer_->SetBackground2(0.62, 0.7, 0.82);  // top
-  // soft lighting: a key, fill, back and head light (vtkLightKit's balanced defaults)
-  vtkNew<vtkLightKit> lights;
-  lights->SetKeyLightIntensity(0.85);
-  lights->AddLightsToRenderer(renderer_);
+  // soft lighting with two lights: a warm key light above the camera's left and a weaker camera
+  // headlight as fill. (vtkLightKit's four lights cost ~30 % more render time on llvmpipe.)
+  renderer_->AutomaticLightCreationOff();
+  vtkNew<vtkLight> key;
+  key->SetLightTypeToCameraLight();
+  key->SetPosition(-0.6, 1.0, 1.0);  // camera frame: left, up, towards the viewer
+  key->SetFocalPoint(0, 0, 0);
+  key->SetColor(1.0, 0.97, 0.92);
+  key->SetIntensity(0.8);
+  renderer_->AddLight(key);
+  vtkNew<vtkLight> fill;
+  fill->SetLightTypeToHeadlight();
+  fill->SetColor(0.9, 0.93, 1.0);
+  fill->SetIntensity(0.45);
+  renderer_->AddLight(fill);
   renderer_->AddActor(groundActor(false));
   renderer_->AddActor(groundActor(true));
 
@@ -309,9 +327,11 @@ std::string Viewer::hudText() const {
 void Viewer::render() {
   renderer_->ResetCameraClippingRange();
   const auto t0 = Clock::now();
+  const double c0 = cpuMs();
   window_->Render();
   window_->WaitForCompletion();
   times_.render = msSince(t0);
+  times_.renderCpu = cpuMs() - c0;
 }
 
 void Viewer::tick(double wallSeconds) {

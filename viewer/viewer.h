@@ -64,6 +64,9 @@ struct FrameTimes {
   double pose = 0.0;    ///< sampling + blending + forward kinematics + skinning matrices, all figures
   double skin = 0.0;    ///< CPU skinning into the drawn arrays, all figures
   double render = 0.0;  ///< Render() until the GPU finished (WaitForCompletion)
+  /// Process CPU time of that render, all threads (llvmpipe rasterises in this process's
+  /// threads): on a contended machine this, not the wall time, shows the work done.
+  double renderCpu = 0.0;
 };
 
 class Viewer {
