@@ -12,7 +12,9 @@ struct SampleFile {
 };
 
 /// All sample files: humanoids/Mira.x3d, humanoids/Tomas.x3d, the clip files under programs/,
-/// programs/morning/Exercise.pha, programs/dance/Dance.pha and programs/resources.cfg.
+/// programs/morning/{Exercise,Warm_Up,Stretches}.pha, programs/dance/Dance.pha and
+/// programs/resources.cfg, in a fixed order. Throws std::logic_error if the clip data breaks
+/// its own checks (a planted foot that misses its place, a foot below the floor).
 std::vector<SampleFile> generateSamples();
 
 }  // namespace hanim::samples
