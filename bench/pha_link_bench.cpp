@@ -8,8 +8,8 @@
 #include "pha/loader.h"
 
 #include <benchmark/benchmark.h>
-#include <glm/gtc/quaternion.hpp>
 #include <malloc.h>
+#include <glm/gtc/quaternion.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -87,7 +87,8 @@ void BM_LinkAndFlatten(benchmark::State& state) {
     Diagnostics d;
     const size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;  // heap + mmap-ed blocks
     std::optional<Timeline> tl = link(p, {}, d);
-    heap = mallinfo2().uordblks + mallinfo2().hblkhd - before;  // what the Timeline keeps (the linker's scratch is freed)
+    heap =
+        mallinfo2().uordblks + mallinfo2().hblkhd - before;  // what the Timeline keeps (the linker's scratch is freed)
     if (!tl) state.SkipWithError(d.format().c_str());
     instances = tl ? tl->instances.size() : 0;
     benchmark::DoNotOptimize(tl);

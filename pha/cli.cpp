@@ -2,10 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <map>
 #include <ostream>
-#include <sys/stat.h>
 
 #if defined(HANIM_PHA_WITH_X3D)
 #include "converters/x3d_to_ogre.h"
@@ -78,7 +78,9 @@ bool parseProgramOption(const std::vector<std::string>& args, size_t& i, Program
     o.limits.maxClipInstances = parseLimit(a, value());
   } else if (a == "--max-depth") {
     const uint64_t v = parseLimit(a, value());
-    if (v > 1'000'000) throw UsageError("--max-depth must be at most 1000000");
+    // The expansion recurses once per level (a few hundred bytes of stack each): 10,000 levels
+    // stay far below the default 8 MB stack.
+    if (v > 10'000) throw UsageError("--max-depth must be at most 10000");
     o.limits.maxDepth = uint32_t(v);
   } else if (a == "--format") {
     const std::string v = value();
@@ -99,7 +101,7 @@ std::string programOptionsHelp() {
          "  --procedure NAME   the entry procedure of FILE's module (default: main)\n"
          "  --mode 1|2|3       blend mode (R7.4; default: the configuration's transition, else 2)\n"
          "  --max-clips N      most clip instances the program may expand to (default 1000000)\n"
-         "  --max-depth N      deepest procedure nesting (default 256)\n"
+         "  --max-depth N      deepest procedure nesting (default 256, at most 10000)\n"
          "  --format text|json diagnostics as FILE:LINE:COL lines on stderr (text) or JSON on stdout\n";
 }
 
@@ -164,7 +166,9 @@ std::string diagnosticsJson(const Diagnostics& d) {
     if (!x.suggestion.empty()) e["suggestion"] = x.suggestion;
     j["diagnostics"].push_back(e);
   }
-  j["summary"] = {{"errors", d.count(Severity::Error)}, {"warnings", d.count(Severity::Warning)}, {"notes", d.count(Severity::Note)}};
+  j["summary"] = {{"errors", d.count(Severity::Error)},
+                  {"warnings", d.count(Severity::Warning)},
+                  {"notes", d.count(Severity::Note)}};
   return j.dump() + "\n";
 }
 

@@ -34,7 +34,7 @@ struct Subcommand {
   std::string usage;    ///< arguments after the name, e.g. "FILE.pha [--root DIR] [--json]"
   std::string summary;  ///< one line for `pha --help`
   std::function<int(const std::vector<std::string>& args)> run;
-  std::string help;     ///< optional: the options, one per line, for `pha NAME --help`
+  std::string help;  ///< optional: the options, one per line, for `pha NAME --help`
 };
 
 /// Adds a subcommand (names are unique; a second registration of a name replaces the first).
@@ -47,19 +47,19 @@ const Subcommand* findSubcommand(const std::string& name);
 
 /// A usage error: bad or missing option (exit status 2).
 class UsageError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
 /// The options every subcommand that reads a PHA program shares.
 struct ProgramOptions {
-  std::string file;                  ///< FILE.pha; "" = the `file` of the configuration
-  std::string root;                  ///< --root DIR; "" = configuration rootDir, else FILE's folder
-  std::string config;                ///< --config FILE; "" = pha.config.xml beside FILE when it exists
-  std::string procedure = "main";    ///< --procedure NAME (R4.7)
-  int mode = 0;                      ///< --mode 1|2|3; 0 = the configuration's transition, else 2
-  LinkLimits limits;                 ///< --max-clips N, --max-depth N
-  bool jsonDiagnostics = false;      ///< --format json: diagnostics as JSON on stdout
+  std::string file;                ///< FILE.pha; "" = the `file` of the configuration
+  std::string root;                ///< --root DIR; "" = configuration rootDir, else FILE's folder
+  std::string config;              ///< --config FILE; "" = pha.config.xml beside FILE when it exists
+  std::string procedure = "main";  ///< --procedure NAME (R4.7)
+  int mode = 0;                    ///< --mode 1|2|3; 0 = the configuration's transition, else 2
+  LinkLimits limits;               ///< --max-clips N, --max-depth N
+  bool jsonDiagnostics = false;    ///< --format json: diagnostics as JSON on stdout
 };
 
 /// If args[i] is one of the shared options (--root, --config, --procedure, --mode, --max-clips,
@@ -71,11 +71,11 @@ std::string programOptionsHelp();
 
 /// A loaded and linked program.
 struct Linked {
-  int status = 0;                   ///< 0 ok, 1 input problems (errors printed), 2 unreadable input
-  Config config;                    ///< the configuration used (path "" when none)
-  Program program;                  ///< every module and clip file read
-  std::optional<Timeline> timeline; ///< set when status == 0 and the entry procedure exists
-  Diagnostics diagnostics;          ///< everything reported (already printed unless asked not to)
+  int status = 0;                    ///< 0 ok, 1 input problems (errors printed), 2 unreadable input
+  Config config;                     ///< the configuration used (path "" when none)
+  Program program;                   ///< every module and clip file read
+  std::optional<Timeline> timeline;  ///< set when status == 0 and the entry procedure exists
+  Diagnostics diagnostics;           ///< everything reported (already printed unless asked not to)
 };
 
 /// Reads the configuration, loads and links (requireEntry: whether a missing entry procedure is an

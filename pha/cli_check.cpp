@@ -19,8 +19,8 @@ int runCheck(const std::vector<std::string>& args) {
     std::cout << l.program.entryFile << ": ok: " << l.program.modules.size() << " module(s), "
               << l.program.clipFiles.size() << " clip file(s)";
     if (l.timeline)
-      std::cout << ", " << l.timeline->module << "." << l.timeline->procedure << " plays " << l.timeline->instances.size()
-                << " clip(s) in " << l.timeline->seconds << " s";
+      std::cout << ", " << l.timeline->module << "." << l.timeline->procedure << " plays "
+                << l.timeline->instances.size() << " clip(s) in " << l.timeline->seconds << " s";
     std::cout << "\n";
   }
   return l.status;

@@ -26,10 +26,10 @@ int runTimeline(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool registered = registerSubcommand(
-    {"timeline", "FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]",
-     "link a program and print its flat timeline (a table, or JSON with --json)", runTimeline,
-     "  --json             the timeline as JSON (architecture.md §5)\n" + programOptionsHelp()});
+const bool registered =
+    registerSubcommand({"timeline", "FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]",
+                        "link a program and print its flat timeline (a table, or JSON with --json)", runTimeline,
+                        "  --json             the timeline as JSON (architecture.md §5)\n" + programOptionsHelp()});
 
 }  // namespace
 }  // namespace hanim::pha::cli

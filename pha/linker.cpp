@@ -2,9 +2,10 @@
 
 #include "pha/names.h"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cmath>
-#include <sys/stat.h>
+#include <cstdio>
 #include <unordered_map>
 
 namespace hanim::pha {
@@ -60,7 +61,7 @@ double bodyTicks(const std::vector<Step>& steps) {
 }
 
 class Linker {
-public:
+ public:
   Linker(const Program& p, const LinkOptions& o, Diagnostics& d) : p_(p), o_(o), d_(d) {
     for (uint32_t m = 0; m < p_.modules.size(); ++m) {
       base_.push_back(uint32_t(procOf_.size()));
@@ -101,7 +102,7 @@ public:
     return build(entryId);
   }
 
-private:
+ private:
   // ---- name resolution (R4.11, D4.1, D4.6, D4.10, R4.7) ----
 
   struct Candidate {
@@ -152,7 +153,8 @@ private:
     for (size_t k = 0; k < mod.loads.size(); ++k) {
       const uint32_t f = p_.loadTargets[m][k];
       if (f == kMissing || !p_.clipFiles[f].data) continue;
-      for (const Clip& c : p_.clipFiles[f].data->clips) r.push_back(c.name), r.push_back(mod.loads[k].src + "." + c.name);
+      for (const Clip& c : p_.clipFiles[f].data->clips)
+        r.push_back(c.name), r.push_back(mod.loads[k].src + "." + c.name);
     }
     return r;
   }
@@ -211,8 +213,10 @@ private:
     if (found.size() > 1) {
       std::string list;
       for (size_t i = 0; i < found.size(); ++i) list += (i ? ", " : "") + found[i].qualified;
-      error(call.where, "'" + name + "' is ambiguous in module '" + mod.dottedName + "': it names " + list +
-                            "; write the qualified name, e.g. '" + found.front().qualified + "'", "R4.11");
+      error(call.where,
+            "'" + name + "' is ambiguous in module '" + mod.dottedName + "': it names " + list +
+                "; write the qualified name, e.g. '" + found.front().qualified + "'",
+            "R4.11");
       for (const Candidate& c : found) {
         if (c.callee.kind == Callee::Procedure) {
           const Procedure& pr = p_.modules[c.callee.a].procedures[c.callee.b];
@@ -225,7 +229,9 @@ private:
       return {};
     }
     if (namesMain) {
-      error(call.where, "'" + name + "' cannot be called: 'main' runs when its module is opened and is not visible to calls", "R4.7");
+      error(call.where,
+            "'" + name + "' cannot be called: 'main' runs when its module is opened and is not visible to calls",
+            "R4.7");
       return {};
     }
     if (incomplete) return {};  // the load/include error already explains it
@@ -246,8 +252,9 @@ private:
           }
         }
         if (known) {
-          error(call.where, "'" + name + "': module '" + prefix + "' is not loaded or included by '" + mod.dottedName +
-                                "'; a qualified name must name a module the caller loads or includes (or the caller itself)",
+          error(call.where,
+                "'" + name + "': module '" + prefix + "' is not loaded or included by '" + mod.dottedName +
+                    "'; a qualified name must name a module the caller loads or includes (or the caller itself)",
                 "D4.1");
           return {};
         }
@@ -259,16 +266,19 @@ private:
     for (const Include& inc : mod.includes) searched += ", " + inc.src;
     for (const Load& ld : mod.loads) searched += ", " + ld.src;
     const auto near = nearestNames(name, visibleNames(m), 3);
-    error(call.where, "unknown name '" + name + "' in module '" + mod.dottedName + "' (searched " + searched + ")" +
-                          (near.empty() ? std::string() : "; did you mean " + quotedList(near) + "?"),
+    error(call.where,
+          "unknown name '" + name + "' in module '" + mod.dottedName + "' (searched " + searched + ")" +
+              (near.empty() ? std::string() : "; did you mean " + quotedList(near) + "?"),
           "R4.11");
     if (parts.size() == 1) {
       for (uint32_t t = 0; t < p_.modules.size(); ++t) {
         if (t == m) continue;
         const Procedure* pr = p_.modules[t].find(name);
         if (pr && name != "main")
-          note(pr->where, "'" + name + "' is a procedure of '" + p_.modules[t].dottedName + "', which '" + mod.dottedName +
-                              "' does not include itself (only direct includes are searched)", "D4.1");
+          note(pr->where,
+               "'" + name + "' is a procedure of '" + p_.modules[t].dottedName + "', which '" + mod.dottedName +
+                   "' does not include itself (only direct includes are searched)",
+               "D4.1");
       }
     }
     return {};
@@ -329,8 +339,11 @@ private:
     chain += qualifiedName(q);
     error(call.where, "recursion: " + chain + "; a procedure cannot be called from inside its own expansion", "R5.3");
     for (size_t i = 1; i < stack.size(); ++i)
-      note(stack[i].via->where, qualifiedName(stack[i - 1].proc) + " calls " + qualifiedName(stack[i].proc) + " here", "R5.3");
-    note(call.where, qualifiedName(stack.back().proc) + " calls " + qualifiedName(q) + " here, which is already being expanded", "R5.3");
+      note(stack[i].via->where, qualifiedName(stack[i - 1].proc) + " calls " + qualifiedName(stack[i].proc) + " here",
+           "R5.3");
+    note(call.where,
+         qualifiedName(stack.back().proc) + " calls " + qualifiedName(q) + " here, which is already being expanded",
+         "R5.3");
   }
 
   // Clip instances of one expansion of `steps` (saturating) and deepest procedure level below it.
@@ -391,9 +404,10 @@ private:
         if (!deepest) break;  // cannot happen: depth_ came from these calls
         chain += " -> " + qualifiedName(next);
         if (level + 1 > lim.maxDepth) {
-          error(deepest->where, "this call nests procedures " + std::to_string(level + 1) + " deep, over the limit of " +
-                                    std::to_string(lim.maxDepth) + " (--max-depth): " +
-                                    (chain.size() > 400 ? "... " + chain.substr(chain.size() - 400) : chain),
+          error(deepest->where,
+                "this call nests procedures " + std::to_string(level + 1) + " deep, over the limit of " +
+                    std::to_string(lim.maxDepth) +
+                    " (--max-depth): " + (chain.size() > 400 ? "... " + chain.substr(chain.size() - 400) : chain),
                 "limit");
           return false;
         }
@@ -430,16 +444,18 @@ private:
         const Callee ce = calleeOf(*crossing);
         const uint64_t one = ce.kind == Callee::Clip ? 1 : count_[procId(ce)];
         const uint64_t total = saturatingMul(crossing->repeat, one);
-        error(crossing->where, "expanding this call would make " +
-                                   (total == UINT64_MAX ? std::string("more than 18446744073709551614") : std::to_string(total)) +
-                                   " clip instances (" + std::to_string(crossing->repeat) + " x " + std::to_string(one) +
-                                   "), over the limit of " + std::to_string(lim.maxClipInstances) +
-                                   " for the whole program (--max-clips); nothing was expanded",
+        error(crossing->where,
+              "expanding this call would make " +
+                  (total == UINT64_MAX ? std::string("more than 18446744073709551614") : std::to_string(total)) +
+                  " clip instances (" + std::to_string(crossing->repeat) + " x " + std::to_string(one) +
+                  "), over the limit of " + std::to_string(lim.maxClipInstances) +
+                  " for the whole program (--max-clips); nothing was expanded",
               "limit");
         return false;
       }
       d_.error(p_.modules[p_.entry].path, 0, 0,
-               "the program would expand to more than " + std::to_string(lim.maxClipInstances) + " clip instances", "limit");
+               "the program would expand to more than " + std::to_string(lim.maxClipInstances) + " clip instances",
+               "limit");
       return false;
     }
     return true;
@@ -448,7 +464,7 @@ private:
   // ---- flattening (R6.1-R6.5, D6.1-D6.3) ----
 
   class Builder {
-  public:
+   public:
     Builder(const Linker& l, Timeline& tl) : l_(l), tl_(tl) {}
 
     void expandProcedure(uint32_t id, double scale, double& t, uint32_t path, uint32_t lane) {
@@ -467,7 +483,7 @@ private:
     }
     const Call* bad = nullptr;  // first call whose instance got a non-finite or zero length
 
-  private:
+   private:
     uint32_t site(const Location& where, const void* key, const std::string& callee) {
       auto [it, fresh] = sites_.try_emplace(key, uint32_t(tl_.calls.size()));
       if (fresh) tl_.calls.push_back(CallSite{where.fileName(), where.line, where.column, callee});
@@ -632,8 +648,12 @@ private:
     double t = 0;
     b.expandProcedure(entry, 1.0, t, 0, 0);
     if (b.bad) {
-      error(b.bad->where, "this call's clips get no usable length (duration x rescaling = " + std::to_string(b.bad->duration) +
-                              " ticks before rescaling underflows or overflows)", "D4.4");
+      char d[32];
+      std::snprintf(d, sizeof d, "%.9g", b.bad->duration);
+      error(b.bad->where,
+            std::string("this call's clips get no usable length: duration=\"") + d +
+                "\" times the rescaling factors above it (R6.2) and the tick length underflows to 0 or overflows",
+            "D4.4");
       return std::nullopt;
     }
     for (ClipInstance& i : tl.instances) i.hasTransition = i.next != kNone;  // D6.2 for the last ones

@@ -3,12 +3,12 @@
 #include "pha/names.h"
 #include "pha/parser.h"
 
+#include <sys/stat.h>
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sys/stat.h>
 
 namespace hanim::pha {
 
@@ -41,7 +41,8 @@ bool isRegularFile(const std::string& path) {
 
 bool isUnder(const std::string& real, const std::string& realRoot) {
   if (realRoot == "/") return !real.empty() && real[0] == '/';
-  return real.size() > realRoot.size() && real.compare(0, realRoot.size(), realRoot) == 0 && real[realRoot.size()] == '/';
+  return real.size() > realRoot.size() && real.compare(0, realRoot.size(), realRoot) == 0 &&
+         real[realRoot.size()] == '/';
 }
 
 std::string joinPath(const std::string& dir, const std::string& rel) {
@@ -64,7 +65,7 @@ struct Candidate {
 };
 
 class Loader {
-public:
+ public:
   Loader(const LoadOptions& options, Diagnostics& diags) : options_(options), diags_(diags) {}
 
   Program run(const std::string& entryFile) {
@@ -81,7 +82,8 @@ public:
     {
       std::ifstream probe(entryFile);
       if (!probe || !isRegularFile(entryFile))
-        throw UnreadableInput("cannot read '" + entryFile + "': " + (exists(entryFile) ? "not a readable file" : std::strerror(ENOENT)));
+        throw UnreadableInput("cannot read '" + entryFile +
+                              "': " + (exists(entryFile) ? "not a readable file" : std::strerror(ENOENT)));
     }
     const std::string entryReal = realPath(entryFile);
     const std::string entryName = dottedNameOf(entryFile, p.root);
@@ -108,7 +110,7 @@ public:
     return p;
   }
 
-private:
+ private:
   void error(const Location& at, const std::string& message, const std::string& rule) {
     diags_.error(at.fileName(), at.line, at.column, message, rule);
   }
@@ -138,7 +140,10 @@ private:
     if (!exists(c.path)) return std::nullopt;
     c.real = realPath(c.path);
     if (c.real.empty() || !isUnder(c.real, realRoot_)) {
-      error(at, "'" + c.path + "' resolves to '" + c.real + "', outside ROOT '" + p.root + "'; links that leave ROOT are refused", "D4.5");
+      error(at,
+            "'" + c.path + "' resolves to '" + c.real + "', outside ROOT '" + p.root +
+                "'; links that leave ROOT are refused",
+            "D4.5");
       *refused = true;
       return std::nullopt;
     }
@@ -150,7 +155,10 @@ private:
     std::optional<Candidate> c = find(p, inc.where, inc.src, ".pha", &refused);
     if (refused) return kMissing;
     if (!c) {
-      error(inc.where, "module '" + inc.src + "' not found: there is no file '" + joinPath(p.root, relativeOf(inc.src) + ".pha") + "'", "R4.5");
+      error(inc.where,
+            "module '" + inc.src + "' not found: there is no file '" + joinPath(p.root, relativeOf(inc.src) + ".pha") +
+                "'",
+            "R4.5");
       return kMissing;
     }
     if (!isRegularFile(c->path) || !std::ifstream(c->path)) {
@@ -183,8 +191,10 @@ private:
     }
     if (found.empty()) {
       const std::string base = joinPath(p.root, relativeOf(ld.src));
-      error(ld.where, "clip file '" + ld.src + "' not found: tried '" + base + ".skeleton.xml', '" + base +
-                          ".skeleton' and '" + base + ".x3d'", "R4.4");
+      error(ld.where,
+            "clip file '" + ld.src + "' not found: tried '" + base + ".skeleton.xml', '" + base + ".skeleton' and '" +
+                base + ".x3d'",
+            "R4.4");
       return kMissing;
     }
     const Candidate& c = found.front();  // R4.4 decision: the first that exists, in that order, wins
@@ -205,12 +215,19 @@ private:
     try {
       if (c.source.size() > 4 && c.source.compare(c.source.size() - 4, 4, ".x3d") == 0) {
         if (!options_.x3dClips) {
-          error(ld.where, "clip file '" + c.path + "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only", "R4.4");
+          error(ld.where,
+                "clip file '" + c.path +
+                    "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only",
+                "R4.4");
         } else {
           f.data = std::make_shared<const SkeletonFile>(options_.x3dClips(c.path));
         }
       } else if (c.source.size() > 9 && c.source.compare(c.source.size() - 9, 9, ".skeleton") == 0) {
-        error(ld.where, "clip file '" + c.path + "' is a binary OGRE .skeleton, which this build cannot read; convert it with OgreXMLConverter to .skeleton.xml", "R4.4");
+        error(ld.where,
+              "clip file '" + c.path +
+                  "' is a binary OGRE .skeleton, which this build cannot read; convert it with OgreXMLConverter to "
+                  ".skeleton.xml",
+              "R4.4");
       } else {
         f.data = std::make_shared<const SkeletonFile>(readSkeletonXmlFile(c.path));
       }
@@ -271,12 +288,14 @@ Config readConfig(const std::string& path, Diagnostics& diags) {
     if (!isKnown) {
       const auto near = nearestNames(name, known, 1);
       diags.warning(path, lineOf(n), doc.columnOf(n),
-                    "unknown setting '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near[0] + "'?"), "R11.4");
+                    "unknown setting '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near[0] + "'?"),
+                    "R11.4");
       continue;
     }
     auto value = attribute(n, "value");
     if (!value) {
-      diags.error(path, lineOf(n), doc.columnOf(n), "'" + name + "' must carry its value in a value attribute", "R11.4");
+      diags.error(path, lineOf(n), doc.columnOf(n), "'" + name + "' must carry its value in a value attribute",
+                  "R11.4");
       continue;
     }
     if (name == "rootDir") {
@@ -289,7 +308,8 @@ Config readConfig(const std::string& path, Diagnostics& diags) {
       if (*value == "1" || *value == "2" || *value == "3")
         c.transition = (*value)[0] - '0';
       else
-        diags.error(path, lineOf(n), doc.columnOf(n), "transition=\"" + *value + "\" must be 1, 2 or 3 (blend mode, R7.4)", "R11.4");
+        diags.error(path, lineOf(n), doc.columnOf(n),
+                    "transition=\"" + *value + "\" must be 1, 2 or 3 (blend mode, R7.4)", "R11.4");
     } else {
       c.file = *value;
     }

@@ -45,18 +45,18 @@ struct LoadOptions {
 
 /// A clip file as loaded (R5.2: once, whatever the number of modules that load it).
 struct LoadedClipFile {
-  std::string dottedName;  ///< e.g. "feet_movements1.Steps"
-  std::string source;      ///< path relative to ROOT, e.g. "feet_movements1/Steps.skeleton.xml"
-  std::string path;        ///< the path opened (ROOT + "/" + source)
+  std::string dottedName;                    ///< e.g. "feet_movements1.Steps"
+  std::string source;                        ///< path relative to ROOT, e.g. "feet_movements1/Steps.skeleton.xml"
+  std::string path;                          ///< the path opened (ROOT + "/" + source)
   std::shared_ptr<const SkeletonFile> data;  ///< null when it could not be loaded (error reported)
 };
 
 /// Every module and clip file reachable from the entry, read once each.
 struct Program {
-  std::string root;  ///< ROOT as used in paths (as given or derived; no trailing '/')
-  std::string entryFile;  ///< the entry file as given
-  uint32_t entry = 0;     ///< index of the entry module in `modules`
-  std::vector<Module> modules;  ///< the entry first, then breadth-first include order
+  std::string root;                       ///< ROOT as used in paths (as given or derived; no trailing '/')
+  std::string entryFile;                  ///< the entry file as given
+  uint32_t entry = 0;                     ///< index of the entry module in `modules`
+  std::vector<Module> modules;            ///< the entry first, then breadth-first include order
   std::vector<LoadedClipFile> clipFiles;  ///< first-load order
   /// Parallel to modules[i].includes / modules[i].loads: the module / clip-file index each names,
   /// or UINT32_MAX where the target was missing or unreadable (the error was reported there).
@@ -67,7 +67,7 @@ struct Program {
 
 /// The entry file cannot be read at all (exit status 2, architecture.md §4).
 class UnreadableInput : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 

@@ -45,8 +45,8 @@ struct Call {
   /// extension): the shape of the transitions this call decides. nullopt = the program's default.
   /// -1 = absent; 0 linear, 1 cosine, 2 circular, 3 cubic (the order of pha/weight_function.h).
   int8_t weightFunction = -1;
-  std::vector<std::string> joints;   ///< R9 joints a branch drives; only allowed on a call that is
-                                     ///< itself a branch (a direct child of `parallel`)
+  std::vector<std::string> joints;  ///< R9 joints a branch drives; only allowed on a call that is
+                                    ///< itself a branch (a direct child of `parallel`)
 };
 
 struct Step;
@@ -80,10 +80,10 @@ struct Procedure {
 
 /// One `.pha` file.
 struct Module {
-  std::string path;        ///< the file as opened (as in diagnostics)
-  std::string dottedName;  ///< its path from ROOT with dots, no extension (D4.9)
-  Location where;          ///< the `pha` root element
-  double tickLength = 0.0; ///< seconds per tick, finite, > 0 (R4.2, D4.4)
+  std::string path;         ///< the file as opened (as in diagnostics)
+  std::string dottedName;   ///< its path from ROOT with dots, no extension (D4.9)
+  Location where;           ///< the `pha` root element
+  double tickLength = 0.0;  ///< seconds per tick, finite, > 0 (R4.2, D4.4)
   std::vector<Load> loads;
   std::vector<Include> includes;
   std::vector<Procedure> procedures;  ///< document order

@@ -81,7 +81,7 @@ std::optional<uint64_t> parseCount(std::string_view text) {
 namespace {
 
 class Parser {
-public:
+ public:
   Parser(const XmlDocument& doc, Diagnostics& diags)
       : doc_(doc), diags_(diags), file_(std::make_shared<const std::string>(doc.name())) {}
 
@@ -91,12 +91,16 @@ public:
     m.dottedName = dottedName;
     const xmlNode* root = doc_.root();
     if (!root) {
-      diags_.error(*file_, 1, 1, "the file has no root element; a PHA module starts with <pha tickLength=\"...\">", "R4.2");
+      diags_.error(*file_, 1, 1, "the file has no root element; a PHA module starts with <pha tickLength=\"...\">",
+                   "R4.2");
       return m;
     }
     m.where = where(root);
     if (nodeName(root) != "pha") {
-      error(root, "the root element must be 'pha', not '" + std::string(nodeName(root)) + "'" + didYouMean(nodeName(root), {"pha"}), "R4.2");
+      error(root,
+            "the root element must be 'pha', not '" + std::string(nodeName(root)) + "'" +
+                didYouMean(nodeName(root), {"pha"}),
+            "R4.2");
       return m;
     }
     checkAttributes(root, {"tickLength"});
@@ -115,8 +119,10 @@ public:
         Procedure p = procedure(c);
         if (!p.name.empty() && !names.insert(p.name).second) {
           const Procedure* first = m.find(p.name);
-          error(c, "procedure '" + p.name + "' is defined twice in this module (first at line " +
-                       std::to_string(first ? first->where.line : 0) + "); names are unique in a module", "R4.6");
+          error(c,
+                "procedure '" + p.name + "' is defined twice in this module (first at line " +
+                    std::to_string(first ? first->where.line : 0) + "); names are unique in a module",
+                "R4.6");
         } else {
           m.procedures.push_back(std::move(p));
         }
@@ -125,7 +131,7 @@ public:
     return m;
   }
 
-private:
+ private:
   Location where(const xmlNode* n) { return Location{file_, lineOf(n), column(n)}; }
 
   void error(const xmlNode* n, const std::string& message, const std::string& rule) {
@@ -194,13 +200,15 @@ private:
 
   // Calls f(child, name) for each allowed element child; reports other elements and stray text.
   template <class F>
-  void forChildren(const xmlNode* n, const char* parent, const std::vector<std::string>& allowed, const char* rule, F f) {
+  void forChildren(const xmlNode* n, const char* parent, const std::vector<std::string>& allowed, const char* rule,
+                   F f) {
     for (const xmlNode* c = n->children; c; c = c->next) {
       if (c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) {
         const char* text = reinterpret_cast<const char*>(c->content);
         if (text && !trim(text).empty()) {
           diags_.error(*file_, c->line > 0 ? int(c->line) : lineOf(n), 0,
-                       "unexpected text '" + std::string(trim(text).substr(0, 40)) + "' inside '" + parent + "'", "D4.3");
+                       "unexpected text '" + std::string(trim(text).substr(0, 40)) + "' inside '" + parent + "'",
+                       "D4.3");
         }
         continue;
       }
@@ -215,7 +223,8 @@ private:
       std::string message = "'" + std::string(name) + "' is not allowed in '" + parent + "'";
       const std::string hint = didYouMean(name, allowed);
       message += allowed.empty() ? std::string("; it has no child elements")
-                                 : hint.empty() ? "; its children are " + listNames(allowed) : hint;
+                 : hint.empty()  ? "; its children are " + listNames(allowed)
+                                 : hint;
       error(c, message, allowed.empty() ? "D4.3" : rule);
       if (!hint.empty()) diags_.items.back().suggestion = nearestNames(name, allowed, 1).front();
     }
@@ -228,7 +237,10 @@ private:
   std::optional<double> number(const xmlNode* n, const char* attr, const std::string& text) {
     auto v = parseDouble(text);
     if (!v) {
-      error(n, std::string(attr) + "=\"" + text + "\" is not a finite number (write e.g. 2, 1.5, .5 or 1e0; INF and NaN are refused)", "D4.8");
+      error(n,
+            std::string(attr) + "=\"" + text +
+                "\" is not a finite number (write e.g. 2, 1.5, .5 or 1e0; INF and NaN are refused)",
+            "D4.8");
     }
     return v;
   }
@@ -294,7 +306,8 @@ private:
     checkAttributes(n, {"name"});
     if (auto name = attribute(n, "name")) {
       if (!isNameComponent(*name)) {
-        error(n, "procedure name '" + *name + "' must match [A-Za-z_][A-Za-z0-9_-]* (no dots: dots separate modules)", "R4.6");
+        error(n, "procedure name '" + *name + "' must match [A-Za-z_][A-Za-z0-9_-]* (no dots: dots separate modules)",
+              "R4.6");
       } else {
         p.name = *name;
       }
@@ -356,8 +369,10 @@ private:
       else if (parseDouble(*w))
         c.weight = nonNegative(n, "weight", *w);
       else
-        error(n, "weight=\"" + *w + "\" is neither a weight function (linear, cosine, circular, cubic) nor a number" +
-                     didYouMean(trim(*w), {"linear", "cosine", "circular", "cubic"}), "R7.6");
+        error(n,
+              "weight=\"" + *w + "\" is neither a weight function (linear, cosine, circular, cubic) nor a number" +
+                  didYouMean(trim(*w), {"linear", "cosine", "circular", "cubic"}),
+              "R7.6");
     }
     if (isBranch) c.joints = joints(n);
     return c;

@@ -58,8 +58,8 @@ int main(int argc, char** argv) {
   try {
     return command->run(args);
   } catch (const UsageError& e) {
-    std::cerr << "pha " << command->name << ": " << e.what() << "\nusage: pha " << command->name << " " << command->usage
-              << "\n";
+    std::cerr << "pha " << command->name << ": " << e.what() << "\nusage: pha " << command->name << " "
+              << command->usage << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "pha " << command->name << ": out of memory\n";

@@ -6,10 +6,14 @@ namespace hanim::pha {
 
 const char* originName(TransitionOrigin origin) {
   switch (origin) {
-    case TransitionOrigin::Given: return "given";
-    case TransitionOrigin::Auto: return "auto";
-    case TransitionOrigin::None: return "none";
-    case TransitionOrigin::Clamped: return "clamped";
+    case TransitionOrigin::Given:
+      return "given";
+    case TransitionOrigin::Auto:
+      return "auto";
+    case TransitionOrigin::None:
+      return "none";
+    case TransitionOrigin::Clamped:
+      return "clamped";
   }
   return "auto";
 }

@@ -77,20 +77,20 @@ struct ClipFile {
 
 /// One distinct clip used by the program (deduplicated: many instances share one ClipRef).
 struct ClipRef {
-  std::string name;           ///< fully qualified: module + "." + clip, e.g. "feet_movements1.Steps.left_step"
-  uint32_t file = kNone;      ///< index into Timeline::files
-  uint32_t index = kNone;     ///< index of the animation in files[file].data->clips
-  const Clip* clip = nullptr; ///< == &files[file].data->clips[index]; never null in a linked Timeline
-  double length = 0.0;        ///< the clip's natural length L in seconds (> 0), i.e. clip->length
+  std::string name;            ///< fully qualified: module + "." + clip, e.g. "feet_movements1.Steps.left_step"
+  uint32_t file = kNone;       ///< index into Timeline::files
+  uint32_t index = kNone;      ///< index of the animation in files[file].data->clips
+  const Clip* clip = nullptr;  ///< == &files[file].data->clips[index]; never null in a linked Timeline
+  double length = 0.0;         ///< the clip's natural length L in seconds (> 0), i.e. clip->length
 };
 
 /// One element `call` (or `parallel`) of the source, for messages: warnings and errors about a
 /// clip instance or a transition point back at the call that made it.
 struct CallSite {
-  std::string file;   ///< the module file as opened (path shown in diagnostics)
-  int line = 0;       ///< 1-based
-  int column = 0;     ///< 1-based
-  std::string callee; ///< the callee's fully qualified name (procedure or clip)
+  std::string file;    ///< the module file as opened (path shown in diagnostics)
+  int line = 0;        ///< 1-based
+  int column = 0;      ///< 1-based
+  std::string callee;  ///< the callee's fully qualified name (procedure or clip)
 };
 
 /// A node of the call-path tree: one expansion of one procedure. Paths are shared: every clip
@@ -112,18 +112,18 @@ struct Lane {
   std::vector<std::string> joints;
   /// Branch weight where branches overlap on a joint (R9); < 0 = not given (later branch wins).
   double weight = -1.0;
-  uint32_t first = kNone;     ///< index of its first clip instance (clips of a lane are a
-  uint32_t last = kNone;      ///< contiguous run [first, last] unless nested parallels interleave)
+  uint32_t first = kNone;  ///< index of its first clip instance (clips of a lane are a
+  uint32_t last = kNone;   ///< contiguous run [first, last] unless nested parallels interleave)
 };
 
 /// One `parallel` element as played (R9): its branches run over [start, start + seconds].
 struct Parallel {
-  double start = 0.0;     ///< seconds
-  double seconds = 0.0;   ///< length: `duration` (rescaled) when given, else the longest branch
-  double ticks = 0.0;     ///< the same in entry ticks
-  bool equalised = false; ///< true when `duration` was given: every branch was rescaled to it;
-                          ///< false: shorter branches end early and hold their last pose
-  uint32_t call = kNone;  ///< the `parallel` element (index into Timeline::calls; callee "parallel")
+  double start = 0.0;           ///< seconds
+  double seconds = 0.0;         ///< length: `duration` (rescaled) when given, else the longest branch
+  double ticks = 0.0;           ///< the same in entry ticks
+  bool equalised = false;       ///< true when `duration` was given: every branch was rescaled to it;
+                                ///< false: shorter branches end early and hold their last pose
+  uint32_t call = kNone;        ///< the `parallel` element (index into Timeline::calls; callee "parallel")
   std::vector<uint32_t> lanes;  ///< its branches, in document order
 };
 
@@ -157,13 +157,13 @@ struct ClipInstance {
 /// A linked program. Built by link() (pha/linker.h); immutable afterwards except for the
 /// transition lengths, clamping and mode-3 starts that the blending stage fills in.
 struct Timeline {
-  std::string program;     ///< the PHA file as given on the command line (JSON "program")
-  std::string module;      ///< the entry module's dotted name (D4.9), e.g. "Walks"
-  std::string procedure;   ///< the entry procedure's name as given (JSON "procedure"), e.g. "main"
-  double tickLength = 0.0; ///< seconds per tick, the entry module's (R6.1), > 0
-  double ticks = 0.0;      ///< program length in ticks = sum of the entry's duration*repeat (R6.4)
-  double seconds = 0.0;    ///< program length in seconds = ticks * tickLength
-  int mode = 2;            ///< blend mode 1|2|3 (R7.4; default 2), only stored here (JSON "mode")
+  std::string program;      ///< the PHA file as given on the command line (JSON "program")
+  std::string module;       ///< the entry module's dotted name (D4.9), e.g. "Walks"
+  std::string procedure;    ///< the entry procedure's name as given (JSON "procedure"), e.g. "main"
+  double tickLength = 0.0;  ///< seconds per tick, the entry module's (R6.1), > 0
+  double ticks = 0.0;       ///< program length in ticks = sum of the entry's duration*repeat (R6.4)
+  double seconds = 0.0;     ///< program length in seconds = ticks * tickLength
+  int mode = 2;             ///< blend mode 1|2|3 (R7.4; default 2), only stored here (JSON "mode")
 
   std::vector<ClipInstance> instances;  ///< in playing order (depth-first order of the source)
   std::vector<ClipRef> clips;           ///< distinct clips, first-use order

@@ -94,7 +94,8 @@ std::string timelineTable(const Timeline& tl) {
     std::string clip = tl.clips[in.clip].name + "  [" + proc + "]";
     if (in.lane != 0) clip += "  (branch " + std::to_string(tl.lanes[in.lane].branch) + ")";
     std::snprintf(buf, sizeof buf, "%6zu %10.4f %9.4f %9.4f %8.4f  %-16s %s\n", i + 1, roundForOutput(in.start),
-                  roundForOutput(in.seconds), roundForOutput(in.ticks), roundForOutput(in.rate), tr.c_str(), clip.c_str());
+                  roundForOutput(in.seconds), roundForOutput(in.ticks), roundForOutput(in.rate), tr.c_str(),
+                  clip.c_str());
     s += buf;
   }
   return s;

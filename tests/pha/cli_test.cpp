@@ -39,18 +39,22 @@ TEST(Cli, CheckTheSamples) {
   EXPECT_EQ(r.err, "");
   EXPECT_TRUE(contains(r.out, "ok: 3 module(s), 3 clip file(s), Walks.main plays 28 clip(s) in 25.68 s")) << r.out;
   // a library module (no main) is fine for check (D4.11)
-  const auto lib = run({phaBinary(), "check", sampleProgramsDir() + "/basic_movements/Turns.pha", "--root", sampleProgramsDir()});
+  const auto lib =
+      run({phaBinary(), "check", sampleProgramsDir() + "/basic_movements/Turns.pha", "--root", sampleProgramsDir()});
   EXPECT_EQ(lib.exitCode, 0) << lib.err;
 }
 
 TEST(Cli, CheckReportsErrorsGccStyleWithExit1) {
   Root r;
   r.installSamples();
-  const std::string file = r.write("Bad.pha", module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"main\">\n"
-                                                     "  <call name=\"left_step\" duraton=\"1\"/>\n</procedure>"));
+  const std::string file =
+      r.write("Bad.pha", module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"main\">\n"
+                                "  <call name=\"left_step\" duraton=\"1\"/>\n</procedure>"));
   auto res = run({phaBinary(), "check", file});
   EXPECT_EQ(res.exitCode, 1);
-  EXPECT_TRUE(contains(res.err, file + ":5:3: error: unknown attribute 'duraton' on 'call'; did you mean 'duration'? [D4.3]")) << res.err;
+  EXPECT_TRUE(
+      contains(res.err, file + ":5:3: error: unknown attribute 'duraton' on 'call'; did you mean 'duration'? [D4.3]"))
+      << res.err;
   EXPECT_EQ(res.out, "");
   res = run({phaBinary(), "check", file, "--format", "json"});
   EXPECT_EQ(res.exitCode, 1);
@@ -115,13 +119,16 @@ TEST(Cli, TimelineTableProcedureAndConfiguration) {
 TEST(Cli, RepeatBombAndLimitOptions) {
   Root r;
   r.installSamples();
-  const std::string file = r.write("Bomb.pha", module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"main\">\n"
-                                                      "  <call name=\"left_step\" duration=\"1\" repeat=\"1000000000\"/>\n</procedure>"));
+  const std::string file =
+      r.write("Bomb.pha", module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"main\">\n"
+                                 "  <call name=\"left_step\" duration=\"1\" repeat=\"1000000000\"/>\n</procedure>"));
   auto res = run({phaBinary(), "timeline", file});
   EXPECT_EQ(res.exitCode, 1);
-  EXPECT_TRUE(contains(res.err, file + ":5:3: error: expanding this call would make 1000000000 clip instances")) << res.err;
-  const std::string six = r.write("Six.pha", module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"main\">"
-                                                    "<call name=\"left_step\" duration=\"1\" repeat=\"6\"/></procedure>"));
+  EXPECT_TRUE(contains(res.err, file + ":5:3: error: expanding this call would make 1000000000 clip instances"))
+      << res.err;
+  const std::string six =
+      r.write("Six.pha", module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"main\">"
+                                "<call name=\"left_step\" duration=\"1\" repeat=\"6\"/></procedure>"));
   EXPECT_EQ(run({phaBinary(), "check", six, "--max-clips", "6"}).exitCode, 0);
   res = run({phaBinary(), "check", six, "--max-clips", "5"});
   EXPECT_EQ(res.exitCode, 1);

@@ -16,8 +16,8 @@ namespace {
 struct Expected {
   const char* clip;
   double startTicks, ticks;
-  const char* inner;  // innermost procedure of the path
-  const char* origin; // transition origin, "" = no transition (D6.2)
+  const char* inner;       // innermost procedure of the path
+  const char* origin;      // transition origin, "" = no transition (D6.2)
   double transitionTicks;  // for given/none
 };
 
@@ -46,13 +46,16 @@ std::vector<Expected> expected() {
     e.push_back({R, 5.1 + 2 * k, 1.0, "Walks.normal_walk", "auto", 0});
   }
   e.push_back({"basic_movements.turn_clips.turn_left_half", 14.1, 2.0, "basic_movements.Turns.turn_left", "auto", 0});
-  e.push_back({"basic_movements.turn_clips.turn_left_half", 16.1, 2.0, "basic_movements.Turns.turn_left", "given", 0.5});
+  e.push_back(
+      {"basic_movements.turn_clips.turn_left_half", 16.1, 2.0, "basic_movements.Turns.turn_left", "given", 0.5});
   for (int k = 0; k < 5; ++k) {
     e.push_back({L, 18.1 + 2 * k, 1.3, "Walks.limp_walk", "auto", 0});
     e.push_back({R, 19.4 + 2 * k, 0.7, "Walks.limp_walk", k == 4 ? "given" : "auto", k == 4 ? 0.5 : 0});
   }
-  e.push_back({"basic_movements.turn_clips.turn_right_half", 28.1, 2.0, "basic_movements.More_Turns.turn_right", "given", 0.5});
-  e.push_back({"basic_movements.turn_clips.turn_right_half", 30.1, 2.0, "basic_movements.More_Turns.turn_right", "", 0});
+  e.push_back(
+      {"basic_movements.turn_clips.turn_right_half", 28.1, 2.0, "basic_movements.More_Turns.turn_right", "given", 0.5});
+  e.push_back(
+      {"basic_movements.turn_clips.turn_right_half", 30.1, 2.0, "basic_movements.More_Turns.turn_right", "", 0});
   return e;
 }
 
@@ -65,7 +68,7 @@ TEST(Example12, TotalsAndEveryClip) {
   const auto tl = root.link("Walks.pha", d);
   ASSERT_TRUE(tl) << d.format();
   EXPECT_EQ(d.count(Severity::Error), 0u) << d.format();
-  EXPECT_EQ(tl->module, "Walks");  // D4.9
+  EXPECT_EQ(tl->module, "Walks");         // D4.9
   EXPECT_DOUBLE_EQ(tl->tickLength, 0.8);  // R6.1: the entry's, not Turns' 0.5
   EXPECT_NEAR(tl->ticks, 32.1, 1e-12);
   EXPECT_NEAR(tl->seconds, 25.68, 1e-12);
@@ -145,7 +148,7 @@ TEST(Example12, JsonFollowsTheContract) {
   EXPECT_EQ(j["program"], "Walks.pha");
   EXPECT_EQ(j["procedure"], "main");
   EXPECT_EQ(j["tickLength"], 0.8);
-  EXPECT_EQ(j["ticks"], 32.1);     // exactly, after the 12-digit rounding
+  EXPECT_EQ(j["ticks"], 32.1);  // exactly, after the 12-digit rounding
   EXPECT_EQ(j["seconds"], 25.68);
   EXPECT_EQ(j["mode"], 2);
   const auto& c0 = j["clips"][0];
@@ -155,7 +158,7 @@ TEST(Example12, JsonFollowsTheContract) {
   EXPECT_EQ(c0["start"], 0.0);
   EXPECT_EQ(c0["seconds"], 0.72);
   EXPECT_EQ(c0["ticks"], 0.9);
-  EXPECT_NEAR(c0["rate"].get<double>(), 1.25, 1e-6);  // 0.9 s is stored as float32
+  EXPECT_NEAR(c0["rate"].get<double>(), 1.25, 1e-6);   // 0.9 s is stored as float32
   EXPECT_TRUE(c0["transition"]["seconds"].is_null());  // auto, not computed by the linker
   EXPECT_TRUE(c0["transition"]["ticks"].is_null());
   EXPECT_EQ(c0["transition"]["origin"], "auto");

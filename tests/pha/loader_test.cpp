@@ -1,8 +1,8 @@
 // The module loader (pha-spec.md R4.4/R4.5, R5.1/R5.2, D4.5, D4.9, D4.11; R11.4 rootDir): ROOT,
 // dotted names to files, the order of clip-file kinds, nothing outside ROOT, read once, no deep
 // recursion.
-#include "pha/cli.h"
 #include "pha/loader.h"
+#include "pha/cli.h"
 #include "tests/pha/support/pha_fixture.h"
 
 #include <gtest/gtest.h>
@@ -26,7 +26,8 @@ Program load(const std::string& entry, Diagnostics& d, LoadOptions lo = {}) { re
 TEST(Loader, RootDefaultsToTheFilesFolderAndNamesAreItsPathD4_9) {
   Root r;
   r.writeClips("feet/Steps.skeleton.xml", {swingClip("left_step", 1.0f, "l_hip", 10)});
-  r.write("programs/daily/Morning.pha", module("<procedure name=\"main\"><call name=\"x\" duration=\"1\"/></procedure>"));
+  r.write("programs/daily/Morning.pha",
+          module("<procedure name=\"main\"><call name=\"x\" duration=\"1\"/></procedure>"));
   Diagnostics d;
   // ROOT = the file's folder by default: the module is then called plain "Morning"
   Program p = load(r.path() + "/programs/daily/Morning.pha", d);
@@ -45,13 +46,14 @@ TEST(Loader, RootDefaultsToTheFilesFolderAndNamesAreItsPathD4_9) {
 TEST(Loader, RootFromTheConfigurationR11_4) {
   Root r;
   r.writeClips("lib/feet/Steps.skeleton.xml", {swingClip("left_step", 1.0f, "l_hip", 10)});
-  r.write("lib/Main.pha", module("<load src=\"feet.Steps\"/>\n<procedure name=\"main\"><call name=\"left_step\" duration=\"1\"/></procedure>"));
+  r.write("lib/Main.pha", module("<load src=\"feet.Steps\"/>\n<procedure name=\"main\"><call name=\"left_step\" "
+                                 "duration=\"1\"/></procedure>"));
   r.write("conf/pha.config.xml",
           "<phaConfig><rootDir value=\"../lib\"/><model value=\"M.mesh\"/><material value=\"Skin\"/>"
           "<transition value=\"1\"/><file value=\"Main.pha\"/><colour value=\"x\"/></phaConfig>");
   Diagnostics d;
   const Config c = readConfig(r.path() + "/conf/pha.config.xml", d);
-  EXPECT_EQ(c.rootDir, r.path() + "/conf/../lib");  // relative to the configuration's folder
+  EXPECT_EQ(c.rootDir, r.path() + "/conf/../lib");        // relative to the configuration's folder
   EXPECT_EQ(c.file, r.path() + "/conf/../lib/Main.pha");  // relative to rootDir
   EXPECT_EQ(c.model, "M.mesh");
   EXPECT_EQ(c.material, "Skin");
@@ -75,21 +77,26 @@ TEST(Loader, ClipFileKindsInOrderR4_4) {
   r.writeClips("c/A.skeleton.xml", {swingClip("a", 1.0f, "l_hip", 10)});
   r.write("c/A.x3d", "<X3D/>");
   r.write("c/B.skeleton", "binary");
-  r.write("M.pha", module("<load src=\"c.A\"/>\n<load src=\"c.B\"/>\n<procedure name=\"main\"><call name=\"a\" duration=\"1\"/></procedure>"));
+  r.write("M.pha", module("<load src=\"c.A\"/>\n<load src=\"c.B\"/>\n<procedure name=\"main\"><call name=\"a\" "
+                          "duration=\"1\"/></procedure>"));
   Diagnostics d;
   const Program p = load(r.path() + "/M.pha", d);
   const std::string e = d.format();
   // .skeleton.xml wins over .x3d, and the choice is reported
-  EXPECT_TRUE(contains(e, "M.pha:3:1: note: clip file 'c.A' is read from 'c/A.skeleton.xml' (also present: 'c/A.x3d') [R4.4]")) << e;
+  EXPECT_TRUE(
+      contains(e, "M.pha:3:1: note: clip file 'c.A' is read from 'c/A.skeleton.xml' (also present: 'c/A.x3d') [R4.4]"))
+      << e;
   EXPECT_EQ(p.clipFiles[0].source, "c/A.skeleton.xml");
   // a binary .skeleton is named, not silently skipped
-  EXPECT_TRUE(contains(e, "M.pha:4:1: error: clip file '" + r.path() + "/c/B.skeleton' is a binary OGRE .skeleton")) << e;
+  EXPECT_TRUE(contains(e, "M.pha:4:1: error: clip file '" + r.path() + "/c/B.skeleton' is a binary OGRE .skeleton"))
+      << e;
 }
 
 TEST(Loader, X3dClipFilesGoThroughThePluggableConverterR4_4) {
   Root r;
   r.write("c/K.x3d", "<X3D/>");
-  r.write("M.pha", module("<load src=\"c.K\"/>\n<procedure name=\"main\"><call name=\"kick\" duration=\"2\"/></procedure>"));
+  r.write("M.pha",
+          module("<load src=\"c.K\"/>\n<procedure name=\"main\"><call name=\"kick\" duration=\"2\"/></procedure>"));
   Diagnostics d;
   load(r.path() + "/M.pha", d);  // no converter given
   EXPECT_TRUE(contains(d.format(), "is X3D, and this build of pha has no X3D converter")) << d.format();
@@ -121,7 +128,8 @@ TEST(Loader, RealX3dClipFileWithThisBuildsConverter) {
   Root r;
   fs::create_directories(r.path() + "/kicks");
   fs::copy_file(joe, r.path() + "/kicks/JoeKick.x3d");
-  r.write("M.pha", module("<load src=\"kicks.JoeKick\"/>\n<procedure name=\"lib\"><call name=\"kicks.JoeKick.none\" duration=\"1\"/></procedure>"));
+  r.write("M.pha", module("<load src=\"kicks.JoeKick\"/>\n<procedure name=\"lib\"><call name=\"kicks.JoeKick.none\" "
+                          "duration=\"1\"/></procedure>"));
   LoadOptions lo;
   lo.x3dClips = convert;
   Diagnostics d;
@@ -131,7 +139,8 @@ TEST(Loader, RealX3dClipFileWithThisBuildsConverter) {
   ASSERT_FALSE(p.clipFiles[0].data->clips.empty());
   const Clip& kick = p.clipFiles[0].data->clips[0];
   r.write("M.pha", module("<load src=\"kicks.JoeKick\"/>\n<procedure name=\"main\"><call name=\"" + kick.name +
-                          "\" duration=\"2\"/></procedure>", 0.5));
+                              "\" duration=\"2\"/></procedure>",
+                          0.5));
   Diagnostics d2;
   const auto tl = link(load(r.path() + "/M.pha", d2, lo), {}, d2);
   ASSERT_TRUE(tl) << d2.format();
@@ -142,16 +151,22 @@ TEST(Loader, MissingAndBrokenTargetsAreReportedWhereNamedD4_11) {
   Root r;
   r.write("bad/NotPha.pha", "<html/>");
   r.write("bad/Broken.skeleton.xml", "<skeleton><bones>");
-  r.write("M.pha", module("<include src=\"lib.Nowhere\"/>\n<load src=\"clips.Nowhere\"/>\n<include src=\"bad.NotPha\"/>\n"
-                          "<load src=\"bad.Broken\"/>\n<procedure name=\"main\"><call name=\"x\" duration=\"1\"/></procedure>"));
+  r.write("M.pha",
+          module("<include src=\"lib.Nowhere\"/>\n<load src=\"clips.Nowhere\"/>\n<include src=\"bad.NotPha\"/>\n"
+                 "<load src=\"bad.Broken\"/>\n<procedure name=\"main\"><call name=\"x\" duration=\"1\"/></procedure>"));
   Diagnostics d;
   load(r.path() + "/M.pha", d);
   const std::string e = d.format();
-  EXPECT_TRUE(contains(e, "M.pha:3:1: error: module 'lib.Nowhere' not found: there is no file '" + r.path() + "/lib/Nowhere.pha' [R4.5]")) << e;
+  EXPECT_TRUE(contains(e, "M.pha:3:1: error: module 'lib.Nowhere' not found: there is no file '" + r.path() +
+                              "/lib/Nowhere.pha' [R4.5]"))
+      << e;
   EXPECT_TRUE(contains(e, "M.pha:4:1: error: clip file 'clips.Nowhere' not found: tried")) << e;
   EXPECT_TRUE(contains(e, "NotPha.pha:1:1: error: the root element must be 'pha', not 'html' [R4.2]")) << e;
-  EXPECT_TRUE(contains(e, "M.pha:5:1: note: '" + r.path() + "/bad/NotPha.pha' (included here) is not a valid PHA module [D4.11]")) << e;
-  EXPECT_TRUE(contains(e, "M.pha:6:1: error: clip file '" + r.path() + "/bad/Broken.skeleton.xml' cannot be used:")) << e;
+  EXPECT_TRUE(contains(
+      e, "M.pha:5:1: note: '" + r.path() + "/bad/NotPha.pha' (included here) is not a valid PHA module [D4.11]"))
+      << e;
+  EXPECT_TRUE(contains(e, "M.pha:6:1: error: clip file '" + r.path() + "/bad/Broken.skeleton.xml' cannot be used:"))
+      << e;
   // the unresolved call x is not reported on top: its load failed
   EXPECT_FALSE(contains(e, "unknown name 'x'")) << e;
 }
@@ -171,8 +186,10 @@ TEST(Loader, NothingOutsideRootD4_5) {
   Diagnostics d;
   const Program p = load(r.path() + "/M.pha", d);
   const std::string e = d.format();
-  EXPECT_TRUE(contains(e, "M.pha:3:1: error: '" + r.path() + "/evil.pha' resolves to '" + fs::canonical(outside.path()).string() +
-                              "/secret.pha', outside ROOT '" + r.path() + "'; links that leave ROOT are refused [D4.5]")) << e;
+  EXPECT_TRUE(contains(e, "M.pha:3:1: error: '" + r.path() + "/evil.pha' resolves to '" +
+                              fs::canonical(outside.path()).string() + "/secret.pha', outside ROOT '" + r.path() +
+                              "'; links that leave ROOT are refused [D4.5]"))
+      << e;
   EXPECT_TRUE(contains(e, "M.pha:4:1: error: '" + r.path() + "/linked/S.skeleton.xml' resolves to")) << e;
   EXPECT_TRUE(contains(e, "M.pha:6:1: error: src=\"../../etc/passwd\": '..' cannot be used")) << e;
   EXPECT_TRUE(contains(e, "M.pha:7:1: error: src=\"/abs\": an absolute path cannot be used")) << e;
@@ -184,14 +201,18 @@ TEST(Loader, NothingOutsideRootD4_5) {
 TEST(Loader, EachModuleAndClipFileIsReadOnceR5_1R5_2) {
   Root r;
   r.writeClips("c/S.skeleton.xml", {swingClip("x", 1.0f, "l_hip", 10)});
-  r.write("B.pha", module("<load src=\"c.S\"/>\n<include src=\"C\"/>\n<procedure name=\"b\"><call name=\"x\" duration=\"1\"/></procedure>"));
-  r.write("C.pha", module("<load src=\"c.S\"/>\n<include src=\"B\"/>\n<include src=\"M\"/>\n<procedure name=\"c\"><call name=\"x\" duration=\"1\"/></procedure>"));
-  r.write("M.pha", module("<load src=\"c.S\"/>\n<include src=\"B\"/>\n<include src=\"C\"/>\n<procedure name=\"main\"><call name=\"b\" duration=\"1\"/><call name=\"c\" duration=\"1\"/></procedure>"));
+  r.write("B.pha", module("<load src=\"c.S\"/>\n<include src=\"C\"/>\n<procedure name=\"b\"><call name=\"x\" "
+                          "duration=\"1\"/></procedure>"));
+  r.write("C.pha", module("<load src=\"c.S\"/>\n<include src=\"B\"/>\n<include src=\"M\"/>\n<procedure "
+                          "name=\"c\"><call name=\"x\" duration=\"1\"/></procedure>"));
+  r.write("M.pha",
+          module("<load src=\"c.S\"/>\n<include src=\"B\"/>\n<include src=\"C\"/>\n<procedure name=\"main\"><call "
+                 "name=\"b\" duration=\"1\"/><call name=\"c\" duration=\"1\"/></procedure>"));
   Diagnostics d;
   const Program p = load(r.path() + "/M.pha", d);
   EXPECT_FALSE(d.hasErrors()) << d.format();
-  EXPECT_EQ(p.modules.size(), 3u);    // M, B, C — M included back by C is the same module
-  EXPECT_EQ(p.clipFiles.size(), 1u);  // loaded by all three, read once
+  EXPECT_EQ(p.modules.size(), 3u);        // M, B, C — M included back by C is the same module
+  EXPECT_EQ(p.clipFiles.size(), 1u);      // loaded by all three, read once
   EXPECT_EQ(p.includeTargets[2][1], 0u);  // C's include of M points at the entry
 }
 
@@ -200,12 +221,16 @@ TEST(Loader, TenThousandModuleIncludeChainUsesNoDeepRecursion) {
   r.writeClips("c/S.skeleton.xml", {swingClip("x", 1.0f, "l_hip", 10)});
   const int n = 10000;
   for (int i = 0; i < n; ++i) {
-    const std::string next = i + 1 < n ? "<include src=\"m.M" + std::to_string(i + 1) + "\"/>\n" : "<load src=\"c.S\"/>\n";
+    const std::string next =
+        i + 1 < n ? "<include src=\"m.M" + std::to_string(i + 1) + "\"/>\n" : "<load src=\"c.S\"/>\n";
     const std::string callee = i + 1 < n ? "s" + std::to_string(i + 1) : "x";
     r.write("m/M" + std::to_string(i) + ".pha",
-            module(next + "<procedure name=\"s" + std::to_string(i) + "\"><call name=\"" + callee + "\" duration=\"1\"/></procedure>"));
+            module(next + "<procedure name=\"s" + std::to_string(i) + "\"><call name=\"" + callee +
+                   "\" duration=\"1\"/></procedure>"));
   }
-  r.write("Main.pha", module("<include src=\"m.M0\"/>\n<procedure name=\"main\">\n  <call name=\"s0\" duration=\"4\"/>\n</procedure>"));
+  r.write(
+      "Main.pha",
+      module("<include src=\"m.M0\"/>\n<procedure name=\"main\">\n  <call name=\"s0\" duration=\"4\"/>\n</procedure>"));
   Diagnostics d;
   LoadOptions lo;
   lo.root = r.path();

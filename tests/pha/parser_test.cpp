@@ -24,10 +24,13 @@ Parsed parse(const std::string& text) {
 
 // A one-procedure module around `body` (the call is on line 3).
 std::string withCall(const std::string& call, const std::string& tick = "1") {
-  return "<?xml version=\"1.0\"?>\n<pha tickLength=\"" + tick + "\"><procedure name=\"p\">\n  " + call + "\n</procedure></pha>\n";
+  return "<?xml version=\"1.0\"?>\n<pha tickLength=\"" + tick + "\"><procedure name=\"p\">\n  " + call +
+         "\n</procedure></pha>\n";
 }
 
-std::string firstError(const Parsed& p) { return p.diags.items.empty() ? std::string() : p.diags.items.front().format(); }
+std::string firstError(const Parsed& p) {
+  return p.diags.items.empty() ? std::string() : p.diags.items.front().format();
+}
 
 }  // namespace
 
@@ -64,8 +67,8 @@ TEST(Parser, DefaultsR4_8) {
   const Parsed p = parse(withCall("<call name=\"a\" duration=\"2\"/>"));
   ASSERT_FALSE(p.diags.hasErrors()) << p.diags.format();
   const Call& c = std::get<Call>(p.module.procedures[0].steps[0].item);
-  EXPECT_EQ(c.repeat, 1u);           // repeat default 1
-  EXPECT_FALSE(c.transition);        // omitted = automatic (R4.10)
+  EXPECT_EQ(c.repeat, 1u);     // repeat default 1
+  EXPECT_FALSE(c.transition);  // omitted = automatic (R4.10)
 }
 
 TEST(Parser, UnknownAttributeSuggestsTheNearestD4_3) {
@@ -77,7 +80,8 @@ TEST(Parser, UnknownAttributeSuggestsTheNearestD4_3) {
 }
 
 TEST(Parser, UnknownElementsD4_3AndR4_3) {
-  const Parsed a = parse("<pha tickLength=\"1\"><procedur name=\"p\"><call name=\"a\" duration=\"1\"/></procedur></pha>");
+  const Parsed a =
+      parse("<pha tickLength=\"1\"><procedur name=\"p\"><call name=\"a\" duration=\"1\"/></procedur></pha>");
   EXPECT_EQ(firstError(a), "m.pha:1:21: error: 'procedur' is not allowed in 'pha'; did you mean 'procedure'? [R4.3]");
   const Parsed b = parse(withCall("<cal name=\"a\" duration=\"1\"/>"));
   EXPECT_NE(firstError(b).find("'cal' is not allowed in 'procedure'; did you mean 'call'?"), std::string::npos);
@@ -88,16 +92,20 @@ TEST(Parser, UnknownElementsD4_3AndR4_3) {
   const Parsed e = parse(withCall("walk <call name=\"a\" duration=\"1\"/>"));
   EXPECT_NE(firstError(e).find("unexpected text 'walk'"), std::string::npos);
   const Parsed f = parse("<phaa tickLength=\"1\"/>");
-  EXPECT_NE(firstError(f).find("the root element must be 'pha', not 'phaa'; did you mean 'pha'? [R4.2]"), std::string::npos);
+  EXPECT_NE(firstError(f).find("the root element must be 'pha', not 'phaa'; did you mean 'pha'? [R4.2]"),
+            std::string::npos);
 }
 
 TEST(Parser, CommentsAndWhitespaceAreFine) {
-  const Parsed p = parse("<pha tickLength=\"1\">\n<!-- a comment -->\n<procedure name=\"p\"> <call name=\"a\" duration=\" 2 \"/> </procedure></pha>");
+  const Parsed p = parse(
+      "<pha tickLength=\"1\">\n<!-- a comment -->\n<procedure name=\"p\"> <call name=\"a\" duration=\" 2 \"/> "
+      "</procedure></pha>");
   EXPECT_FALSE(p.diags.hasErrors()) << p.diags.format();
 }
 
 TEST(Parser, TickLengthMustBeFinitePositiveR4_2D4_4) {
-  EXPECT_EQ(firstError(parse("<pha/>")), "m.pha:1:1: error: 'pha' must have a tickLength attribute (the length of one tick in seconds) [R4.2]");
+  EXPECT_EQ(firstError(parse("<pha/>")),
+            "m.pha:1:1: error: 'pha' must have a tickLength attribute (the length of one tick in seconds) [R4.2]");
   EXPECT_EQ(firstError(parse(withCall("<call name=\"a\" duration=\"1\"/>", "0"))),
             "m.pha:2:1: error: tickLength=\"0\" must be > 0 [D4.4]");
   EXPECT_EQ(firstError(parse(withCall("<call name=\"a\" duration=\"1\"/>", "-1"))),
@@ -129,29 +137,40 @@ TEST(Parser, NumberFormsD4_8) {
 }
 
 TEST(Parser, CallNumbersD4_4) {
-  EXPECT_EQ(firstError(parse(withCall("<call name=\"a\" duration=\"0\"/>"))), "m.pha:3:3: error: duration=\"0\" must be > 0 [D4.4]");
+  EXPECT_EQ(firstError(parse(withCall("<call name=\"a\" duration=\"0\"/>"))),
+            "m.pha:3:3: error: duration=\"0\" must be > 0 [D4.4]");
   EXPECT_EQ(firstError(parse(withCall("<call name=\"a\" duration=\"1\" transition=\"-0.1\"/>"))),
             "m.pha:3:3: error: transition=\"-0.1\" must be >= 0 [D4.4]");
   EXPECT_FALSE(parse(withCall("<call name=\"a\" duration=\"1\" transition=\"0\"/>")).diags.hasErrors());
   EXPECT_EQ(firstError(parse(withCall("<call name=\"a\" duration=\"1\" repeat=\"0\"/>"))),
             "m.pha:3:3: error: repeat=\"0\" must be >= 1 [D4.4]");
-  EXPECT_NE(firstError(parse(withCall("<call name=\"a\" duration=\"1\" repeat=\"2.0\"/>"))).find("digits only"), std::string::npos);
-  EXPECT_NE(firstError(parse(withCall("<call name=\"a\" duration=\"1\" repeat=\"1e3\"/>"))).find("[D4.8]"), std::string::npos);
-  EXPECT_NE(firstError(parse(withCall("<call duration=\"1\"/>"))).find("must have a name attribute (a clip or a procedure) [R4.8]"), std::string::npos);
+  EXPECT_NE(firstError(parse(withCall("<call name=\"a\" duration=\"1\" repeat=\"2.0\"/>"))).find("digits only"),
+            std::string::npos);
+  EXPECT_NE(firstError(parse(withCall("<call name=\"a\" duration=\"1\" repeat=\"1e3\"/>"))).find("[D4.8]"),
+            std::string::npos);
+  EXPECT_NE(firstError(parse(withCall("<call duration=\"1\"/>")))
+                .find("must have a name attribute (a clip or a procedure) [R4.8]"),
+            std::string::npos);
 }
 
 TEST(Parser, ProceduresR4_6D4_7) {
-  const Parsed dup = parse("<pha tickLength=\"1\">\n<procedure name=\"p\"><call name=\"a\" duration=\"1\"/></procedure>\n"
-                           "<procedure name=\"p\"><call name=\"b\" duration=\"1\"/></procedure></pha>");
-  EXPECT_EQ(firstError(dup), "m.pha:3:1: error: procedure 'p' is defined twice in this module (first at line 2); names are unique in a module [R4.6]");
+  const Parsed dup = parse(
+      "<pha tickLength=\"1\">\n<procedure name=\"p\"><call name=\"a\" duration=\"1\"/></procedure>\n"
+      "<procedure name=\"p\"><call name=\"b\" duration=\"1\"/></procedure></pha>");
+  EXPECT_EQ(firstError(dup),
+            "m.pha:3:1: error: procedure 'p' is defined twice in this module (first at line 2); names are unique in a "
+            "module [R4.6]");
   EXPECT_EQ(firstError(parse("<pha tickLength=\"1\"><procedure name=\"p\"/></pha>")),
             "m.pha:1:21: error: procedure 'p' holds no call; a procedure has one or more [D4.7]");
-  EXPECT_NE(firstError(parse("<pha tickLength=\"1\"><procedure name=\"a.b\"><call name=\"x\" duration=\"1\"/></procedure></pha>"))
-                .find("[R4.6]"),
-            std::string::npos);
+  EXPECT_NE(
+      firstError(
+          parse("<pha tickLength=\"1\"><procedure name=\"a.b\"><call name=\"x\" duration=\"1\"/></procedure></pha>"))
+          .find("[R4.6]"),
+      std::string::npos);
   // D4.7: any order of children
-  const Parsed any = parse("<pha tickLength=\"1\"><procedure name=\"p\"><call name=\"x\" duration=\"1\"/></procedure>"
-                           "<load src=\"a.B\"/><include src=\"c.D\"/></pha>");
+  const Parsed any = parse(
+      "<pha tickLength=\"1\"><procedure name=\"p\"><call name=\"x\" duration=\"1\"/></procedure>"
+      "<load src=\"a.B\"/><include src=\"c.D\"/></pha>");
   EXPECT_FALSE(any.diags.hasErrors()) << any.diags.format();
 }
 
@@ -159,8 +178,11 @@ TEST(Parser, DottedNamesD4_5) {
   auto src = [](const std::string& s) {
     return firstError(parse("<pha tickLength=\"1\"><load src=\"" + s + "\"/></pha>"));
   };
-  EXPECT_EQ(src("../../etc/passwd"), "m.pha:1:21: error: src=\"../../etc/passwd\": '..' cannot be used: a name never leaves ROOT [D4.5]");
-  EXPECT_EQ(src("/abs"), "m.pha:1:21: error: src=\"/abs\": an absolute path cannot be used; write a dotted name relative to ROOT [D4.5]");
+  EXPECT_EQ(src("../../etc/passwd"),
+            "m.pha:1:21: error: src=\"../../etc/passwd\": '..' cannot be used: a name never leaves ROOT [D4.5]");
+  EXPECT_EQ(
+      src("/abs"),
+      "m.pha:1:21: error: src=\"/abs\": an absolute path cannot be used; write a dotted name relative to ROOT [D4.5]");
   EXPECT_NE(src("a/b").find("path separator"), std::string::npos);
   EXPECT_NE(src("a..b").find("'..'"), std::string::npos);
   EXPECT_NE(src("a.9b").find("component '9b'"), std::string::npos);
@@ -170,11 +192,12 @@ TEST(Parser, DottedNamesD4_5) {
 }
 
 TEST(Parser, ParallelSyntaxR9) {
-  const Parsed p = parse(withCall(
-      "<parallel duration=\"2\">"
-      "<sequence joints=\"l_hip r_hip\" weight=\"0.5\"><call name=\"a\" duration=\"1\"/><call name=\"b\" duration=\"1\"/></sequence>"
-      "<call name=\"arms\" duration=\"3\" joints=\" l_shoulder  r_shoulder \" weight=\"cubic\"/>"
-      "</parallel>"));
+  const Parsed p =
+      parse(withCall("<parallel duration=\"2\">"
+                     "<sequence joints=\"l_hip r_hip\" weight=\"0.5\"><call name=\"a\" duration=\"1\"/><call "
+                     "name=\"b\" duration=\"1\"/></sequence>"
+                     "<call name=\"arms\" duration=\"3\" joints=\" l_shoulder  r_shoulder \" weight=\"cubic\"/>"
+                     "</parallel>"));
   ASSERT_FALSE(p.diags.hasErrors()) << p.diags.format();
   const ParallelStep& par = std::get<ParallelStep>(p.module.procedures[0].steps[0].item);
   ASSERT_TRUE(par.duration);
@@ -188,11 +211,13 @@ TEST(Parser, ParallelSyntaxR9) {
   EXPECT_EQ(arms.weightFunction, 3);  // cubic, the R7.6 per-call extension
   EXPECT_FALSE(par.branches[1].weight);
   // joints only on a branch
-  EXPECT_NE(firstError(parse(withCall("<call name=\"a\" duration=\"1\" joints=\"l_hip\"/>"))).find("unknown attribute 'joints'"),
+  EXPECT_NE(firstError(parse(withCall("<call name=\"a\" duration=\"1\" joints=\"l_hip\"/>")))
+                .find("unknown attribute 'joints'"),
             std::string::npos);
   EXPECT_NE(firstError(parse(withCall("<parallel/>"))).find("holds no branch"), std::string::npos);
-  EXPECT_NE(firstError(parse(withCall("<call name=\"a\" duration=\"1\" weight=\"cubc\"/>"))).find("did you mean 'cubic'?"),
-            std::string::npos);
+  EXPECT_NE(
+      firstError(parse(withCall("<call name=\"a\" duration=\"1\" weight=\"cubc\"/>"))).find("did you mean 'cubic'?"),
+      std::string::npos);
 }
 
 TEST(Parser, NotXmlIsAnErrorWithItsLine) {

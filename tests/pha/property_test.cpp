@@ -60,8 +60,9 @@ std::string generate(std::mt19937& rng, Model& m) {
       c.target = c.clip ? pick(0, 3) : pick(0, p - 1);
       std::string d = number(rng, 0.05, 5.0, &c.duration);
       c.repeat = pick(1, 3);
-      text += "  <call name=\"" + (c.clip ? "c" + std::to_string(c.target) : "P" + std::to_string(c.target)) + "\" duration=\"" + d +
-              "\" repeat=\"" + std::to_string(c.repeat) + "\"" + (pick(0, 1) ? " transition=\"0.1\"" : "") + "/>\n";
+      text += "  <call name=\"" + (c.clip ? "c" + std::to_string(c.target) : "P" + std::to_string(c.target)) +
+              "\" duration=\"" + d + "\" repeat=\"" + std::to_string(c.repeat) + "\"" +
+              (pick(0, 1) ? " transition=\"0.1\"" : "") + "/>\n";
       m.callAtLine[line] = {p, i};
       ++line;
       calls.push_back(c);
@@ -99,7 +100,8 @@ TEST(Property, CallClipLengthsSumToDurationTimesRepeatR6_2) {
     // Expected: d x repeat x product of (d_i / S_i) of the calls above x tickLength.
     for (uint32_t n = 1; n < tl->paths.size(); ++n) {
       std::vector<std::pair<int, int>> chain;  // calls from main down to this node
-      for (uint32_t k = n; k != 0; k = tl->paths[k].parent) chain.push_back(m.callAtLine.at(tl->calls[tl->paths[k].call].line));
+      for (uint32_t k = n; k != 0; k = tl->paths[k].parent)
+        chain.push_back(m.callAtLine.at(tl->calls[tl->paths[k].call].line));
       double scale = 1.0;
       for (size_t i = chain.size(); i-- > 1;) {
         const ModelCall& c = m.procedures[size_t(chain[i].first)][size_t(chain[i].second)];

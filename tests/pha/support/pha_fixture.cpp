@@ -59,10 +59,12 @@ void writeFile(const std::string& path, const std::string& text) {
 
 void writeSampleClipFiles(const std::string& root) {
   const Skeleton sk = legSkeleton();
-  writeFile(root + "/feet_movements1/Steps.skeleton.xml",
-            writeSkeletonXml(sk, {swingClip("left_step", 0.9f, "l_hip", -25), swingClip("right_step", 0.9f, "r_hip", -25)}));
-  writeFile(root + "/feet_movements2/Cool_Steps.skeleton.xml",
-            writeSkeletonXml(sk, {swingClip("left_step", 1.2f, "l_hip", -35), swingClip("right_step", 1.2f, "r_hip", -35)}));
+  writeFile(
+      root + "/feet_movements1/Steps.skeleton.xml",
+      writeSkeletonXml(sk, {swingClip("left_step", 0.9f, "l_hip", -25), swingClip("right_step", 0.9f, "r_hip", -25)}));
+  writeFile(
+      root + "/feet_movements2/Cool_Steps.skeleton.xml",
+      writeSkeletonXml(sk, {swingClip("left_step", 1.2f, "l_hip", -35), swingClip("right_step", 1.2f, "r_hip", -35)}));
   writeFile(root + "/basic_movements/turn_clips.skeleton.xml",
             writeSkeletonXml(sk, {swingClip("turn_left_half", 1.0f, "sacroiliac", 10),
                                   swingClip("turn_right_half", 1.0f, "sacroiliac", -10)}));

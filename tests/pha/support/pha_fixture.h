@@ -36,7 +36,7 @@ std::string phaBinary();
 
 /// A temporary ROOT with helpers to write modules and link them.
 class Root {
-public:
+ public:
   Root();
   const std::string& path() const { return dir_.path(); }
   /// Writes `text` to ROOT/`relative` (folders created).
@@ -51,7 +51,7 @@ public:
   /// The same, expecting failure: returns all diagnostics formatted (one per line).
   std::string errors(const std::string& entry, LinkOptions options = {}) const;
 
-private:
+ private:
   hanim::test::TempDir dir_;
 };
 
