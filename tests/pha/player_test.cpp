@@ -1,6 +1,7 @@
 // The blender over a whole timeline: a 120 deg pose gap, playing backwards, without transitions,
 // one low-level clip, and the lengths it writes back into the timeline.
 #include "pha/player.h"
+#include "pha/player_options.h"
 
 #include "tests/pha/blend_support/blend_fixtures.h"
 
@@ -122,6 +123,28 @@ TEST(Player, AnnotateFillsAutomaticSeconds) {
   EXPECT_NEAR(copy.instances[0].transition.seconds, 2.0, 1e-12);
   EXPECT_NEAR(copy.instances[0].transition.ticks, 4.0, 1e-12);
   EXPECT_FALSE(copy.instances[1].hasTransition);
+}
+
+}  // namespace
+
+namespace {
+
+// What `pha timeline --json` needs: the automatic lengths written into the timeline, on a given
+// model or on the first clip file's own skeleton.
+TEST(Player, FillTransitionLengthsForTimelineJson) {
+  Gap120 f;
+  Timeline tl = f.tl;
+  const Diagnostics d = fillTransitionLengths(tl, &f.s);
+  EXPECT_EQ(d.count(Severity::Warning), 0u);
+  EXPECT_TRUE(tl.instances[0].transition.known);
+  EXPECT_NEAR(tl.instances[0].transition.seconds, 2.0, 1e-12);
+  Timeline own = f.tl;
+  auto file = std::make_shared<SkeletonFile>(*own.files[0].data);
+  file->skeleton = f.s;
+  own.files[0].data = file;
+  for (ClipRef& r : own.clips) r.clip = &file->clips[r.index];
+  fillTransitionLengths(own);
+  EXPECT_NEAR(own.instances[0].transition.seconds, 2.0, 1e-12);
 }
 
 }  // namespace
