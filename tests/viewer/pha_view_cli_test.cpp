@@ -124,6 +124,26 @@ TEST(PhaViewCli, ExitStatuses) {
   EXPECT_FALSE(fileExists(dir.file("x.png")));
 }
 
+TEST(PhaViewCli, OneLowLevelClip) {
+  requireDisplay();
+  TempDir dir;
+  const std::string mesh = writeMannequin(dir.path());
+  const auto ok = run({kPhaView, "--model", mesh, "--clip", "walk", "--offscreen", "--time", "0.5", "--screenshot",
+                       dir.file("a.png"), "--size", "160x120"});
+  EXPECT_EQ(ok.exitCode, 0) << ok.err;
+  // a dotted name is module.clip under the root (R4.4): ROOT/lib/Gait.skeleton.xml, clip walk
+  std::filesystem::create_directories(dir.file("lib"));
+  std::filesystem::copy_file(dir.file("mannequin.skeleton.xml"), dir.file("lib/Gait.skeleton.xml"));
+  const auto dotted = run({kPhaView, "--model", mesh, "--root", dir.path(), "--clip", "lib.Gait.walk", "--offscreen",
+                           "--screenshot", dir.file("b.png"), "--size", "160x120"});
+  EXPECT_EQ(dotted.exitCode, 0) << dotted.err;
+  const auto bad = run({kPhaView, "--model", mesh, "--clip", "moonwalk", "--offscreen", "--screenshot",
+                        dir.file("c.png"), "--size", "160x120"});
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("no animation named 'moonwalk' (it has: walk)"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fileExists(dir.file("c.png")));
+}
+
 // Mask of the figure: pixels that change when it is hidden.
 std::vector<uint8_t> maskOf(Viewer& v, size_t i) {
   const Image a = v.capture();
