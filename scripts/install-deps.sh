@@ -12,6 +12,7 @@ PKGS=(
   ogre-1.12-tools libogre-1.12-dev
   xvfb xauth clang-format
   libpng-dev
+  view3dscene
   clang libclang-rt-14-dev
 )
 

@@ -282,6 +282,30 @@ TEST(Bake, GlbPassesTheKhronosValidatorAndMatches) {
   EXPECT_NE(r.out.find("errors 0"), std::string::npos) << r.out;
 }
 
+// The X3D bake plays in an X3D browser (viewers.md §6): view3dscene renders the humanoid at two
+// times and the pictures differ (the animation is routed), and neither is empty.
+TEST(Bake, X3dPlaysInView3dscene) {
+  if (test::run({"sh", "-c", "command -v view3dscene && command -v xvfb-run"}).exitCode != 0)
+    GTEST_SKIP() << "view3dscene or xvfb-run not installed (scripts/install-deps.sh)";
+  const Timeline tl = program();
+  const Skeleton s = smallSkeleton();
+  Player p(tl, s);
+  test::TempDir dir;
+  test::writeText(dir.file("baked.x3d"), bakeX3d(s, bakeClip(p, tl, {}), "Test"));
+  std::vector<std::string> shots;
+  for (const char* t : {"0", "0.5"}) {
+    const std::string out = dir.file(std::string("shot") + t + ".png");
+    const test::RunResult r = test::run(
+        {"xvfb-run", "-a", "view3dscene", dir.file("baked.x3d"), "--screenshot", t, out, "--geometry", "200x300"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    ASSERT_TRUE(test::fileExists(out)) << r.err;
+    shots.push_back(test::readText(out));
+    EXPECT_EQ(r.err.find("Error"), std::string::npos) << r.err;
+  }
+  EXPECT_NE(shots[0], shots[1]);
+  EXPECT_GT(shots[0].size(), 1000u);  // an empty 200x300 view3dscene frame is 840 bytes (measured)
+}
+
 // A PHA root of our own in a temporary folder: lib/Clips.skeleton.xml with program()'s clips and
 // a main.pha that plays them (walk twice, turn with transition 0.3, wave); model = smallSkeleton().
 struct CliRoot {
