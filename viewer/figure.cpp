@@ -147,8 +147,18 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
     cells->SetData(offsets, conn);
     pd->SetPolys(cells);
 
-    const std::string matName = materialOverride.empty() ? sm.material : materialOverride;
+    std::string matName = materialOverride.empty() ? sm.material : materialOverride;
     const ViewerMaterial* mat = model_.materials.find(matName);
+    if (!mat && !materialOverride.empty() && model_.materials.find(sm.material)) {
+      // R11.4 `material` names one the model's scripts lack: keep the submesh's own, say so once
+      if (!overrideWarned_)
+        report.warning(model_.meshFile, 0, 0,
+                       "material '" + materialOverride + "' not found; drawing each submesh's own material",
+                       "material.missing");
+      overrideWarned_ = true;
+      matName = sm.material;
+      mat = model_.materials.find(matName);
+    }
     if (!mat)
       report.warning(model_.meshFile, 0, 0, "material '" + matName + "' not found in any .material file; drawn grey",
                      "material.missing");

@@ -78,6 +78,7 @@ class Figure {
   std::vector<vtkSmartPointer<vtkActor>> actors_;
   glm::vec3 bindMin_{0.0f}, bindMax_{0.0f};
   glm::mat4 placement_{1.0f};
+  bool overrideWarned_ = false;
 };
 
 }  // namespace hanim::viewer
