@@ -5,9 +5,7 @@ list(FILTER HANIM_CONVERTERS_SOURCES EXCLUDE REGEX "_main\\.cpp$")
 if(NOT HANIM_CONVERTERS_SOURCES)
   return()
 endif()
-# core/material.cpp (OGRE .material read/write) is new in issue 3; core/CMakeLists.txt does not list
-# it yet, so it is compiled here until it moves to hanim_core.
-add_library(hanim_converters STATIC ${HANIM_CONVERTERS_SOURCES} ${CMAKE_SOURCE_DIR}/core/material.cpp)
+add_library(hanim_converters STATIC ${HANIM_CONVERTERS_SOURCES})
 target_link_libraries(hanim_converters PUBLIC hanim_core LibXslt::LibXslt LibXslt::LibExslt TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(hanim_converters PUBLIC HANIM_DEFAULT_XSLT_DIR="${HANIM_XSLT_DIR}")
 

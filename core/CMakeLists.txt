@@ -3,6 +3,7 @@ add_library(hanim_core STATIC
   clip.cpp
   diagnostics.cpp
   hanim_tables.cpp
+  material.cpp
   mesh.cpp
   ogre_xml_reader.cpp
   ogre_xml_writer.cpp
