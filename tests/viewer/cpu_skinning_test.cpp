@@ -24,7 +24,9 @@ void expectSameAsCore(const Geometry& g, const std::vector<BoneAssignment>& a, c
   for (size_t v = 0; v < g.vertexCount(); ++v) {
     for (int c = 0; c < 3; ++c) {
       EXPECT_NEAR(p[3 * v + size_t(c)], ref.positions[v][c], 2e-6f) << "vertex " << v;
-      if (!ref.normals.empty()) EXPECT_NEAR(n[3 * v + size_t(c)], ref.normals[v][c], 2e-6f) << "normal " << v;
+      if (!ref.normals.empty()) {
+        EXPECT_NEAR(n[3 * v + size_t(c)], ref.normals[v][c], 2e-6f) << "normal " << v;
+      }
     }
   }
 }

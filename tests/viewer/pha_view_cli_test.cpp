@@ -96,7 +96,9 @@ TEST(PhaViewCli, FramesOfAFragment) {
                                 "frame_00004.png"};
   if (ffmpeg) want.insert(want.begin(), "animation.mp4");
   EXPECT_EQ(files, want);
-  if (!ffmpeg) EXPECT_NE(r.out.find("note: ffmpeg is not installed"), std::string::npos) << r.out;
+  if (!ffmpeg) {
+    EXPECT_NE(r.out.find("note: ffmpeg is not installed"), std::string::npos) << r.out;
+  }
   EXPECT_NE(readText(frames + "/frame_00000.png"), readText(frames + "/frame_00002.png"));
 }
 
