@@ -117,8 +117,11 @@ std::vector<Material> readMaterialScript(std::string_view text, const std::strin
   };
   while (i < t.size()) {
     if (t[i].text != "material") {
-      // Other top-level blocks (vertex_program, abstract pass ...): skip the header and the block.
-      while (i < t.size() && t[i].text != "{") ++i;
+      // Other top-level statements: a one-line one (`import * from "x.material"`) is skipped with
+      // its line; a block (vertex_program, abstract pass ...) with its header and body.
+      const int line = t[i].line;
+      while (i < t.size() && t[i].line == line && t[i].text != "{") ++i;
+      if (i >= t.size() || t[i].text != "{") continue;
       int depth = 0;
       for (; i < t.size(); ++i) {
         if (t[i].text == "{")
@@ -181,8 +184,11 @@ std::vector<Material> readMaterialScript(std::string_view text, const std::strin
         colour(m.ambient, nullptr);
       else if (k.text == "diffuse")
         colour(m.diffuse, &m.alpha);
-      else if (k.text == "specular")
-        colour(m.specular, &m.shininess);
+      else if (k.text == "specular") {
+        // `specular r g b shininess` or `specular r g b a shininess`: the shininess is the last
+        colour(m.specular, nullptr);
+        if (args.size() >= 4 && args[0].text != "vertexcolour") m.shininess = number(args.back());
+      }
       else if (k.text == "emissive" || k.text == "self_illumination")
         colour(m.emissive, nullptr);
       i = j - 1;
