@@ -23,8 +23,18 @@ namespace {
 
 constexpr int kModules = 1000, kProcedures = 10, kCallsPerProcedure = 9;
 
+// The generated ROOT, removed when the program ends.
+struct GeneratedRoot {
+  std::string path;
+  ~GeneratedRoot() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
 std::string writeProgram() {
-  static std::string root;
+  static GeneratedRoot generated;
+  std::string& root = generated.path;
   if (!root.empty()) return root;
   char tmpl[] = "/tmp/pha-link-bench-XXXXXX";
   root = mkdtemp(tmpl);
