@@ -3,8 +3,8 @@
      line win over these. rootDir is relative to this file's folder, file relative to rootDir. -->
 <phaConfig>
   <rootDir value="."/>
-  <model value="Hanim_LOA2.mesh"/>
-  <material value="Hanim/Skin"/>
+  <model value="Mira.mesh"/>
+  <material value="Mira/SkinMaterial"/>
   <transition value="2"/>
   <file value="Walks.pha"/>
 </phaConfig>

@@ -96,6 +96,13 @@ TEST(Cli, TimelineJsonOfTheSamples) {
   EXPECT_EQ(j["clips"][15]["path"], nlohmann::json::array({"Walks.main", "basic_movements.Turns.turn_left"}));
   EXPECT_EQ(j["clips"][15]["source"], "basic_movements/turn_clips.skeleton.xml");
   EXPECT_FALSE(j["clips"][27].contains("transition"));
+  // automatic lengths are computed from the clips (R7.3) and filled in: no "seconds": null left
+  for (size_t i = 0; i + 1 < j["clips"].size(); ++i) {
+    const auto& tr = j["clips"][i]["transition"];
+    ASSERT_TRUE(tr["seconds"].is_number()) << "clip " << i << ": " << tr.dump();
+    EXPECT_GE(tr["seconds"].get<double>(), 0.0);
+    if (tr["origin"] == "auto") EXPECT_NEAR(tr["ticks"].get<double>() * 0.8, tr["seconds"].get<double>(), 1e-9);
+  }
   // deterministic bytes
   EXPECT_EQ(run({phaBinary(), "timeline", "Walks.pha", "--json", "--mode", "3"}, r.path()).out, res.out);
 }
