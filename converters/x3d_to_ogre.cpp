@@ -4,6 +4,8 @@
 #include "converters/x3d_animation.h"
 #include "converters/x3d_humanoid.h"
 #include "converters/x3d_mesh.h"
+#include "converters/x3d_mesh_output.h"
+#include "converters/xslt_bulk.h"
 #include "converters/xslt_runner.h"
 #include "core/hanim_tables.h"
 #include "core/quaternion.h"
@@ -335,83 +337,48 @@ std::string skeletonModelXml(const Skeleton& sk, const std::vector<Clip>& clips,
     appendFloats(s, {t.scale.x, t.scale.y, t.scale.z});
     s += "\"/>\n";
   }
+  // Keyframes are not in the document: the stylesheet pulls each track's list from C++ with
+  // h:keyframes(clip index, track index) (converters/xslt_bulk.h).
   s += " </skeleton>\n <clips>\n";
-  for (const Clip& c : clips) {
-    s += "  <clip name=\"" + xmlEscape(c.name) + "\" length=\"" + formatFloat(c.length) + "\">\n";
-    for (const Track& tr : c.tracks) {
-      s += "   <track bone=\"" + xmlEscape(tr.bone) + "\">\n";
-      for (const Key& k : tr.keys) {
-        const Transform& t = k.pose;
-        s += "    <key time=\"" + formatFloat(k.time) + "\" position=\"";
-        appendFloats(s, {t.translation.x, t.translation.y, t.translation.z});
-        s += "\" orientation=\"";
-        appendFloats(s, {t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z});
-        s += "\" scale=\"";
-        appendFloats(s, {t.scale.x, t.scale.y, t.scale.z});
-        s += "\"/>\n";
-      }
-      s += "   </track>\n";
-    }
+  for (size_t ci = 0; ci < clips.size(); ++ci) {
+    const Clip& c = clips[ci];
+    s += "  <clip index=\"" + std::to_string(ci) + "\" name=\"" + xmlEscape(c.name) + "\" length=\"" +
+         formatFloat(c.length) + "\">\n";
+    for (size_t ti = 0; ti < c.tracks.size(); ++ti)
+      s += "   <track index=\"" + std::to_string(ti) + "\" bone=\"" + xmlEscape(c.tracks[ti].bone) + "\" keys=\"" +
+           std::to_string(c.tracks[ti].keys.size()) + "\"/>\n";
     s += "  </clip>\n";
   }
   s += " </clips>\n</hanim-model>\n";
   return s;
 }
 
+/// Submesh structure only: the stylesheet pulls the vertex, face and bone assignment lists of
+/// submesh `index` from C++ (h:vertices, h:faces, h:bone-assignments; converters/xslt_bulk.h).
 std::string meshModelXml(const Mesh& mesh) {
-  std::string s;
-  size_t est = 4096;
-  for (const SubMesh& sm : mesh.submeshes)
-    est += sm.geometry.vertexCount() * 160 + sm.indices.size() * 8 + sm.assignments.size() * 40;
-  s.reserve(est);
-  s += "<hanim-mesh";
+  std::string s = "<hanim-mesh";
   if (!mesh.skeletonLink.empty()) s += " skeleton=\"" + xmlEscape(mesh.skeletonLink) + "\"";
   s += ">\n";
-  char buf[32];
-  auto f = [&](const char* name, float v) {
-    s += ' ';
-    s += name;
-    s += "=\"";
-    s.append(buf, formatFloatTo(buf, v));
-    s += '"';
-  };
-  for (const SubMesh& sm : mesh.submeshes) {
+  for (size_t i = 0; i < mesh.submeshes.size(); ++i) {
+    const SubMesh& sm = mesh.submeshes[i];
     const Geometry& g = sm.geometry;
-    s += " <submesh material=\"" + xmlEscape(sm.material) + "\" vertices=\"" + std::to_string(g.vertexCount()) +
-         "\" normals=\"" + (g.normals.empty() ? "false" : "true") + "\" uvsets=\"" + std::to_string(g.uvs.size()) +
-         "\" colours=\"" + (g.colours.empty() ? "false" : "true") + "\" wide-indices=\"" +
-         (g.vertexCount() > 65535 ? "true" : "false") + "\">\n";
-    for (size_t v = 0; v < g.vertexCount(); ++v) {
-      s += "  <v";
-      f("x", g.positions[v].x), f("y", g.positions[v].y), f("z", g.positions[v].z);
-      if (!g.normals.empty()) f("nx", g.normals[v].x), f("ny", g.normals[v].y), f("nz", g.normals[v].z);
-      if (!g.uvs.empty()) f("u", g.uvs[0][v].x), f("v", g.uvs[0][v].y);
-      if (!g.colours.empty()) {
-        s += " c=\"";
-        appendFloats(s, {g.colours[v].r, g.colours[v].g, g.colours[v].b, g.colours[v].a});
-        s += "\"";
-      }
-      s += "/>\n";
-    }
-    for (size_t t = 0; t + 2 < sm.indices.size(); t += 3)
-      s += "  <t a=\"" + std::to_string(sm.indices[t]) + "\" b=\"" + std::to_string(sm.indices[t + 1]) + "\" c=\"" +
-           std::to_string(sm.indices[t + 2]) + "\"/>\n";
-    for (const BoneAssignment& a : sm.assignments) {
-      s += "  <w v=\"" + std::to_string(a.vertex) + "\" bone=\"" + std::to_string(a.bone) + "\"";
-      f("weight", a.weight);
-      s += "/>\n";
-    }
-    s += " </submesh>\n";
+    s += " <submesh index=\"" + std::to_string(i) + "\" material=\"" + xmlEscape(sm.material) + "\" vertices=\"" +
+         std::to_string(g.vertexCount()) + "\" normals=\"" + (g.normals.empty() ? "false" : "true") +
+         "\" uvsets=\"" + std::to_string(g.uvs.size()) + "\" colours=\"" + (g.colours.empty() ? "false" : "true") +
+         "\" wide-indices=\"" + (g.vertexCount() > 65535 ? "true" : "false") + "\" triangles=\"" +
+         std::to_string(sm.indices.size() / 3) + "\" assignments=\"" + std::to_string(sm.assignments.size()) +
+         "\"/>\n";
   }
   s += "</hanim-mesh>\n";
   return s;
 }
 
 std::string runStylesheet(const std::string& dir, const char* file, const std::string& modelXml,
-                          const std::string& what, const std::string& baseName) {
+                          const std::string& what, const std::string& baseName, const BulkData& bulk) {
   const std::string path = dir + "/" + file;
   Stylesheet style = Stylesheet::load(path);
   XmlDocument model = XmlDocument::parseMemory(modelXml, what);
+  BulkDataScope scope(bulk);
   return style.apply(model.get(), {{"name", baseName}});
 }
 
@@ -501,7 +468,8 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
 
   const std::string xsltDir = opt.xsltDir.empty() ? defaultXsltDir() : opt.xsltDir;
   out.skeletonXml = runStylesheet(xsltDir, "skeleton.xsl", skeletonModelXml(b.skeleton, clips, out.baseName),
-                                  path + " (skeleton model)", out.baseName);
+                                  path + " (skeleton model)", out.baseName,
+                                  BulkData{&b.skeleton, &clips, nullptr});
   try {
     out.skeleton = readSkeletonXml(XmlDocument::parseMemory(out.skeletonXml, xsltDir + "/skeleton.xsl output"));
   } catch (const InputError& e) {
@@ -539,12 +507,21 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
     for (const SubMesh& sm : mb.mesh.submeshes)
       for (const glm::vec3& p : sm.geometry.positions)
         ymin = std::min(ymin, double(p.y)), ymax = std::max(ymax, double(p.y));
-    out.meshXml = runStylesheet(xsltDir, "mesh.xsl", meshModelXml(mb.mesh), path + " (mesh model)", out.baseName);
-    try {
-      out.mesh = readMeshXml(XmlDocument::parseMemory(out.meshXml, xsltDir + "/mesh.xsl output"));
-    } catch (const InputError& e) {
-      throw InputError(xsltDir + "/mesh.xsl", 0, 0,
-                       "the stylesheet's output is not a valid OGRE mesh: " + e.diagnostic.format(), "xslt");
+    {
+      // The mesh output is not re-parsed (megabytes of vertices C++ wrote itself): its structure is
+      // read from the result tree, which must hold the lists where OGRE expects them.
+      const std::string meshXsl = xsltDir + "/mesh.xsl";
+      Stylesheet style = Stylesheet::load(meshXsl);
+      XmlDocument model = XmlDocument::parseMemory(meshModelXml(mb.mesh), path + " (mesh model)");
+      BulkDataScope scope(BulkData{nullptr, nullptr, &mb.mesh});
+      Stylesheet::Result result = style.transform(model.get(), {{"name", out.baseName}});
+      try {
+        out.mesh = readMeshOutput(result.get(), mb.mesh, scope.takeProduced(), meshXsl + " output");
+      } catch (const InputError& e) {
+        throw InputError(meshXsl, 0, 0, "the stylesheet's output is not a valid OGRE mesh: " + e.diagnostic.format(),
+                         "xslt");
+      }
+      out.meshXml = style.serialise(result.get());
     }
     out.materials = mb.materials;
     out.materialScript = writeMaterialScript(mb.materials);

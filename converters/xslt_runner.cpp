@@ -142,8 +142,18 @@ Stylesheet Stylesheet::load(const std::string& path) {
   return s;
 }
 
+void Stylesheet::DocFree::operator()(xmlDoc* d) const {
+  if (d) xmlFreeDoc(d);
+}
+
 std::string Stylesheet::apply(const xmlDoc* input,
                               const std::vector<std::pair<std::string, std::string>>& params) const {
+  Result out = transform(input, params);
+  return serialise(out.get());
+}
+
+Stylesheet::Result Stylesheet::transform(const xmlDoc* input,
+                                         const std::vector<std::pair<std::string, std::string>>& params) const {
   tMessages.clear();
   tAllowedDir = impl_->dir;
   xmlDocPtr in = const_cast<xmlDocPtr>(input);
@@ -167,13 +177,16 @@ std::string Stylesheet::apply(const xmlDoc* input,
     throw InputError(path_, 0, 0, "stylesheet failed: " + trimmed(tMessages.empty() ? "unknown error" : tMessages),
                      "xslt");
   }
+  return Result(out);
+}
+
+std::string Stylesheet::serialise(const xmlDoc* result) const {
   xmlChar* buf = nullptr;
   int len = 0;
-  xsltSaveResultToString(&buf, &len, out, impl_->style);
-  xmlFreeDoc(out);
-  std::string result(buf ? reinterpret_cast<const char*>(buf) : "", size_t(len > 0 ? len : 0));
+  xsltSaveResultToString(&buf, &len, const_cast<xmlDocPtr>(result), impl_->style);
+  std::string s(buf ? reinterpret_cast<const char*>(buf) : "", size_t(len > 0 ? len : 0));
   xmlFree(buf);
-  return result;
+  return s;
 }
 
 }  // namespace hanim::x3d

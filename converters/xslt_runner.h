@@ -28,6 +28,15 @@ class Stylesheet {
   /// stylesheet's messages when the transformation fails or a security preference refuses an action.
   std::string apply(const xmlDoc* input, const std::vector<std::pair<std::string, std::string>>& params = {}) const;
 
+  /// The same in two steps, for callers that inspect the result tree before serialising it.
+  struct DocFree {
+    void operator()(xmlDoc* d) const;
+  };
+  using Result = std::unique_ptr<xmlDoc, DocFree>;
+  Result transform(const xmlDoc* input, const std::vector<std::pair<std::string, std::string>>& params = {}) const;
+  /// Serialises a transform() result with the stylesheet's xsl:output settings.
+  std::string serialise(const xmlDoc* result) const;
+
   const std::string& path() const { return path_; }
 
  private:

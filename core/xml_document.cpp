@@ -147,8 +147,15 @@ int XmlDocument::columnOf(const xmlNode* n) const {
   // The element's start tag is on its line; for several same-named tags on one line, count
   // earlier siblings with the same line to pick the right one.
   int nth = 0;
-  for (const xmlNode* s = n->prev; s; s = s->prev)
-    if (s->type == XML_ELEMENT_NODE && lineOf(s) == line && xmlStrEqual(s->name, n->name)) ++nth;
+  // Siblings come in document order, so their lines never decrease: stop at the first earlier
+  // line (scanning every sibling made columnOf, called for each element, quadratic in long
+  // sibling lists such as a Scene or a Group with thousands of children).
+  for (const xmlNode* s = n->prev; s; s = s->prev) {
+    if (s->type != XML_ELEMENT_NODE) continue;
+    const int sl = lineOf(s);
+    if (sl < line) break;
+    if (sl == line && xmlStrEqual(s->name, n->name)) ++nth;
+  }
   size_t pos = start;
   while (true) {
     pos = text_.find(tag, pos);

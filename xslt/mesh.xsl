@@ -4,11 +4,17 @@
   document") -> OGRE 1.12 .mesh.xml (ogre-xml.md §2).
 
   The structural mapping is here: one submesh per material with its own vertex buffer (no shared
-  geometry), triangle lists, the vertex attributes present, bone assignments, the skeleton link.
-  Triangulation, vertex splitting, normals and weight selection (at most 4 per vertex, summing
-  to 1) were done in C++ before.
+  geometry), triangle lists, the vertex attribute flags, whether bone assignments are written,
+  the skeleton link. Triangulation, vertex splitting, normals and weight selection (at most 4 per
+  vertex, summing to 1) were done in C++ before. The long lists (the <vertex>, <face> and
+  <vertexboneassignment> elements of submesh @index) are written by C++ and pulled in with
+  h:vertices, h:faces and h:bone-assignments (converters/xslt_bulk.h) as unescaped text: mapping
+  them node by node made libxslt allocate per vertex attribute (issue 3, speed).
 -->
-<xsl:stylesheet version="1.0" xmlns:xsl="http://www.w3.org/1999/XSL/Transform">
+<xsl:stylesheet version="1.0"
+    xmlns:xsl="http://www.w3.org/1999/XSL/Transform"
+    xmlns:h="urn:hanim:x3d2ogre"
+    exclude-result-prefixes="h">
   <xsl:output method="xml" indent="yes" encoding="UTF-8"/>
   <xsl:param name="name" select="''"/>
 
@@ -25,37 +31,20 @@
 
   <xsl:template match="submesh">
     <submesh material="{@material}" usesharedvertices="false" use32bitindexes="{@wide-indices}" operationtype="triangle_list">
-      <faces count="{count(t)}">
-        <xsl:for-each select="t">
-          <face v1="{@a}" v2="{@b}" v3="{@c}"/>
-        </xsl:for-each>
+      <faces count="{@triangles}">
+        <xsl:value-of select="h:faces(@index)" disable-output-escaping="yes"/>
       </faces>
       <geometry vertexcount="{@vertices}">
         <vertexbuffer positions="true" normals="{@normals}" colours_diffuse="{@colours}" texture_coords="{@uvsets}">
           <xsl:if test="@uvsets = '1'">
             <xsl:attribute name="texture_coord_dimensions_0">float2</xsl:attribute>
           </xsl:if>
-          <xsl:for-each select="v">
-            <vertex>
-              <position x="{@x}" y="{@y}" z="{@z}"/>
-              <xsl:if test="@nx">
-                <normal x="{@nx}" y="{@ny}" z="{@nz}"/>
-              </xsl:if>
-              <xsl:if test="@c">
-                <colour_diffuse value="{@c}"/>
-              </xsl:if>
-              <xsl:if test="@u">
-                <texcoord u="{@u}" v="{@v}"/>
-              </xsl:if>
-            </vertex>
-          </xsl:for-each>
+          <xsl:value-of select="h:vertices(@index)" disable-output-escaping="yes"/>
         </vertexbuffer>
       </geometry>
-      <xsl:if test="w">
+      <xsl:if test="@assignments &gt; 0">
         <boneassignments>
-          <xsl:for-each select="w">
-            <vertexboneassignment vertexindex="{@v}" boneindex="{@bone}" weight="{@weight}"/>
-          </xsl:for-each>
+          <xsl:value-of select="h:bone-assignments(@index)" disable-output-escaping="yes"/>
         </boneassignments>
       </xsl:if>
     </submesh>

@@ -4,10 +4,13 @@
   "The intermediate document") -> OGRE 1.12 .skeleton.xml (ogre-xml.md §3).
 
   The structural mapping is here: bones with ids in model order, the bone hierarchy from the
-  parent names, one animation per clip, one track per animated bone, one keyframe per key.
-  The maths is C++ (namespace urn:hanim:x3d2ogre, prefix h): keyframes are deltas from the bind
-  pose (h:delta-translate, h:delta-rotate, h:delta-scale), rotations become unit axis + angle
-  (h:axis-angle). Parameter `name`: the output base name (unused by default; for users' copies).
+  parent names, one animation per clip, one track per animated bone. The maths is C++ (namespace
+  urn:hanim:x3d2ogre, prefix h): rotations become unit axis + angle (h:axis-angle); a track's
+  keyframe list (one <keyframe> per key, a delta from the bind pose, ogre-xml.md §5.2) is written
+  by C++ and pulled in by h:keyframes(clip index, track index) as unescaped text, because mapping
+  it node by node made libxslt allocate per keyframe attribute (issue 3, speed). h:delta-translate,
+  h:delta-rotate and h:delta-scale remain available for edited copies. Parameter `name`: the
+  output base name (unused by default; for users' copies).
 -->
 <xsl:stylesheet version="1.0"
     xmlns:xsl="http://www.w3.org/1999/XSL/Transform"
@@ -16,7 +19,6 @@
     exclude-result-prefixes="h str">
   <xsl:output method="xml" indent="yes" encoding="UTF-8"/>
   <xsl:param name="name" select="''"/>
-  <xsl:key name="bone" match="/hanim-model/skeleton/bone" use="@name"/>
 
   <xsl:template match="/hanim-model">
     <skeleton blendmode="average">
@@ -59,21 +61,9 @@
   </xsl:template>
 
   <xsl:template match="track">
-    <xsl:variable name="bind" select="key('bone', @bone)"/>
     <track bone="{@bone}">
       <keyframes>
-        <xsl:for-each select="key">
-          <xsl:variable name="t" select="str:tokenize(h:delta-translate(@position, $bind/@position), ' ')"/>
-          <xsl:variable name="r" select="str:tokenize(h:delta-rotate(@orientation, $bind/@orientation), ' ')"/>
-          <xsl:variable name="s" select="str:tokenize(h:delta-scale(@scale, $bind/@scale), ' ')"/>
-          <keyframe time="{@time}">
-            <translate x="{$t[1]}" y="{$t[2]}" z="{$t[3]}"/>
-            <rotate angle="{$r[1]}">
-              <axis x="{$r[2]}" y="{$r[3]}" z="{$r[4]}"/>
-            </rotate>
-            <scale x="{$s[1]}" y="{$s[2]}" z="{$s[3]}"/>
-          </keyframe>
-        </xsl:for-each>
+        <xsl:value-of select="h:keyframes(../@index, @index)" disable-output-escaping="yes"/>
       </keyframes>
     </track>
   </xsl:template>
