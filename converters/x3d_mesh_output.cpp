@@ -12,6 +12,7 @@ namespace {
 
 struct Checker {
   const std::string& name;
+  mutable size_t placed = 0;  // placeholders checked where they belong
   [[noreturn]] void fail(const std::string& why) const { throw InputError(name, 0, 0, why, "xslt"); }
 
   std::vector<const xmlNode*> elements(const xmlNode* n, const char* tag) const {
@@ -28,25 +29,26 @@ struct Checker {
   std::string attr(const xmlNode* n, const char* a, const std::string& fallback) const {
     return attribute(n, a).value_or(fallback);
   }
-  /// The element's text must be exactly the list C++ produced (and it has no element children:
-  /// the list's elements are in that text).
-  void holds(const xmlNode* n, const std::vector<std::string>& produced, size_t i, const std::string& where) const {
-    std::string text;
+  /// The element must hold exactly one placeholder, of this kind and for submesh i, and nothing
+  /// else (the list's elements replace it).
+  void holds(const xmlNode* n, const Mesh& model, BulkPlaceholder::Kind kind, size_t i,
+             const std::string& where) const {
+    const BulkData data{nullptr, nullptr, &model};
+    size_t found = 0;
     for (const xmlNode* c = n->children; c; c = c->next) {
-      if (c->type == XML_ELEMENT_NODE)
-        fail(where + " has an element <" + std::string(nodeName(c)) + "> beside the list h: functions write");
-      if ((c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) && c->content)
-        text += reinterpret_cast<const char*>(c->content);
+      if (c->type == XML_TEXT_NODE && c->content) {
+        for (const xmlChar* t = c->content; *t; ++t)
+          if (!std::strchr(" \t\r\n", *t)) fail(where + " has text beside its list");
+      } else if (isPlaceholder(c)) {
+        const BulkPlaceholder p = readPlaceholder(c, data, name);
+        if (p.kind != kind || p.a != i) fail(where + " holds the wrong list (<h:" + std::string(nodeName(c)) + ">)");
+        ++found;
+      } else if (c->type == XML_ELEMENT_NODE) {
+        fail(where + " has an element <" + std::string(nodeName(c)) + "> beside its list");
+      }
     }
-    size_t b = 0, e = text.size();
-    while (b < e && std::strchr(" \t\r\n", text[b])) ++b;
-    while (e > b && std::strchr(" \t\r\n", text[e - 1])) --e;
-    const bool produced_ = i < produced.size() && !produced[i].empty();
-    if (!produced_) {
-      if (b != e) fail(where + " holds text, but its list was not produced for this submesh");
-      return;
-    }
-    if (text != produced[i]) fail(where + " does not hold exactly the list of submesh " + std::to_string(i));
+    if (found != 1) fail(where + " needs its list placeholder exactly once (has " + std::to_string(found) + ")");
+    ++placed;
   }
 };
 
@@ -54,7 +56,7 @@ bool isTrue(const std::string& v) { return v == "true" || v == "1"; }
 
 }  // namespace
 
-Mesh readMeshOutput(const xmlDoc* result, const Mesh& model, const BulkProduced& produced, const std::string& name) {
+Mesh readMeshOutput(const xmlDoc* result, const Mesh& model, const std::string& name) {
   Checker ck{name};
   const xmlNode* root = result ? xmlDocGetRootElement(const_cast<xmlDoc*>(result)) : nullptr;
   if (!root || nodeName(root) != "mesh")
@@ -84,7 +86,7 @@ Mesh readMeshOutput(const xmlDoc* result, const Mesh& model, const BulkProduced&
       if (ck.attr(faces[0], "count", std::to_string(src.indices.size() / 3)) != std::to_string(src.indices.size() / 3))
         ck.fail(where + ": <faces count> is not the number of triangles (" + std::to_string(src.indices.size() / 3) +
                 ")");
-      ck.holds(faces[0], produced.faces, i, where + " <faces>");
+      ck.holds(faces[0], model, BulkPlaceholder::Faces, i, where + " <faces>");
     }
     const xmlNode* geom = ck.one(s, "geometry", where);
     if (ck.attr(geom, "vertexcount", "") != std::to_string(g.vertexCount()))
@@ -101,18 +103,12 @@ Mesh readMeshOutput(const xmlDoc* result, const Mesh& model, const BulkProduced&
       ck.fail(where + ": <vertexbuffer texture_coords> is not " + uvsets);
     if (!g.uvs.empty() && ck.attr(vb, "texture_coord_dimensions_0", "float2") != "float2")
       ck.fail(where + ": texture coordinates are float2");
-    ck.holds(vb, produced.vertices, i, where + " <vertexbuffer>");
-    if (g.vertexCount() > 0 && (i >= produced.vertices.size() || produced.vertices[i].empty()))
-      ck.fail(where + ": <vertexbuffer> does not hold the vertices (h:vertices)");
+    ck.holds(vb, model, BulkPlaceholder::Vertices, i, where + " <vertexbuffer>");
 
     const auto bas = ck.elements(s, "boneassignments");
     if (bas.size() > 1) ck.fail(where + " has more than one <boneassignments>");
     if (!src.assignments.empty() && bas.empty()) ck.fail(where + " has no <boneassignments>");
-    if (!bas.empty()) ck.holds(bas[0], produced.boneAssignments, i, where + " <boneassignments>");
-    if (!src.indices.empty() && (i >= produced.faces.size() || produced.faces[i].empty()))
-      ck.fail(where + ": <faces> does not hold the triangles (h:faces)");
-    if (!src.assignments.empty() && (i >= produced.boneAssignments.size() || produced.boneAssignments[i].empty()))
-      ck.fail(where + ": <boneassignments> does not hold the assignments (h:bone-assignments)");
+    if (!bas.empty()) ck.holds(bas[0], model, BulkPlaceholder::BoneAssignments, i, where + " <boneassignments>");
 
     SubMesh sm;
     sm.material = ck.attr(s, "material", "");
@@ -121,6 +117,19 @@ Mesh readMeshOutput(const xmlDoc* result, const Mesh& model, const BulkProduced&
     sm.assignments = src.assignments;
     m.submeshes.push_back(std::move(sm));
   }
+  size_t all = 0;
+  for (const xmlNode* n = root; n;) {
+    if (isPlaceholder(n)) ++all;
+    if (n->type == XML_ELEMENT_NODE && n->children && !isPlaceholder(n)) {
+      n = n->children;
+      continue;
+    }
+    while (n != root && !n->next) n = n->parent;
+    if (n == root) break;
+    n = n->next;
+  }
+  if (all != ck.placed)
+    ck.fail("the output has a list placeholder outside <faces>, <vertexbuffer> or <boneassignments>");
   const auto links = ck.elements(root, "skeletonlink");
   if (links.size() > 1) ck.fail("<mesh> has more than one <skeletonlink>");
   if (!links.empty()) {

@@ -378,8 +378,8 @@ std::string runStylesheet(const std::string& dir, const char* file, const std::s
   const std::string path = dir + "/" + file;
   Stylesheet style = Stylesheet::load(path);
   XmlDocument model = XmlDocument::parseMemory(modelXml, what);
-  BulkDataScope scope(bulk);
-  return style.apply(model.get(), {{"name", baseName}});
+  Stylesheet::Result result = style.transform(model.get(), {{"name", baseName}});
+  return serialiseWithBulk(result.get(), bulk, path + " output", [&](const xmlDoc* d) { return style.serialise(d); });
 }
 
 std::string stemOf(const std::string& path) {
@@ -513,15 +513,16 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
       const std::string meshXsl = xsltDir + "/mesh.xsl";
       Stylesheet style = Stylesheet::load(meshXsl);
       XmlDocument model = XmlDocument::parseMemory(meshModelXml(mb.mesh), path + " (mesh model)");
-      BulkDataScope scope(BulkData{nullptr, nullptr, &mb.mesh});
       Stylesheet::Result result = style.transform(model.get(), {{"name", out.baseName}});
+      const BulkData bulk{nullptr, nullptr, &mb.mesh};
       try {
-        out.mesh = readMeshOutput(result.get(), mb.mesh, scope.takeProduced(), meshXsl + " output");
+        out.mesh = readMeshOutput(result.get(), mb.mesh, meshXsl + " output");
+        out.meshXml = serialiseWithBulk(result.get(), bulk, meshXsl + " output",
+                                        [&](const xmlDoc* d) { return style.serialise(d); });
       } catch (const InputError& e) {
         throw InputError(meshXsl, 0, 0, "the stylesheet's output is not a valid OGRE mesh: " + e.diagnostic.format(),
                          "xslt");
       }
-      out.meshXml = style.serialise(result.get());
     }
     out.materials = mb.materials;
     out.materialScript = writeMaterialScript(mb.materials);

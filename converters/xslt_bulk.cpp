@@ -1,12 +1,9 @@
 #include "converters/xslt_bulk.h"
 
 #include "converters/xslt_extensions.h"
+#include "core/diagnostics.h"
 #include "core/quaternion.h"
 #include "core/xml_document.h"
-
-#include <libxml/xpathInternals.h>
-#include <libxslt/extensions.h>
-#include <libxslt/xsltutils.h>
 
 #include <charconv>
 #include <cmath>
@@ -16,18 +13,11 @@ namespace hanim::x3d {
 
 namespace {
 
-thread_local BulkData tBulk;
-thread_local BulkProduced* tProduced = nullptr;
-
-/// Records a produced list for the caller's placement check, then returns it to libxslt.
-void record(std::vector<std::string>& slot, size_t index, const std::string& text) {
-  if (slot.size() <= index) slot.resize(index + 1);
-  slot[index] = text;
-}
+constexpr const char* kMark = "hanim-bulk";
 
 /// Appends numbers without temporaries (these lists are megabytes long).
 struct Out {
-  std::string s;
+  std::string& s;
   char buf[32];
   void add(const char* text) { s += text; }
   void f(float v) { s.append(buf, formatFloatTo(buf, v)); }
@@ -39,8 +29,8 @@ struct Out {
 };
 
 /// The double a float reads back as from its %.9g text: the intermediate document used to carry
-/// bind and key poses as text, and keyframe deltas are computed from those values, so that the
-/// numbers written are the same as when the stylesheet passed the texts to h:delta-*.
+/// bind and key poses as text and the stylesheet passed them to h:delta-*, so computing from these
+/// values writes the same numbers as before.
 double viaText(float v) {
   char buf[32];
   const size_t n = formatFloatTo(buf, v);
@@ -53,122 +43,10 @@ glm::dquat quatViaText(const glm::quat& q) {
   return glm::dquat(viaText(q.w), viaText(q.x), viaText(q.y), viaText(q.z));
 }
 
-void addAxisAngle(Out& o, const char* open, const glm::dquat& q, const char* indent) {
-  const AxisAngle aa = toAxisAngle(q);
-  o.add(open);
-  o.d(aa.angle);
-  o.add("\">\n");
-  o.add(indent);
-  o.add("<axis x=\"");
-  o.d(aa.axis.x);
-  o.add("\" y=\"");
-  o.d(aa.axis.y);
-  o.add("\" z=\"");
-  o.d(aa.axis.z);
-  o.add("\"/>\n");
-}
-
-// ---- the XPath functions ------------------------------------------------------------------------
-
-void fail(xmlXPathParserContextPtr ctxt, const char* fn, const char* why) {
-  xsltTransformError(xsltXPathGetTransformContext(ctxt), nullptr, nullptr, "h:%s: %s\n", fn, why);
-  xmlXPathSetTypeError(ctxt);
-}
-
-/// Pops `n` non-negative integer arguments (in call order into `out`).
-bool popIndices(xmlXPathParserContextPtr ctxt, int nargs, int n, size_t* out, const char* fn) {
-  if (nargs != n) {
-    xsltTransformError(xsltXPathGetTransformContext(ctxt), nullptr, nullptr, "h:%s takes %d argument(s)\n", fn, n);
-    xmlXPathSetArityError(ctxt);
-    return false;
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    const double v = xmlXPathPopNumber(ctxt);
-    if (ctxt->error || !std::isfinite(v) || v < 0 || v != std::floor(v) || v > 1e15) {
-      fail(ctxt, fn, "arguments must be non-negative integers (0-based indices)");
-      return false;
-    }
-    out[i] = size_t(v);
-  }
-  return true;
-}
-
-void pushText(xmlXPathParserContextPtr ctxt, std::string&& s) {
-  // xmlXPathWrapString takes ownership of a malloc'ed copy; one copy of the (long) text.
-  xmlChar* c = xmlStrndup(reinterpret_cast<const xmlChar*>(s.data()), int(s.size()));
-  valuePush(ctxt, xmlXPathWrapString(c));
-}
-
-const SubMesh* submeshArg(xmlXPathParserContextPtr ctxt, int nargs, const char* fn) {
-  size_t i = 0;
-  if (!popIndices(ctxt, nargs, 1, &i, fn)) return nullptr;
-  if (!tBulk.mesh) {
-    fail(ctxt, fn, "no mesh is being converted (only mesh.xsl can call it)");
-    return nullptr;
-  }
-  if (i >= tBulk.mesh->submeshes.size()) {
-    fail(ctxt, fn, "no such submesh index");
-    return nullptr;
-  }
-  return &tBulk.mesh->submeshes[i];
-}
-
-void fnKeyframes(xmlXPathParserContextPtr ctxt, int nargs) {
-  size_t idx[2] = {0, 0};
-  if (!popIndices(ctxt, nargs, 2, idx, "keyframes")) return;
-  if (!tBulk.clips || !tBulk.skeleton) return fail(ctxt, "keyframes", "no skeleton is being converted");
-  if (idx[0] >= tBulk.clips->size()) return fail(ctxt, "keyframes", "no such clip index");
-  const Clip& c = (*tBulk.clips)[idx[0]];
-  if (idx[1] >= c.tracks.size()) return fail(ctxt, "keyframes", "no such track index");
-  const Track& t = c.tracks[idx[1]];
-  const int bone = tBulk.skeleton->find(t.bone);
-  if (bone < 0) return fail(ctxt, "keyframes", "the track's bone is not in the skeleton");
-  const glm::vec3 bs = tBulk.skeleton->bones[size_t(bone)].bind.scale;
-  if (bs.x == 0.0f || bs.y == 0.0f || bs.z == 0.0f) return fail(ctxt, "keyframes", "zero bind scale");
-  pushText(ctxt, keyframesXml(t, tBulk.skeleton->bones[size_t(bone)].bind));
-}
-
-void fnVertices(xmlXPathParserContextPtr ctxt, int nargs) {
-  if (const SubMesh* sm = submeshArg(ctxt, nargs, "vertices")) {
-    std::string s = verticesXml(sm->geometry);
-    if (tProduced) record(tProduced->vertices, size_t(sm - tBulk.mesh->submeshes.data()), s);
-    pushText(ctxt, std::move(s));
-  }
-}
-void fnFaces(xmlXPathParserContextPtr ctxt, int nargs) {
-  if (const SubMesh* sm = submeshArg(ctxt, nargs, "faces")) {
-    std::string s = facesXml(*sm);
-    if (tProduced) record(tProduced->faces, size_t(sm - tBulk.mesh->submeshes.data()), s);
-    pushText(ctxt, std::move(s));
-  }
-}
-void fnBoneAssignments(xmlXPathParserContextPtr ctxt, int nargs) {
-  if (const SubMesh* sm = submeshArg(ctxt, nargs, "bone-assignments")) {
-    std::string s = boneAssignmentsXml(*sm);
-    if (tProduced) record(tProduced->boneAssignments, size_t(sm - tBulk.mesh->submeshes.data()), s);
-    pushText(ctxt, std::move(s));
-  }
-}
-
-}  // namespace
-
-BulkDataScope::BulkDataScope(const BulkData& data) : previous_(tBulk), previousProduced_(tProduced) {
-  tBulk = data;
-  tProduced = &produced_;
-}
-BulkDataScope::~BulkDataScope() {
-  tBulk = previous_;
-  tProduced = previousProduced_;
-}
-BulkProduced BulkDataScope::takeProduced() { return std::move(produced_); }
-
-std::string keyframesXml(const Track& track, const Transform& bind) {
-  Out o;
-  o.s.reserve(64 + track.keys.size() * 330);
-  o.add("\n");
-  const glm::dquat bindR = quatViaText(bind.rotation);
-  const bool bindOk = glm::length(bindR) >= 1e-12;
-  const glm::dquat bindInv = bindOk ? glm::inverse(glm::normalize(bindR)) : glm::dquat(1, 0, 0, 0);
+void appendKeyframes(std::string& s, const Track& track, const Transform& bind) {
+  Out o{s, {}};
+  s.reserve(s.size() + track.keys.size() * 330);
+  const glm::dquat bindInv = glm::inverse(glm::normalize(quatViaText(bind.rotation)));
   const glm::dvec3 bindS(viaText(bind.scale.x), viaText(bind.scale.y), viaText(bind.scale.z));
   for (const Key& k : track.keys) {
     const Transform& p = k.pose;
@@ -180,11 +58,17 @@ std::string keyframesXml(const Track& track, const Transform& bind) {
     o.d(double(p.translation.y) - double(bind.translation.y));
     o.add("\" z=\"");
     o.d(double(p.translation.z) - double(bind.translation.z));
-    o.add("\"/>\n");
+    o.add("\"/>\n              <rotate angle=\"");
     // The model's quaternions are unit (normalised floats), never zero.
-    addAxisAngle(o, "              <rotate angle=\"", glm::normalize(bindInv * glm::normalize(quatViaText(p.rotation))),
-                 "                ");
-    o.add("              </rotate>\n              <scale x=\"");
+    const AxisAngle aa = toAxisAngle(glm::normalize(bindInv * glm::normalize(quatViaText(p.rotation))));
+    o.d(aa.angle);
+    o.add("\">\n                <axis x=\"");
+    o.d(aa.axis.x);
+    o.add("\" y=\"");
+    o.d(aa.axis.y);
+    o.add("\" z=\"");
+    o.d(aa.axis.z);
+    o.add("\"/>\n              </rotate>\n              <scale x=\"");
     o.d(viaText(p.scale.x) / bindS.x);
     o.add("\" y=\"");
     o.d(viaText(p.scale.y) / bindS.y);
@@ -192,14 +76,11 @@ std::string keyframesXml(const Track& track, const Transform& bind) {
     o.d(viaText(p.scale.z) / bindS.z);
     o.add("\"/>\n            </keyframe>\n");
   }
-  o.add("          ");
-  return std::move(o.s);
 }
 
-std::string verticesXml(const Geometry& g) {
-  Out o;
-  o.s.reserve(64 + g.vertexCount() * 220);
-  o.add("\n");
+void appendVertices(std::string& s, const Geometry& g) {
+  Out o{s, {}};
+  s.reserve(s.size() + g.vertexCount() * 220);
   const bool normals = !g.normals.empty(), uvs = !g.uvs.empty(), colours = !g.colours.empty();
   for (size_t v = 0; v < g.vertexCount(); ++v) {
     o.add("          <vertex>\n            <position x=\"");
@@ -223,42 +104,173 @@ std::string verticesXml(const Geometry& g) {
     }
     o.add("          </vertex>\n");
   }
-  o.add("        ");
-  return std::move(o.s);
 }
 
-std::string facesXml(const SubMesh& sm) {
-  Out o;
-  o.s.reserve(64 + sm.indices.size() * 16);
-  o.add("\n");
+void appendFaces(std::string& s, const SubMesh& sm) {
+  Out o{s, {}};
+  s.reserve(s.size() + sm.indices.size() * 16);
   for (size_t t = 0; t + 2 < sm.indices.size(); t += 3) {
     o.add("        <face v1=\"");
     o.u(sm.indices[t]), o.add("\" v2=\""), o.u(sm.indices[t + 1]), o.add("\" v3=\""), o.u(sm.indices[t + 2]);
     o.add("\"/>\n");
   }
-  o.add("      ");
-  return std::move(o.s);
 }
 
-std::string boneAssignmentsXml(const SubMesh& sm) {
-  Out o;
-  o.s.reserve(64 + sm.assignments.size() * 80);
-  o.add("\n");
+void appendBoneAssignments(std::string& s, const SubMesh& sm) {
+  Out o{s, {}};
+  s.reserve(s.size() + sm.assignments.size() * 80);
   for (const BoneAssignment& a : sm.assignments) {
     o.add("        <vertexboneassignment vertexindex=\"");
     o.u(a.vertex), o.add("\" boneindex=\""), o.u(a.bone), o.add("\" weight=\""), o.f(a.weight);
     o.add("\"/>\n");
   }
-  o.add("      ");
-  return std::move(o.s);
 }
 
-void registerXsltBulkFunctions() {
-  const auto* ns = reinterpret_cast<const xmlChar*>(kExtensionNamespace);
-  xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("keyframes"), ns, fnKeyframes);
-  xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("vertices"), ns, fnVertices);
-  xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("faces"), ns, fnFaces);
-  xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bone-assignments"), ns, fnBoneAssignments);
+[[noreturn]] void fail(const std::string& name, const std::string& why) { throw InputError(name, 0, 0, why, "xslt"); }
+
+size_t index(const xmlNode* n, const char* attr, size_t limit, const char* what, const std::string& name) {
+  const std::string el = "<h:" + std::string(nodeName(n)) + ">";
+  const auto v = attribute(n, attr);
+  if (!v) fail(name, el + " needs the attribute " + attr);
+  size_t x = 0;
+  auto r = std::from_chars(v->data(), v->data() + v->size(), x);
+  if (r.ec != std::errc() || r.ptr != v->data() + v->size())
+    fail(name, el + " " + attr + "='" + *v + "' is not a 0-based index");
+  if (x >= limit) fail(name, el + " " + attr + "=" + *v + ": there is no such " + what);
+  return x;
+}
+
+void appendList(std::string& s, const BulkPlaceholder& p, const BulkData& d) {
+  switch (p.kind) {
+    case BulkPlaceholder::Keyframes: {
+      const Track& t = (*d.clips)[p.a].tracks[p.b];
+      appendKeyframes(s, t, d.skeleton->bones[size_t(d.skeleton->find(t.bone))].bind);
+      break;
+    }
+    case BulkPlaceholder::Vertices:
+      appendVertices(s, d.mesh->submeshes[p.a].geometry);
+      break;
+    case BulkPlaceholder::Faces:
+      appendFaces(s, d.mesh->submeshes[p.a]);
+      break;
+    case BulkPlaceholder::BoneAssignments:
+      appendBoneAssignments(s, d.mesh->submeshes[p.a]);
+      break;
+  }
+}
+
+}  // namespace
+
+bool isPlaceholder(const xmlNode* n) {
+  return n && n->type == XML_ELEMENT_NODE && n->ns && n->ns->href &&
+         std::strcmp(reinterpret_cast<const char*>(n->ns->href), kExtensionNamespace) == 0;
+}
+
+BulkPlaceholder readPlaceholder(const xmlNode* n, const BulkData& d, const std::string& name) {
+  const std::string_view el = nodeName(n);
+  BulkPlaceholder p{BulkPlaceholder::Vertices, 0, 0};
+  if (el == "keyframes") {
+    p.kind = BulkPlaceholder::Keyframes;
+    if (!d.clips || !d.skeleton) fail(name, "<h:keyframes> outside the skeleton stylesheet");
+    p.a = index(n, "clip", d.clips->size(), "clip", name);
+    p.b = index(n, "track", (*d.clips)[p.a].tracks.size(), "track in that clip", name);
+    const Track& t = (*d.clips)[p.a].tracks[p.b];
+    const int bone = d.skeleton->find(t.bone);
+    if (bone < 0) fail(name, "<h:keyframes>: the track's bone '" + t.bone + "' is not in the skeleton");
+    const glm::vec3 bs = d.skeleton->bones[size_t(bone)].bind.scale;
+    if (bs.x == 0.0f || bs.y == 0.0f || bs.z == 0.0f) fail(name, "<h:keyframes>: zero bind scale of '" + t.bone + "'");
+    return p;
+  }
+  if (el == "vertices")
+    p.kind = BulkPlaceholder::Vertices;
+  else if (el == "faces")
+    p.kind = BulkPlaceholder::Faces;
+  else if (el == "bone-assignments")
+    p.kind = BulkPlaceholder::BoneAssignments;
+  else
+    fail(name, "unknown placeholder <h:" + std::string(el) + "> (known: keyframes, vertices, faces, bone-assignments)");
+  if (!d.mesh) fail(name, "<h:" + std::string(el) + "> outside the mesh stylesheet");
+  p.a = index(n, "submesh", d.mesh->submeshes.size(), "submesh", name);
+  return p;
+}
+
+std::vector<BulkPlaceholder> markPlaceholders(xmlDoc* result, const BulkData& d, const std::string& name) {
+  std::vector<xmlNode*> found;
+  xmlNode* root = xmlDocGetRootElement(result);
+  for (xmlNode* n = root; n;) {
+    if (n->type == XML_PI_NODE && n->name && std::strcmp(reinterpret_cast<const char*>(n->name), kMark) == 0)
+      fail(name, "the output has a processing instruction 'hanim-bulk' (reserved for the converter)");
+    if (isPlaceholder(n)) {
+      found.push_back(n);
+    } else if (n->type == XML_ELEMENT_NODE && n->children) {
+      n = n->children;
+      continue;
+    }
+    while (n && n != root && !n->next) n = n->parent;
+    if (!n || n == root) break;
+    n = n->next;
+  }
+  std::vector<BulkPlaceholder> marks;
+  for (xmlNode* n : found) {
+    marks.push_back(readPlaceholder(n, d, name));
+    const std::string number = std::to_string(marks.size() - 1);
+    xmlNode* pi =
+        xmlNewDocPI(result, reinterpret_cast<const xmlChar*>(kMark), reinterpret_cast<const xmlChar*>(number.c_str()));
+    xmlReplaceNode(n, pi);
+    xmlFreeNode(n);
+  }
+  return marks;
+}
+
+std::string spliceBulk(const std::string& serialised, const std::vector<BulkPlaceholder>& marks, const BulkData& d,
+                       const std::string& name) {
+  const std::string open = std::string("<?") + kMark + " ";
+  std::string s;
+  s.reserve(serialised.size() + 64);
+  size_t at = 0, count = 0;
+  while (true) {
+    const size_t m = serialised.find(open, at);
+    if (m == std::string::npos) break;
+    const size_t close = serialised.find("?>", m);
+    size_t k = 0;
+    auto r = std::from_chars(serialised.data() + m + open.size(), serialised.data() + close, k);
+    if (close == std::string::npos || r.ptr != serialised.data() + close || k >= marks.size())
+      fail(name, "a placeholder mark was altered while serialising");
+    s.append(serialised, at, m - at);
+    // The serialiser indented the mark; the list's own first indentation and last newline go.
+    const size_t start = s.size();
+    appendList(s, marks[k], d);
+    size_t b = start;
+    while (b < s.size() && s[b] == ' ') ++b;
+    s.erase(start, b - start);
+    if (s.size() > start && s.back() == '\n') s.pop_back();
+    at = close + 2;
+    ++count;
+  }
+  if (count != marks.size()) fail(name, "placeholder marks were lost while serialising");
+  s.append(serialised, at, std::string::npos);
+  return s;
+}
+
+std::string keyframesXml(const Track& track, const Transform& bind) {
+  std::string s;
+  appendKeyframes(s, track, bind);
+  return s;
+}
+std::string verticesXml(const Geometry& g) {
+  std::string s;
+  appendVertices(s, g);
+  return s;
+}
+std::string facesXml(const SubMesh& sm) {
+  std::string s;
+  appendFaces(s, sm);
+  return s;
+}
+std::string boneAssignmentsXml(const SubMesh& sm) {
+  std::string s;
+  appendBoneAssignments(s, sm);
+  return s;
 }
 
 }  // namespace hanim::x3d

@@ -1,72 +1,82 @@
 // Bulk numeric data for the stylesheets (issue 3, speed): the stylesheets map structure (bones,
-// hierarchy, animations, tracks, submeshes, materials) from a compact intermediate document, and
-// pull the long numeric lists — keyframes of a track, a submesh's vertices, faces and bone
-// assignments — as ready-made OGRE XML text from C++ extension functions, written into the output
-// unescaped (`xsl:value-of ... disable-output-escaping="yes"`). libxslt then allocates per
-// structural node instead of per vertex/keyframe attribute.
+// hierarchy, animations, tracks, submeshes, materials) from a compact intermediate document and
+// mark where the long numeric lists go with placeholder elements in the converter's namespace
+// (urn:hanim:x3d2ogre, prefix h). After the transformation C++ writes each list straight into the
+// serialised output in place of its placeholder, so libxslt allocates per structural node, not per
+// vertex or keyframe attribute, and no list is copied through XPath strings or result-tree text.
 //
-//   h:keyframes(clip, track)        -> the <keyframe> elements of track `track` (0-based, order of
-//                                      the intermediate document) of clip `clip`: time, and the
-//                                      pose as a delta from the track bone's bind pose
-//                                      (translate = key - bind, rotate = axis-angle of
-//                                      bind^-1 * key, scale = key / bind; ogre-xml.md §5.2)
-//   h:vertices(submesh)             -> the <vertex> elements of submesh `submesh` (position, then
-//                                      normal, colour_diffuse, texcoord when the submesh has them)
-//   h:faces(submesh)                -> its <face v1 v2 v3/> elements
-//   h:bone-assignments(submesh)     -> its <vertexboneassignment/> elements
+//   <h:keyframes clip="C" track="T"/>   the <keyframe> elements of track T (0-based, order of the
+//                                       intermediate document) of clip C: time, and the pose as a
+//                                       delta from the track bone's bind pose (translate = key -
+//                                       bind, rotate = axis-angle of bind^-1 * key, scale =
+//                                       key / bind; ogre-xml.md §5.2)
+//   <h:vertices submesh="S"/>           the <vertex> elements of submesh S (position, then normal,
+//                                       colour_diffuse, texcoord when the submesh has them)
+//   <h:faces submesh="S"/>              its <face v1 v2 v3/> elements
+//   <h:bone-assignments submesh="S"/>   its <vertexboneassignment/> elements
 //
-// Each list starts with a newline and ends with a newline and the indentation of the closing tag
-// of the default stylesheets, so the output stays readable. An index outside the data, or a call
-// while no data is bound (e.g. an edited stylesheet calling h:vertices from the skeleton
-// stylesheet), raises an XPath error, which fails the transformation ([xslt]).
+// A placeholder of another name in that namespace, a missing or out-of-range index, or one whose
+// data is not bound (a mesh placeholder in the skeleton stylesheet) is an error [xslt].
 #pragma once
 
 #include "core/clip.h"
 #include "core/mesh.h"
 #include "core/skeleton.h"
 
+#include <libxml/tree.h>
+
 #include <string>
 #include <vector>
 
 namespace hanim::x3d {
 
-/// What the bulk functions of the current thread read. Pointers are borrowed; null = not bound.
+/// What the placeholders refer to. Pointers are borrowed; null = not available.
 struct BulkData {
-  const Skeleton* skeleton = nullptr;        ///< bind poses of the keyframe deltas (bone lookup by name)
+  const Skeleton* skeleton = nullptr;        ///< bind poses of the keyframe deltas (bone by name)
   const std::vector<Clip>* clips = nullptr;  ///< clips in intermediate-document order
   const Mesh* mesh = nullptr;                ///< submeshes in intermediate-document order
 };
 
-/// The lists the bulk functions returned while a scope was bound, kept so that the caller can
-/// check that the stylesheet placed them (see x3d_mesh_output.h). Empty string = not produced.
-struct BulkProduced {
-  std::vector<std::string> vertices, faces, boneAssignments;  ///< per submesh index
+/// One placeholder element found in a result tree.
+struct BulkPlaceholder {
+  enum Kind { Keyframes, Vertices, Faces, BoneAssignments } kind;
+  size_t a = 0;  ///< clip (Keyframes) or submesh index
+  size_t b = 0;  ///< track index (Keyframes)
 };
 
-/// Binds `data` for the current thread for the scope's lifetime (restores the previous binding).
-class BulkDataScope {
- public:
-  explicit BulkDataScope(const BulkData& data);
-  ~BulkDataScope();
-  /// What was produced so far in this scope (moved out; the scope keeps nothing afterwards).
-  BulkProduced takeProduced();
-  BulkDataScope(const BulkDataScope&) = delete;
-  BulkDataScope& operator=(const BulkDataScope&) = delete;
+/// Parses a placeholder element (an element in the converter namespace). Throws InputError(`name`,
+/// 0, 0, why, "xslt") for an unknown name, a missing/non-integer index or one out of `data`'s range.
+BulkPlaceholder readPlaceholder(const xmlNode* n, const BulkData& data, const std::string& name);
+/// True for elements in the converter namespace.
+bool isPlaceholder(const xmlNode* n);
 
- private:
-  BulkData previous_;
-  BulkProduced* previousProduced_;
-  BulkProduced produced_;
-};
+/// Replaces every placeholder of `result` (modified: each becomes a processing instruction
+/// `<?hanim-bulk N?>`), serialises it with `serialise`, and writes each list in place of its
+/// instruction. Throws InputError as readPlaceholder does, and when the stylesheet itself wrote a
+/// `hanim-bulk` instruction.
+template <class Serialise>
+std::string serialiseWithBulk(xmlDoc* result, const BulkData& data, const std::string& name, Serialise serialise);
 
-/// The text h:keyframes returns (exposed for tests and the documentation's examples).
+/// The lists written in place of the placeholders: one element per line, each line indented for
+/// the default stylesheets' layout; the first line's indentation and the last newline are left
+/// to the serialiser's layout around the placeholder.
 std::string keyframesXml(const Track& track, const Transform& bind);
-/// The texts h:vertices, h:faces and h:bone-assignments return.
 std::string verticesXml(const Geometry& g);
 std::string facesXml(const SubMesh& sm);
 std::string boneAssignmentsXml(const SubMesh& sm);
 
-/// Registers the bulk functions in the extension namespace (called by registerXsltExtensions).
-void registerXsltBulkFunctions();
+// ---- implementation detail of serialiseWithBulk ---------------------------------------------------
+
+/// Replaces placeholders by numbered instructions; returns them in document order.
+std::vector<BulkPlaceholder> markPlaceholders(xmlDoc* result, const BulkData& data, const std::string& name);
+/// Writes `serialised` with each `<?hanim-bulk N?>` replaced by the list of `marks[N]`.
+std::string spliceBulk(const std::string& serialised, const std::vector<BulkPlaceholder>& marks, const BulkData& data,
+                       const std::string& name);
+
+template <class Serialise>
+std::string serialiseWithBulk(xmlDoc* result, const BulkData& data, const std::string& name, Serialise serialise) {
+  const std::vector<BulkPlaceholder> marks = markPlaceholders(result, data, name);
+  return spliceBulk(serialise(result), marks, data, name);
+}
 
 }  // namespace hanim::x3d

@@ -1,6 +1,5 @@
 #include "converters/xslt_extensions.h"
 
-#include "converters/xslt_bulk.h"
 
 #include "core/quaternion.h"
 #include "core/xml_document.h"
@@ -135,7 +134,6 @@ void registerXsltExtensions() {
     xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("delta-rotate"), ns, fnDeltaRotate);
     xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("delta-scale"), ns, fnDeltaScale);
     xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("float"), ns, fnFloat);
-    registerXsltBulkFunctions();
   });
 }
 

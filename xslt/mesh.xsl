@@ -7,9 +7,9 @@
   geometry), triangle lists, the vertex attribute flags, whether bone assignments are written,
   the skeleton link. Triangulation, vertex splitting, normals and weight selection (at most 4 per
   vertex, summing to 1) were done in C++ before. The long lists (the <vertex>, <face> and
-  <vertexboneassignment> elements of submesh @index) are written by C++ and pulled in with
-  h:vertices, h:faces and h:bone-assignments (converters/xslt_bulk.h) as unescaped text: mapping
-  them node by node made libxslt allocate per vertex attribute (issue 3, speed).
+  <vertexboneassignment> elements of submesh @index) are written by C++ in place of the
+  placeholders h:vertices, h:faces and h:bone-assignments (converters/xslt_bulk.h): mapping them
+  node by node made libxslt allocate per vertex attribute (issue 3, speed).
 -->
 <xsl:stylesheet version="1.0"
     xmlns:xsl="http://www.w3.org/1999/XSL/Transform"
@@ -32,19 +32,19 @@
   <xsl:template match="submesh">
     <submesh material="{@material}" usesharedvertices="false" use32bitindexes="{@wide-indices}" operationtype="triangle_list">
       <faces count="{@triangles}">
-        <xsl:value-of select="h:faces(@index)" disable-output-escaping="yes"/>
+        <h:faces submesh="{@index}"/>
       </faces>
       <geometry vertexcount="{@vertices}">
         <vertexbuffer positions="true" normals="{@normals}" colours_diffuse="{@colours}" texture_coords="{@uvsets}">
           <xsl:if test="@uvsets = '1'">
             <xsl:attribute name="texture_coord_dimensions_0">float2</xsl:attribute>
           </xsl:if>
-          <xsl:value-of select="h:vertices(@index)" disable-output-escaping="yes"/>
+          <h:vertices submesh="{@index}"/>
         </vertexbuffer>
       </geometry>
       <xsl:if test="@assignments &gt; 0">
         <boneassignments>
-          <xsl:value-of select="h:bone-assignments(@index)" disable-output-escaping="yes"/>
+          <h:bone-assignments submesh="{@index}"/>
         </boneassignments>
       </xsl:if>
     </submesh>

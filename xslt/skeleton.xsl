@@ -7,8 +7,8 @@
   parent names, one animation per clip, one track per animated bone. The maths is C++ (namespace
   urn:hanim:x3d2ogre, prefix h): rotations become unit axis + angle (h:axis-angle); a track's
   keyframe list (one <keyframe> per key, a delta from the bind pose, ogre-xml.md §5.2) is written
-  by C++ and pulled in by h:keyframes(clip index, track index) as unescaped text, because mapping
-  it node by node made libxslt allocate per keyframe attribute (issue 3, speed). h:delta-translate,
+  by C++ in place of the placeholder <h:keyframes clip="C" track="T"/> (converters/xslt_bulk.h),
+  because mapping it node by node made libxslt allocate per keyframe attribute (issue 3, speed). h:delta-translate,
   h:delta-rotate and h:delta-scale remain available for edited copies. Parameter `name`: the
   output base name (unused by default; for users' copies).
 -->
@@ -63,7 +63,7 @@
   <xsl:template match="track">
     <track bone="{@bone}">
       <keyframes>
-        <xsl:value-of select="h:keyframes(../@index, @index)" disable-output-escaping="yes"/>
+        <h:keyframes clip="{../@index}" track="{@index}"/>
       </keyframes>
     </track>
   </xsl:template>
