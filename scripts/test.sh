@@ -1,12 +1,30 @@
 #!/usr/bin/env bash
-# The test command of the README: installs what is missing, builds, and runs every test suite
-# (ctest; the viewer tests under xvfb-run). Usage: scripts/test.sh [extra ctest arguments]
+# The test command of the README (and of CI): installs what is missing, then
+#   1. builds the Release configuration in build/ and runs every test suite with ctest;
+#   2. with HANIM_TEST_SANITIZE=1, builds the same with AddressSanitizer + UndefinedBehaviorSanitizer
+#      in build-asan/ and runs the whole suite again there.
+# Extra arguments are passed to both ctest runs (e.g. -R Ogre).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 bash scripts/install-deps.sh
-build="${HANIM_BUILD_DIR:-build}"
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j "$(nproc)"
-cd "$build"
-ctest -j "$(nproc)" --output-on-failure --timeout 600 "$@"
+jobs="$(nproc)"
+
+run_suite() {  # build-dir, extra cmake args...
+  local dir="$1"; shift
+  cmake -S . -B "$dir" -G Ninja "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+  (cd "$dir" && ctest -j "$jobs" --output-on-failure --timeout 900 "${ctest_args[@]}")
+}
+
+ctest_args=("$@")
+echo "== Release build and tests ($here/build)"
+run_suite "${HANIM_BUILD_DIR:-build}" -DCMAKE_BUILD_TYPE=Release
+
+if [ "${HANIM_TEST_SANITIZE:-0}" = "1" ]; then
+  echo "== ASan+UBSan build and tests ($here/build-asan)"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  export LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0"
+  run_suite build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHANIM_SANITIZE=ON -DHANIM_BUILD_BENCH=OFF
+fi

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The main job of the README: set up, build, then run the whole pipeline on the bundled samples:
+#   1. convert the sample humanoids (X3D H-Anim) to OGRE XML with x3d2ogre (and to binary with
+#      OgreXMLConverter), and the clip libraries with --clips-only;
+#   2. validate the humanoids and the converted skeletons with hanim-validate;
+#   3. link the original's example program (samples/programs/Walks.pha), print its timeline,
+#      bake it onto a sample skeleton (OGRE, X3D, glTF);
+#   4. write a picture of the humanoid mid-walk with pha-view (off-screen, under xvfb-run).
+# Outputs go to out/ (replaced on each run).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+bash scripts/install-deps.sh
+build="${HANIM_BUILD_DIR:-build}"
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build" -j "$(nproc)"
+bin="$build"
+out="$here/out"
+rm -rf "$out"
+mkdir -p "$out/models" "$out/bake"
+
+step() { printf '\n== %s\n' "$*"; }
+
+step "convert the sample humanoids (x3d2ogre)"
+"$bin/converters/x3d2ogre" samples/humanoids/*.x3d -o "$out/models" --binary --report json > "$out/models/report.json"
+ls -l "$out/models"
+
+step "validate them (hanim-validate): X3D sources and converted OGRE skeletons"
+"$bin/converters/hanim-validate" samples/humanoids/*.x3d "$out"/models/*.skeleton.xml
+
+step "link the original's example program (pha timeline)"
+"$bin/pha/pha" timeline samples/programs/Walks.pha
+
+model_skel="$out/models/Mira.skeleton.xml"
+model_mesh="${model_skel%.skeleton.xml}.mesh.xml"
+step "bake it onto $(basename "$model_skel") (pha bake: OGRE, X3D, glTF)"
+"$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_skel" -o "$out/bake/Walks.skeleton.xml" --format ogre
+"$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_skel" -o "$out/bake/Walks.x3d" --format x3d
+"$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_mesh" -o "$out/bake/Walks.glb" --format gltf
+"$bin/pha/pha" analyze samples/programs/Walks.pha --model "$model_skel" --plot "$out/bake/Walks-analysis.png" > "$out/bake/Walks-analysis.txt"
+ls -l "$out/bake"
+
+step "picture of the humanoid mid-walk (pha-view, off-screen)"
+xvfb-run -a "$bin/viewer/pha-view" samples/programs/Walks.pha --model "$model_mesh" \
+  --offscreen --time 3.2 --screenshot "$out/walk.png"
+printf '\nDone: converted models in %s/models, baked program in %s/bake, picture %s/walk.png\n' "$out" "$out" "$out"
