@@ -159,6 +159,21 @@ void appendList(std::string& s, const BulkPlaceholder& p, const BulkData& d) {
   }
 }
 
+/// An upper estimate of a list's length in bytes (the per-element sizes with the longest numbers).
+size_t estimatedSize(const BulkPlaceholder& p, const BulkData& d) {
+  switch (p.kind) {
+    case BulkPlaceholder::Keyframes: return (*d.clips)[p.a].tracks[p.b].keys.size() * 420;
+    case BulkPlaceholder::Vertices: {
+      const Geometry& g = d.mesh->submeshes[p.a].geometry;
+      return g.vertexCount() * (80 + 60 + (g.normals.empty() ? 0 : 70) + (g.colours.empty() ? 0 : 90) +
+                                (g.uvs.empty() ? 0 : 50));
+    }
+    case BulkPlaceholder::Faces: return d.mesh->submeshes[p.a].indices.size() / 3 * 60;
+    case BulkPlaceholder::BoneAssignments: return d.mesh->submeshes[p.a].assignments.size() * 90;
+  }
+  return 0;
+}
+
 }  // namespace
 
 bool isPlaceholder(const xmlNode* n) {
@@ -225,8 +240,12 @@ std::vector<BulkPlaceholder> markPlaceholders(xmlDoc* result, const BulkData& d,
 std::string spliceBulk(const std::string& serialised, const std::vector<BulkPlaceholder>& marks, const BulkData& d,
                        const std::string& name) {
   const std::string open = std::string("<?") + kMark + " ";
+  // One allocation for the whole output: growing a string of megabytes copies it and touches
+  // fresh pages each time.
+  size_t estimate = serialised.size() + 64;
+  for (const BulkPlaceholder& p : marks) estimate += estimatedSize(p, d);
   std::string s;
-  s.reserve(serialised.size() + 64);
+  s.reserve(estimate);
   size_t at = 0, count = 0;
   while (true) {
     const size_t m = serialised.find(open, at);
