@@ -1,5 +1,5 @@
 // x3d2ogre speed (issue 3): converting JinLOA4.x3d and HAnim1SpecificationLOA3Animation.x3d
-// (skeleton, clips, mesh, materials, through the stylesheets and the read-back check), against a
+// (skeleton, clips, mesh, materials, through the stylesheets and the output checks), against a
 // libxml2 baseline measured in the same run on the same bytes: parsing the input and serialising
 // documents holding exactly the converter's output. Target: conversion <= 3x the baseline.
 #include "converters/x3d_to_ogre.h"
