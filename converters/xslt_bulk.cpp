@@ -15,7 +15,9 @@ namespace {
 
 constexpr const char* kMark = "hanim-bulk";
 
-/// Appends numbers without temporaries (these lists are megabytes long).
+/// Appends numbers without temporaries (these lists are megabytes long). Each list element is one
+/// line (a keyframe or a vertex with its children): readable, and a third of the text nodes a
+/// reader of the skeleton output would otherwise allocate for indentation.
 struct Out {
   std::string& s;
   char buf[32];
@@ -52,29 +54,29 @@ void appendKeyframes(std::string& s, const Track& track, const Transform& bind) 
     const Transform& p = k.pose;
     o.add("            <keyframe time=\"");
     o.f(k.time);
-    o.add("\">\n              <translate x=\"");
+    o.add("\"><translate x=\"");
     o.d(double(p.translation.x) - double(bind.translation.x));
     o.add("\" y=\"");
     o.d(double(p.translation.y) - double(bind.translation.y));
     o.add("\" z=\"");
     o.d(double(p.translation.z) - double(bind.translation.z));
-    o.add("\"/>\n              <rotate angle=\"");
+    o.add("\"/><rotate angle=\"");
     // The model's quaternions are unit (normalised floats), never zero.
     const AxisAngle aa = toAxisAngle(glm::normalize(bindInv * glm::normalize(quatViaText(p.rotation))));
     o.d(aa.angle);
-    o.add("\">\n                <axis x=\"");
+    o.add("\"><axis x=\"");
     o.d(aa.axis.x);
     o.add("\" y=\"");
     o.d(aa.axis.y);
     o.add("\" z=\"");
     o.d(aa.axis.z);
-    o.add("\"/>\n              </rotate>\n              <scale x=\"");
+    o.add("\"/></rotate><scale x=\"");
     o.d(viaText(p.scale.x) / bindS.x);
     o.add("\" y=\"");
     o.d(viaText(p.scale.y) / bindS.y);
     o.add("\" z=\"");
     o.d(viaText(p.scale.z) / bindS.z);
-    o.add("\"/>\n            </keyframe>\n");
+    o.add("\"/></keyframe>\n");
   }
 }
 
@@ -83,26 +85,26 @@ void appendVertices(std::string& s, const Geometry& g) {
   s.reserve(s.size() + g.vertexCount() * 220);
   const bool normals = !g.normals.empty(), uvs = !g.uvs.empty(), colours = !g.colours.empty();
   for (size_t v = 0; v < g.vertexCount(); ++v) {
-    o.add("          <vertex>\n            <position x=\"");
+    o.add("          <vertex><position x=\"");
     o.f(g.positions[v].x), o.add("\" y=\""), o.f(g.positions[v].y), o.add("\" z=\""), o.f(g.positions[v].z);
-    o.add("\"/>\n");
+    o.add("\"/>");
     if (normals) {
-      o.add("            <normal x=\"");
+      o.add("<normal x=\"");
       o.f(g.normals[v].x), o.add("\" y=\""), o.f(g.normals[v].y), o.add("\" z=\""), o.f(g.normals[v].z);
-      o.add("\"/>\n");
+      o.add("\"/>");
     }
     if (colours) {
-      o.add("            <colour_diffuse value=\"");
+      o.add("<colour_diffuse value=\"");
       o.f(g.colours[v].r), o.add(" "), o.f(g.colours[v].g), o.add(" "), o.f(g.colours[v].b), o.add(" ");
       o.f(g.colours[v].a);
-      o.add("\"/>\n");
+      o.add("\"/>");
     }
     if (uvs) {
-      o.add("            <texcoord u=\"");
+      o.add("<texcoord u=\"");
       o.f(g.uvs[0][v].x), o.add("\" v=\""), o.f(g.uvs[0][v].y);
-      o.add("\"/>\n");
+      o.add("\"/>");
     }
-    o.add("          </vertex>\n");
+    o.add("</vertex>\n");
   }
 }
 
