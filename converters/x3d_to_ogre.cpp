@@ -363,11 +363,10 @@ std::string meshModelXml(const Mesh& mesh) {
     const SubMesh& sm = mesh.submeshes[i];
     const Geometry& g = sm.geometry;
     s += " <submesh index=\"" + std::to_string(i) + "\" material=\"" + xmlEscape(sm.material) + "\" vertices=\"" +
-         std::to_string(g.vertexCount()) + "\" normals=\"" + (g.normals.empty() ? "false" : "true") +
-         "\" uvsets=\"" + std::to_string(g.uvs.size()) + "\" colours=\"" + (g.colours.empty() ? "false" : "true") +
+         std::to_string(g.vertexCount()) + "\" normals=\"" + (g.normals.empty() ? "false" : "true") + "\" uvsets=\"" +
+         std::to_string(g.uvs.size()) + "\" colours=\"" + (g.colours.empty() ? "false" : "true") +
          "\" wide-indices=\"" + (g.vertexCount() > 65535 ? "true" : "false") + "\" triangles=\"" +
-         std::to_string(sm.indices.size() / 3) + "\" assignments=\"" + std::to_string(sm.assignments.size()) +
-         "\"/>\n";
+         std::to_string(sm.indices.size() / 3) + "\" assignments=\"" + std::to_string(sm.assignments.size()) + "\"/>\n";
   }
   s += "</hanim-mesh>\n";
   return s;
@@ -468,8 +467,7 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
 
   const std::string xsltDir = opt.xsltDir.empty() ? defaultXsltDir() : opt.xsltDir;
   out.skeletonXml = runStylesheet(xsltDir, "skeleton.xsl", skeletonModelXml(b.skeleton, clips, out.baseName),
-                                  path + " (skeleton model)", out.baseName,
-                                  BulkData{&b.skeleton, &clips, nullptr});
+                                  path + " (skeleton model)", out.baseName, BulkData{&b.skeleton, &clips, nullptr});
   try {
     out.skeleton = readSkeletonXml(XmlDocument::parseMemory(out.skeletonXml, xsltDir + "/skeleton.xsl output"));
   } catch (const InputError& e) {

@@ -164,14 +164,17 @@ void appendList(std::string& s, const BulkPlaceholder& p, const BulkData& d) {
 /// An upper estimate of a list's length in bytes (the per-element sizes with the longest numbers).
 size_t estimatedSize(const BulkPlaceholder& p, const BulkData& d) {
   switch (p.kind) {
-    case BulkPlaceholder::Keyframes: return (*d.clips)[p.a].tracks[p.b].keys.size() * 420;
+    case BulkPlaceholder::Keyframes:
+      return (*d.clips)[p.a].tracks[p.b].keys.size() * 420;
     case BulkPlaceholder::Vertices: {
       const Geometry& g = d.mesh->submeshes[p.a].geometry;
-      return g.vertexCount() * (80 + 60 + (g.normals.empty() ? 0 : 70) + (g.colours.empty() ? 0 : 90) +
-                                (g.uvs.empty() ? 0 : 50));
+      return g.vertexCount() *
+             (80 + 60 + (g.normals.empty() ? 0 : 70) + (g.colours.empty() ? 0 : 90) + (g.uvs.empty() ? 0 : 50));
     }
-    case BulkPlaceholder::Faces: return d.mesh->submeshes[p.a].indices.size() / 3 * 60;
-    case BulkPlaceholder::BoneAssignments: return d.mesh->submeshes[p.a].assignments.size() * 90;
+    case BulkPlaceholder::Faces:
+      return d.mesh->submeshes[p.a].indices.size() / 3 * 60;
+    case BulkPlaceholder::BoneAssignments:
+      return d.mesh->submeshes[p.a].assignments.size() * 90;
   }
   return 0;
 }
