@@ -157,6 +157,26 @@ TEST(X3d2OgreCli, BrokenStylesheetOutputIsAnError) {
   EXPECT_TRUE(listDir(dir.file("o")).empty());
 }
 
+// The mesh stylesheet maps structure and leaves placeholders for the bulk lists C++ writes
+// (docs/x3d2ogre.md): a stylesheet that drops or duplicates one is an error, and nothing is written.
+TEST(X3d2OgreCli, MissingOrDuplicatedBulkPlaceholderIsAnError) {
+  for (const bool duplicate : {false, true}) {
+    TempDir dir;
+    writeText(dir.file("fig.x3d"), kFigure);
+    copyDir(kXslt, dir.file("xsl"));
+    std::string me = readText(dir.file("xsl/mesh.xsl"));
+    const std::string ph = "<h:vertices submesh=\"{@index}\"/>";
+    const size_t at = me.find(ph);
+    ASSERT_NE(at, std::string::npos);
+    me.replace(at, ph.size(), duplicate ? ph + ph : std::string());
+    writeText(dir.file("xsl/mesh.xsl"), me);
+    RunResult r = run({kTool, dir.file("fig.x3d"), "-o", dir.file("o"), "--xslt-dir", dir.file("xsl")});
+    EXPECT_EQ(r.exitCode, 1) << (duplicate ? "duplicated" : "missing") << "\n" << r.err;
+    EXPECT_NE(r.err.find("[xslt]"), std::string::npos) << r.err;
+    EXPECT_TRUE(listDir(dir.file("o")).empty());
+  }
+}
+
 // Security preferences: no file writes, no folder creation, no reads outside the stylesheet folder.
 TEST(X3d2OgreCli, StylesheetsCannotWriteFilesOrReadOutside) {
   TempDir dir;
