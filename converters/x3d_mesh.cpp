@@ -196,7 +196,8 @@ bool triangulate(const Node& g, bool textured, const ConvertOptions& opt, Triang
     return true;
   }
   const bool known = t == "IndexedFaceSet" || t == "IndexedTriangleSet" || t == "TriangleSet" ||
-                     t == "IndexedTriangleStripSet" || t == "IndexedTriangleFanSet";
+                     t == "IndexedTriangleStripSet" || t == "IndexedTriangleFanSet" || t == "TriangleStripSet" ||
+                     t == "TriangleFanSet";
   if (!known) return false;
   PolygonInput in;
   in.coords = coordPoints(firstChild(&g, "coord"));
@@ -220,6 +221,9 @@ bool triangulate(const Node& g, bool textured, const ConvertOptions& opt, Triang
     out = indexedFaceSet(in, where, d);
   } else if (t == "TriangleSet") {
     out = triangleSet(in, where, d);
+  } else if (t == "TriangleStripSet" || t == "TriangleFanSet") {
+    in.vertexCount = fieldInts(g, t == "TriangleStripSet" ? "stripCount" : "fanCount");
+    out = t == "TriangleStripSet" ? triangleStripSet(in, where, d) : triangleFanSet(in, where, d);
   } else {
     in.coordIndex = fieldInts(g, "index");
     out = t == "IndexedTriangleSet"        ? indexedTriangleSet(in, where, d)

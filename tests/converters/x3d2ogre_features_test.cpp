@@ -270,6 +270,26 @@ TEST(X3d2OgreFeatures, Primitives) {
   EXPECT_NE(r->c.materialScript.find("material t/material1"), std::string::npos);
 }
 
+// TriangleStripSet (stripCount 4 -> 2 triangles) and TriangleFanSet (fanCount 5 -> 3 triangles) in one
+// segment: 5 triangles in all, every vertex from the given coordinates (a unit square strip at
+// y = 1 and a fan around (0, 2, 0)).
+TEST(X3d2OgreFeatures, TriangleStripAndFanSets) {
+  auto r = convert(doc(
+      R"(<HAnimHumanoid name='t'><HAnimJoint containerField='skeleton' name='humanoid_root'><HAnimSegment name='sacrum'>
+    <Shape><TriangleStripSet stripCount='4'><Coordinate point='0 1 0  1 1 0  0 2 0  1 2 0'/></TriangleStripSet></Shape>
+    <Shape><TriangleFanSet fanCount='5'><Coordinate point='0 2 0  1 2 0  1 3 0  0 3 0  -1 3 0'/></TriangleFanSet></Shape>
+  </HAnimSegment></HAnimJoint></HAnimHumanoid>)"));
+  size_t triangles = 0;
+  for (const SubMesh& s : r->c.mesh.submeshes) {
+    triangles += s.indices.size() / 3;
+    for (const glm::vec3& p : s.geometry.positions) {
+      EXPECT_GE(p.y, 1.0f - 1e-6f);
+      EXPECT_LE(p.y, 3.0f + 1e-6f);
+    }
+  }
+  EXPECT_EQ(triangles, 5u);
+}
+
 // Skin: one vertex weighted by 6 joints (0.3 0.25 0.2 0.15 0.06 0.04): OGRE keeps the 4 largest,
 // renormalised by their sum 0.9: 0.3333, 0.2778, 0.2222, 0.1667; a warning says so.
 TEST(X3d2OgreFeatures, MoreThanFourWeights) {
