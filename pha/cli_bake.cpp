@@ -75,15 +75,7 @@ int runBake(const std::vector<std::string>& args) {
     return 2;
   }
   Model m;
-  try {
-    m = loadModel(model);
-  } catch (const InputError& e) {
-    std::cerr << e.diagnostic.format() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  if (const int status = loadModelForCli(model, m, std::cerr)) return status;
   Linked l = loadAndLink(o, true, std::cerr);
   if (l.status != 0 || !l.timeline) return l.status ? l.status : 1;
   if (o.mode) settings.mode = BlendMode(o.mode);

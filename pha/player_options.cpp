@@ -110,4 +110,17 @@ Diagnostics fillTransitionLengths(Timeline& tl, const Skeleton* model, PlayerSet
   return p.diagnostics();
 }
 
+int loadModelForCli(const std::string& path, Model& model, std::ostream& err) {
+  try {
+    model = loadModel(path);
+  } catch (const InputError& e) {
+    err << e.diagnostic.format() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
 }  // namespace hanim::pha

@@ -7,6 +7,7 @@
 #include "pha/player.h"
 
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct Model {
   std::string skeletonPath;  ///< the skeleton file read
 };
 Model loadModel(const std::string& path);
+/// loadModel() for the CLIs: on failure prints the diagnostic to `err` and returns the exit status
+/// (1 bad content, 2 unreadable file); 0 on success.
+int loadModelForCli(const std::string& path, Model& model, std::ostream& err);
 
 /// Fills the automatic transition lengths, clamping and mode-3 starts into `timeline` (what
 /// `pha timeline --json` shows as "seconds"): builds a Player on `model`, or, when null, on the
