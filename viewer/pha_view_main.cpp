@@ -9,6 +9,8 @@
 #include "viewer/view_options.h"
 #include "viewer/viewer.h"
 
+#include <malloc.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -228,6 +230,11 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // VTK rebuilds its vertex and index buffers every frame the skinned points change; with glibc's
+  // defaults those multi-megabyte blocks go back to the kernel and come back as page faults each
+  // frame (about half of the render CPU time, measured with perf). Keep freed memory instead.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   try {
     return run(argc, argv);
   } catch (const InputError& e) {
