@@ -333,6 +333,14 @@ struct Scope {
 class SceneLoader {
  public:
   SceneLoader(Scene& scene, const LoadOptions& options) : s_(scene), opt_(options) {}
+  // A ProtoDef lives in a ProtoMap and points (`visible`) at the map its body sees, usually its
+  // own: a shared_ptr cycle. Every map is made by newProtoMap() and emptied here, which breaks
+  // the cycles (found by LeakSanitizer).
+  ~SceneLoader() {
+    for (const auto& m : protoMaps_) m->clear();
+  }
+  SceneLoader(const SceneLoader&) = delete;
+  SceneLoader& operator=(const SceneLoader&) = delete;
 
   void loadMain(XmlDocument doc, const std::string& name) {
     s_.file_ = name;
@@ -362,7 +370,7 @@ class SceneLoader {
     scope.file = name;
     scope.doc = &s_.document;
     scope.defs = &s_.defs;
-    scope.protos = std::make_shared<ProtoMap>();
+    scope.protos = newProtoMap();
     buildChildren(sceneEl, s_.root, scope, "");
     finishScope(scope);
   }
@@ -372,6 +380,7 @@ class SceneLoader {
   LoadOptions opt_;
   int nextScope_ = 1;
   std::vector<std::unique_ptr<std::map<std::string, Node*>>> scopeDefs_;
+  std::vector<std::shared_ptr<ProtoMap>> protoMaps_;  // every ProtoMap made, emptied on destruction
 
   static Place placeOf(const xmlNode* e, const std::string& file, const XmlDocument* doc) {
     return Place{file, lineOf(e), doc ? doc->columnOf(e) : 0};
@@ -572,7 +581,7 @@ class SceneLoader {
         continue;
       }
       // Protos declared in that file before the target are visible in its body.
-      auto visible = std::make_shared<ProtoMap>();
+      auto visible = newProtoMap();
       Scope tmp;
       tmp.file = *path;
       tmp.doc = doc;
@@ -610,6 +619,11 @@ class SceneLoader {
     XmlDocument doc = XmlDocument::parseFile(path, opt_.limits);
     s_.inlined_.push_back(std::make_unique<XmlDocument>(std::move(doc)));
     return s_.inlined_.back().get();
+  }
+
+  std::shared_ptr<ProtoMap> newProtoMap() {
+    protoMaps_.push_back(std::make_shared<ProtoMap>());
+    return protoMaps_.back();
   }
 
   std::map<std::string, Node*>* newDefs() {
@@ -691,7 +705,7 @@ class SceneLoader {
     bodyScope.file = d.file;
     bodyScope.doc = d.doc;
     bodyScope.defs = newDefs();
-    bodyScope.protos = d.visible ? d.visible : std::make_shared<ProtoMap>();
+    bodyScope.protos = d.visible ? d.visible : newProtoMap();
     bodyScope.instance = n;
     bodyScope.depth = scope.depth + 1;
     buildChildren(body, n, bodyScope, kProtoBodyField);
@@ -739,7 +753,7 @@ class SceneLoader {
       in.file = *path;
       in.doc = doc;
       in.defs = newDefs();
-      in.protos = std::make_shared<ProtoMap>();
+      in.protos = newProtoMap();
       in.depth = scope.depth + 1;
       buildChildren(sceneEl, n, in, "children");
       finishScope(in);
