@@ -436,17 +436,7 @@ class SceneLoader {
     n->containerField = !forcedCf.empty() ? forcedCf : cf ? *cf : defaultContainerField(n->type);
     parent->children.push_back(n);
 
-    if (auto use = attribute(c, "USE")) {
-      auto it = scope.defs->find(*use);
-      if (it == scope.defs->end()) {
-        warn(n->place, "USE='" + *use + "' names no DEF'd node before it in this scope; the USE is ignored", "x3d.use");
-        parent->children.pop_back();
-      } else {
-        n->use = it->second;
-        n->def = "";
-      }
-      return;  // a USE carries no fields or children
-    }
+    if (resolveUse(c, n, parent, scope)) return;  // a USE carries no fields or children
     for (const xmlAttr* a = c->properties; a; a = a->next) {
       const std::string an = reinterpret_cast<const char*>(a->name);
       if (an == "DEF" || an == "USE" || an == "containerField") continue;
@@ -621,6 +611,22 @@ class SceneLoader {
     return s_.inlined_.back().get();
   }
 
+  // A USE element names a node DEF'd earlier in the same scope: `n` becomes a reference to it (or
+  // is dropped, with a warning, when the DEF is unknown). Returns false when `c` is not a USE.
+  bool resolveUse(const xmlNode* c, Node* n, Node* parent, Scope& scope) {
+    auto use = attribute(c, "USE");
+    if (!use) return false;
+    auto it = scope.defs->find(*use);
+    if (it == scope.defs->end()) {
+      warn(n->place, "USE='" + *use + "' names no DEF'd node before it in this scope; the USE is ignored", "x3d.use");
+      parent->children.pop_back();
+    } else {
+      n->use = it->second;
+      n->def = "";
+    }
+    return true;
+  }
+
   std::shared_ptr<ProtoMap> newProtoMap() {
     protoMaps_.push_back(std::make_shared<ProtoMap>());
     return protoMaps_.back();
@@ -644,16 +650,7 @@ class SceneLoader {
     auto cf = attribute(c, "containerField");
     n->containerField = !forcedCf.empty() ? forcedCf : cf ? *cf : "children";
     parent->children.push_back(n);
-    if (auto use = attribute(c, "USE")) {
-      auto it = scope.defs->find(*use);
-      if (it == scope.defs->end()) {
-        warn(n->place, "USE='" + *use + "' names no DEF'd node before it in this scope; the USE is ignored", "x3d.use");
-        parent->children.pop_back();
-      } else {
-        n->use = it->second;
-      }
-      return;
-    }
+    if (resolveUse(c, n, parent, scope)) return;
     if (auto def = attribute(c, "DEF")) {
       n->def = *def;
       if (!def->empty()) {
