@@ -463,27 +463,129 @@ class Linker {
 
   // ---- flattening (R6.1-R6.5, D6.1-D6.3) ----
 
+  // Flattens the entry procedure. The expansion is an explicit stack of frames, not C++
+  // recursion: a program may nest procedures up to LinkLimits::maxDepth (the CLI allows 10,000)
+  // and the stack frames of a recursive walk overflow long before that under AddressSanitizer.
   class Builder {
    public:
     Builder(const Linker& l, Timeline& tl) : l_(l), tl_(tl) {}
 
-    void expandProcedure(uint32_t id, double scale, double& t, uint32_t path, uint32_t lane) {
-      steps(l_.proc(id).steps, scale, t, path, lane);
+    /// Appends every clip instance of one expansion of procedure `id` at tick `t` (entry ticks),
+    /// scaled by `scale` (R6.2), under path node `path`, on lane `lane`.
+    void expandProcedure(uint32_t id, double scale, double t, uint32_t path, uint32_t lane) {
+      t_ = t;
+      std::vector<Frame> stack;
+      stack.push_back(Frame::ofBody(&l_.proc(id).steps, scale, path, lane));
+      while (!stack.empty()) {
+        // `f` is a copy's worth of state only until the next push_back; every branch below
+        // finishes with f before pushing.
+        Frame& f = stack.back();
+        switch (f.kind) {
+          case Frame::Body: {
+            if (f.next == f.body->size()) {
+              stack.pop_back();
+              break;
+            }
+            const Step& st = (*f.body)[f.next++];
+            const double scale = f.scale;
+            const uint32_t path = f.path, lane = f.lane;
+            if (const Call* c = std::get_if<Call>(&st.item)) {
+              const Callee ce = l_.calleeOf(*c);
+              if (ce.kind == Callee::Clip)
+                clipCall(*c, ce, scale, path, lane);
+              else
+                stack.push_back(procedureCall(*c, ce, scale, path, lane));
+            } else {
+              stack.push_back(parallelBegin(std::get<ParallelStep>(st.item), scale, path, lane));
+            }
+            break;
+          }
+          case Frame::Repeat: {
+            if (f.r < f.call->repeat) {
+              // Each repetition starts exactly at t0 + r * D (no drift from summing the inner clips).
+              t_ = f.t0 + double(f.r) * f.oneTicks;
+              ++f.r;
+              const Frame inner = Frame::ofBody(&l_.proc(f.q).steps, f.inner, f.node, f.lane);
+              stack.push_back(inner);
+              break;
+            }
+            t_ = f.t0 + double(f.call->repeat) * f.oneTicks;
+            // R6.5/D6.3: the call's transition belongs to the last clip(s) of the last repetition;
+            // the boundaries between repetitions keep the callee's own last transition.
+            const Transition tr = transition(*f.call, f.scale, f.site);
+            for (uint32_t i : pending_[f.lane]) tl_.instances[i].transition = tr;
+            stack.pop_back();
+            break;
+          }
+          case Frame::Parallel: {
+            const ParallelStep& par = *f.par;
+            if (f.branch > 0) {  // the branch f.branch - 1 is finished
+              const uint32_t bl = f.lanes.back();
+              f.ends.insert(f.ends.end(), pending_[bl].begin(), pending_[bl].end());
+            }
+            if (f.branch < par.branches.size()) {
+              const uint32_t bi = f.branch++;
+              const Sequence& b = par.branches[bi];
+              const uint32_t bl = newLane(f.lane, f.index, bi);
+              tl_.lanes[bl].joints = b.joints;
+              tl_.lanes[bl].weight = b.weight ? *b.weight : -1.0;
+              // The clip before the parallel leads into the first branch (see ClipInstance::next).
+              if (bi == 0) pending_[bl] = f.before;
+              f.lanes.push_back(bl);
+              // R9: with `duration`, every branch is rescaled to it; without, branches keep their ticks.
+              const double bscale = par.duration ? f.scale * *par.duration / bodyTicks(b.steps) : f.scale;
+              t_ = f.t0;
+              const Frame inner = Frame::ofBody(&b.steps, bscale, f.path, bl);
+              stack.push_back(inner);
+              break;
+            }
+            parallelEnd(f);
+            stack.pop_back();
+            break;
+          }
+        }
+      }
     }
-    std::vector<uint32_t>& pending(uint32_t lane) { return pending_[lane]; }
     uint32_t procName(uint32_t id) {
       auto [it, fresh] = procNames_.try_emplace(id, uint32_t(tl_.procedures.size()));
       if (fresh) tl_.procedures.push_back(l_.qualifiedName(id));
       return it->second;
     }
+    const Call* bad = nullptr;  // first call whose instance got a non-finite or zero length
+
+   private:
+    /// One level of the expansion stack.
+    struct Frame {
+      enum Kind : uint8_t { Body, Repeat, Parallel } kind = Body;
+      double scale = 1;  ///< entry ticks per own tick of the body being expanded (R6.2)
+      uint32_t path = 0, lane = 0;
+      // Body: the steps and the next one to expand.
+      const std::vector<Step>* body = nullptr;
+      size_t next = 0;
+      // Repeat: a procedure call, expanded once per repetition from t0.
+      const Call* call = nullptr;
+      uint32_t q = 0, site = 0, node = 0;
+      double inner = 1, oneTicks = 0, t0 = 0;
+      uint64_t r = 0;
+      // Parallel: the branches, expanded one after another from t0.
+      const ParallelStep* par = nullptr;
+      uint32_t index = 0;
+      size_t branch = 0;
+      double length = 0;
+      std::vector<uint32_t> before, ends, lanes;
+
+      static Frame ofBody(const std::vector<Step>* steps, double scale, uint32_t path, uint32_t lane) {
+        Frame f;
+        f.kind = Body, f.body = steps, f.scale = scale, f.path = path, f.lane = lane;
+        return f;
+      }
+    };
+
     uint32_t newLane(uint32_t parent, uint32_t parallel, uint32_t branch) {
       tl_.lanes.push_back(Lane{parent, parallel, branch, {}, -1.0, kNone, kNone});
       pending_.emplace_back();
       return uint32_t(tl_.lanes.size() - 1);
     }
-    const Call* bad = nullptr;  // first call whose instance got a non-finite or zero length
-
-   private:
     uint32_t site(const Location& where, const void* key, const std::string& callee) {
       auto [it, fresh] = sites_.try_emplace(key, uint32_t(tl_.calls.size()));
       if (fresh) tl_.calls.push_back(CallSite{where.fileName(), where.line, where.column, callee});
@@ -528,102 +630,89 @@ class Linker {
       tl_.instances.push_back(inst);
     }
 
-    void steps(const std::vector<Step>& body, double scale, double& t, uint32_t path, uint32_t lane) {
-      for (const Step& st : body) {
-        if (const Call* c = std::get_if<Call>(&st.item))
-          call(*c, scale, t, path, lane);
-        else
-          parallel(std::get<ParallelStep>(st.item), scale, t, path, lane);
-      }
-    }
-
-    void call(const Call& c, double scale, double& t, uint32_t path, uint32_t lane) {
-      const Callee ce = l_.calleeOf(c);
+    /// A call of a clip: `repeat` instances, one after another from t_ (R6.2, R6.3, D6.1).
+    void clipCall(const Call& c, const Callee& ce, double scale, uint32_t path, uint32_t lane) {
       const double oneTicks = c.duration * scale;  // one repetition, in entry ticks (R6.2)
-      if (ce.kind == Callee::Clip) {
-        const uint32_t ref = clipRef(ce);
-        const uint32_t siteId = site(c.where, &c, tl_.clips[ref].name);
-        for (uint64_t r = 0; r < c.repeat; ++r) {
-          ClipInstance inst;
-          inst.start = t * tl_.tickLength;
-          inst.ticks = oneTicks;
-          inst.seconds = oneTicks * tl_.tickLength;
-          inst.rate = tl_.clips[ref].length / inst.seconds;  // R6.3
-          if (!(inst.seconds > 0) || !std::isfinite(inst.seconds) || !std::isfinite(inst.rate) || !(inst.rate > 0))
-            bad = bad ? bad : &c;
-          inst.clip = ref;
-          inst.path = path;
-          inst.call = siteId;
-          inst.lane = lane;
-          if (r + 1 < c.repeat) {
-            inst.transition.origin = TransitionOrigin::Auto;  // D6.1: inner boundaries are automatic
-            inst.transition.call = siteId;
-            inst.transition.weightFunction = c.weightFunction;
-          } else {
-            inst.transition = transition(c, scale, siteId);  // D6.1: the last one uses the call's
-          }
-          append(inst, lane);
-          t += oneTicks;
-        }
-        return;
-      }
-      // A procedure: rescaled by D / S (R6.2), expanded once per repetition (all share one path node).
-      const uint32_t q = l_.procId(ce);
-      const double inner = scale * c.duration / bodyTicks(l_.proc(q).steps);
-      const uint32_t siteId = site(c.where, &c, l_.qualifiedName(q));
-      tl_.paths.push_back(PathNode{path, procName(q), siteId});
-      const uint32_t node = uint32_t(tl_.paths.size() - 1);
-      const double t0 = t;
+      const uint32_t ref = clipRef(ce);
+      const uint32_t siteId = site(c.where, &c, tl_.clips[ref].name);
       for (uint64_t r = 0; r < c.repeat; ++r) {
-        // Each repetition starts exactly at t0 + r * D (no drift from summing the inner clips).
-        t = t0 + double(r) * oneTicks;
-        expandProcedure(q, inner, t, node, lane);
+        ClipInstance inst;
+        inst.start = t_ * tl_.tickLength;
+        inst.ticks = oneTicks;
+        inst.seconds = oneTicks * tl_.tickLength;
+        inst.rate = tl_.clips[ref].length / inst.seconds;  // R6.3
+        if (!(inst.seconds > 0) || !std::isfinite(inst.seconds) || !std::isfinite(inst.rate) || !(inst.rate > 0))
+          bad = bad ? bad : &c;
+        inst.clip = ref;
+        inst.path = path;
+        inst.call = siteId;
+        inst.lane = lane;
+        if (r + 1 < c.repeat) {
+          inst.transition.origin = TransitionOrigin::Auto;  // D6.1: inner boundaries are automatic
+          inst.transition.call = siteId;
+          inst.transition.weightFunction = c.weightFunction;
+        } else {
+          inst.transition = transition(c, scale, siteId);  // D6.1: the last one uses the call's
+        }
+        append(inst, lane);
+        t_ += oneTicks;
       }
-      t = t0 + double(c.repeat) * oneTicks;
-      // R6.5/D6.3: the call's transition belongs to the last clip(s) of the last repetition; the
-      // boundaries between repetitions keep the callee's own last transition.
-      const Transition tr = transition(c, scale, siteId);
-      for (uint32_t i : pending_[lane]) tl_.instances[i].transition = tr;
     }
 
-    void parallel(const ParallelStep& par, double scale, double& t, uint32_t path, uint32_t lane) {
-      const uint32_t siteId = site(par.where, &par, "parallel");
-      const uint32_t index = uint32_t(tl_.parallels.size());
+    /// A call of a procedure: rescaled by D / S (R6.2), expanded once per repetition (all share
+    /// one path node). Returns the frame that does the repetitions.
+    Frame procedureCall(const Call& c, const Callee& ce, double scale, uint32_t path, uint32_t lane) {
+      Frame f;
+      f.kind = Frame::Repeat;
+      f.call = &c;
+      f.q = l_.procId(ce);
+      f.scale = scale;
+      f.lane = lane;
+      f.oneTicks = c.duration * scale;
+      f.inner = scale * c.duration / bodyTicks(l_.proc(f.q).steps);
+      f.site = site(c.where, &c, l_.qualifiedName(f.q));
+      tl_.paths.push_back(PathNode{path, procName(f.q), f.site});
+      f.node = uint32_t(tl_.paths.size() - 1);
+      f.path = path;
+      f.t0 = t_;
+      return f;
+    }
+
+    /// Starts a parallel (R9): its record, and the frame that expands its branches from t_.
+    Frame parallelBegin(const ParallelStep& par, double scale, uint32_t path, uint32_t lane) {
+      Frame f;
+      f.kind = Frame::Parallel;
+      f.par = &par;
+      f.scale = scale;
+      f.path = path;
+      f.lane = lane;
+      f.site = site(par.where, &par, "parallel");
+      f.index = uint32_t(tl_.parallels.size());
       tl_.parallels.push_back(Parallel{});
       double longest = 0;
       for (const Sequence& b : par.branches) longest = std::max(longest, bodyTicks(b.steps));
-      const double length = par.duration ? *par.duration : longest;  // own ticks
-      const std::vector<uint32_t> before = pending_[lane];
-      std::vector<uint32_t> ends;
-      std::vector<uint32_t> lanes;
-      for (uint32_t bi = 0; bi < par.branches.size(); ++bi) {
-        const Sequence& b = par.branches[bi];
-        const uint32_t bl = newLane(lane, index, bi);
-        tl_.lanes[bl].joints = b.joints;
-        tl_.lanes[bl].weight = b.weight ? *b.weight : -1.0;
-        // The clip before the parallel leads into the first branch (see ClipInstance::next).
-        if (bi == 0) pending_[bl] = before;
-        // R9: with `duration`, every branch is rescaled to it; without, branches keep their ticks.
-        const double bscale = par.duration ? scale * *par.duration / bodyTicks(b.steps) : scale;
-        double bt = t;
-        steps(b.steps, bscale, bt, path, bl);
-        ends.insert(ends.end(), pending_[bl].begin(), pending_[bl].end());
-        lanes.push_back(bl);
-      }
-      // The clip after the parallel follows the last clip of every branch.
-      pending_[lane] = ends;
-      Parallel& rec = tl_.parallels[index];
-      rec.start = t * tl_.tickLength;
-      rec.ticks = length * scale;
+      f.length = par.duration ? *par.duration : longest;  // own ticks
+      f.before = pending_[lane];
+      f.t0 = t_;
+      return f;
+    }
+
+    /// Every branch is expanded: the clip after the parallel follows the last clip of every branch.
+    void parallelEnd(Frame& f) {
+      pending_[f.lane] = std::move(f.ends);
+      Parallel& rec = tl_.parallels[f.index];
+      rec.start = f.t0 * tl_.tickLength;
+      rec.ticks = f.length * f.scale;
       rec.seconds = rec.ticks * tl_.tickLength;
-      rec.equalised = par.duration.has_value();
-      rec.call = siteId;
-      rec.lanes = std::move(lanes);
-      t += length * scale;
+      rec.equalised = f.par->duration.has_value();
+      rec.call = f.site;
+      rec.lanes = std::move(f.lanes);
+      t_ = f.t0 + f.length * f.scale;
     }
 
     const Linker& l_;
     Timeline& tl_;
+    double t_ = 0;  ///< the expansion's current tick (entry ticks)
     std::vector<std::vector<uint32_t>> pending_{1};
     std::unordered_map<const void*, uint32_t> sites_;
     std::unordered_map<uint64_t, uint32_t> clips_;
@@ -645,8 +734,7 @@ class Linker {
     tl.lanes.push_back(Lane{});
     Builder b(*this, tl);
     tl.paths.push_back(PathNode{kNone, b.procName(entry), kNone});
-    double t = 0;
-    b.expandProcedure(entry, 1.0, t, 0, 0);
+    b.expandProcedure(entry, 1.0, 0.0, 0, 0);
     if (b.bad) {
       char d[32];
       std::snprintf(d, sizeof d, "%.9g", b.bad->duration);

@@ -101,7 +101,9 @@ TEST(Cli, TimelineJsonOfTheSamples) {
     const auto& tr = j["clips"][i]["transition"];
     ASSERT_TRUE(tr["seconds"].is_number()) << "clip " << i << ": " << tr.dump();
     EXPECT_GE(tr["seconds"].get<double>(), 0.0);
-    if (tr["origin"] == "auto") EXPECT_NEAR(tr["ticks"].get<double>() * 0.8, tr["seconds"].get<double>(), 1e-9);
+    if (tr["origin"] == "auto") {
+      EXPECT_NEAR(tr["ticks"].get<double>() * 0.8, tr["seconds"].get<double>(), 1e-9);
+    }
   }
   // deterministic bytes
   EXPECT_EQ(run({phaBinary(), "timeline", "Walks.pha", "--json", "--mode", "3"}, r.path()).out, res.out);
