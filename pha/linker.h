@@ -21,8 +21,8 @@ struct LinkLimits {
   /// Most clip instances the entry procedure may expand to (>= 1). Default 1,000,000.
   uint64_t maxClipInstances = 1'000'000;
   /// Deepest procedure nesting: the entry procedure is level 1, each procedure call one more;
-  /// parallels do not count. Default 256. The expansion recurses once per level, so keep it at a
-  /// few tens of thousands at most (the CLI allows up to 10,000).
+  /// parallels do not count. Default 256; the CLI allows up to 10,000. The expansion keeps its own
+  /// stack (one frame per level, on the heap), so deep nesting costs memory, not C++ stack.
   uint32_t maxDepth = 256;
 };
 
