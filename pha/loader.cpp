@@ -3,12 +3,8 @@
 #include "pha/names.h"
 #include "pha/parser.h"
 
-#include <sys/stat.h>
 #include <cerrno>
-#include <climits>
-#include <cstdlib>
 #include <cstring>
-#include <fstream>
 
 namespace hanim::pha {
 
@@ -21,22 +17,6 @@ std::string parentDir(const std::string& path) {
   if (slash == std::string::npos) return ".";
   if (slash == 0) return "/";
   return path.substr(0, slash);
-}
-
-std::string realPath(const std::string& path) {
-  char buf[PATH_MAX];
-  if (!::realpath(path.c_str(), buf)) return {};
-  return buf;
-}
-
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
-
-bool isRegularFile(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
 bool isUnder(const std::string& real, const std::string& realRoot) {
@@ -66,7 +46,8 @@ struct Candidate {
 
 class Loader {
  public:
-  Loader(const LoadOptions& options, Diagnostics& diags) : options_(options), diags_(diags) {}
+  Loader(const LoadOptions& options, Diagnostics& diags)
+      : options_(options), diags_(diags), files_(options.files ? *options.files : diskFiles()) {}
 
   Program run(const std::string& entryFile) {
     Program p;
@@ -75,18 +56,15 @@ class Loader {
     if (p.root.empty()) p.root = options_.config.rootDir;
     if (p.root.empty()) p.root = parentDir(entryFile);
     while (p.root.size() > 1 && p.root.back() == '/') p.root.pop_back();
-    realRoot_ = realPath(p.root);
-    struct stat st;
-    if (realRoot_.empty() || ::stat(realRoot_.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    realRoot_ = files_.canonical(p.root);
+    if (realRoot_.empty() || files_.kind(realRoot_) != RootFiles::Kind::Folder)
       throw UnreadableInput("ROOT '" + p.root + "' is not a readable folder");
-    {
-      std::ifstream probe(entryFile);
-      if (!probe || !isRegularFile(entryFile))
-        throw UnreadableInput("cannot read '" + entryFile +
-                              "': " + (exists(entryFile) ? "not a readable file" : std::strerror(ENOENT)));
-    }
-    const std::string entryReal = realPath(entryFile);
-    const std::string entryName = dottedNameOf(entryFile, p.root);
+    if (!files_.readable(entryFile))
+      throw UnreadableInput("cannot read '" + entryFile + "': " +
+                            (files_.kind(entryFile) != RootFiles::Kind::Missing ? "not a readable file"
+                                                                                 : std::strerror(ENOENT)));
+    const std::string entryReal = files_.canonical(entryFile);
+    const std::string entryName = dottedNameOf(entryFile, p.root, files_);
     addModule(p, entryFile, entryReal, entryName);
     p.moduleByName[entryName] = 0;
     p.entry = 0;
@@ -116,7 +94,13 @@ class Loader {
   }
 
   uint32_t addModule(Program& p, const std::string& path, const std::string& real, const std::string& dotted) {
-    std::optional<Module> m = parseModuleFile(path, dotted, diags_);
+    std::optional<Module> m;
+    try {
+      const XmlDocument doc = XmlDocument::parseMemory(files_.read(path, XmlLimits{}.maxFileBytes), path);
+      m = parseModule(doc, dotted, diags_);
+    } catch (const InputError& e) {
+      diags_.items.push_back(e.diagnostic);
+    }
     if (!m) {
       m.emplace();
       m->path = path;
@@ -137,8 +121,8 @@ class Loader {
     Candidate c;
     c.source = relativeOf(dotted) + ext;
     c.path = joinPath(p.root, c.source);
-    if (!exists(c.path)) return std::nullopt;
-    c.real = realPath(c.path);
+    if (files_.kind(c.path) == RootFiles::Kind::Missing) return std::nullopt;
+    c.real = files_.canonical(c.path);
     if (c.real.empty() || !isUnder(c.real, realRoot_)) {
       error(at,
             "'" + c.path + "' resolves to '" + c.real + "', outside ROOT '" + p.root +
@@ -161,7 +145,7 @@ class Loader {
             "R4.5");
       return kMissing;
     }
-    if (!isRegularFile(c->path) || !std::ifstream(c->path)) {
+    if (!files_.readable(c->path)) {
       error(inc.where, "module '" + inc.src + "': '" + c->path + "' is not a readable file", "D4.11");
       return kMissing;
     }
@@ -229,7 +213,8 @@ class Loader {
                   ".skeleton.xml",
               "R4.4");
       } else {
-        f.data = std::make_shared<const SkeletonFile>(readSkeletonXmlFile(c.path));
+        f.data = std::make_shared<const SkeletonFile>(
+            readSkeletonXml(XmlDocument::parseMemory(files_.read(c.path, XmlLimits{}.maxFileBytes), c.path)));
       }
     } catch (const InputError& e) {
       error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
@@ -247,6 +232,7 @@ class Loader {
 
   const LoadOptions& options_;
   Diagnostics& diags_;
+  const RootFiles& files_;
   std::string realRoot_;
   std::map<std::string, uint32_t> moduleByReal_, clipByReal_;
 };
@@ -254,7 +240,11 @@ class Loader {
 }  // namespace
 
 std::string dottedNameOf(const std::string& file, const std::string& root) {
-  const std::string realFile = realPath(file), realRoot = realPath(root);
+  return dottedNameOf(file, root, diskFiles());
+}
+
+std::string dottedNameOf(const std::string& file, const std::string& root, const RootFiles& files) {
+  const std::string realFile = files.canonical(file), realRoot = files.canonical(root);
   std::string rel;
   if (!realFile.empty() && !realRoot.empty() && isUnder(realFile, realRoot))
     rel = realFile.substr(realRoot == "/" ? 1 : realRoot.size() + 1);

@@ -7,6 +7,7 @@
 #include "core/ogre_xml.h"
 #include "pha/clip_source.h"
 #include "pha/module.h"
+#include "pha/root_files.h"
 
 #include <cstdint>
 #include <map>
@@ -39,8 +40,12 @@ struct LoadOptions {
   std::string root;
   /// Configuration already read (see readConfig); only rootDir is used here.
   Config config;
-  /// Converter for `.x3d` clip files; empty = `.x3d` files are refused with a clear error.
+  /// Converter for `.x3d` clip files; empty = `.x3d` files are refused with a clear error. It is
+  /// given the file's path and reads it itself (from disk, whatever `files` is).
   X3dClipLoader x3dClips;
+  /// Where ROOT, the entry file, modules and `.skeleton.xml` clip files are read from; null = the
+  /// file system. Not owned; must outlive the call.
+  const RootFiles* files = nullptr;
 };
 
 /// A clip file as loaded (R5.2: once, whatever the number of modules that load it).
@@ -80,5 +85,6 @@ Program loadProgram(const std::string& entryFile, const LoadOptions& options, Di
 /// The dotted name of a file under ROOT (D4.9): "ROOT/a/b/File.pha" -> "a.b.File". A file outside
 /// ROOT gets its bare file name without extension (decision, recorded in docs/pha-language.md).
 std::string dottedNameOf(const std::string& file, const std::string& root);
+std::string dottedNameOf(const std::string& file, const std::string& root, const RootFiles& files);
 
 }  // namespace hanim::pha

@@ -1,0 +1,105 @@
+#include "pha/root_files.h"
+
+#include "core/diagnostics.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+namespace hanim::pha {
+
+namespace {
+
+class DiskFiles final : public RootFiles {
+ public:
+  std::string canonical(const std::string& path) const override {
+    char buf[PATH_MAX];
+    if (!::realpath(path.c_str(), buf)) return {};
+    return buf;
+  }
+  Kind kind(const std::string& path) const override {
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0) return Kind::Missing;
+    if (S_ISREG(st.st_mode)) return Kind::File;
+    if (S_ISDIR(st.st_mode)) return Kind::Folder;
+    return Kind::Other;
+  }
+  bool readable(const std::string& path) const override {
+    return kind(path) == Kind::File && ::access(path.c_str(), R_OK) == 0;
+  }
+  std::string read(const std::string& path, uint64_t maxBytes) const override {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
+      throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
+    if (!S_ISREG(st.st_mode)) throw InputError(path, 0, 0, "not a regular file", "io");
+    if (uint64_t(st.st_size) > maxBytes)
+      throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw InputError(path, 0, 0, "read error", "io");
+    // The file may have grown between stat and read.
+    if (uint64_t(text.size()) > maxBytes)
+      throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
+    return text;
+  }
+};
+
+}  // namespace
+
+const RootFiles& diskFiles() {
+  static const DiskFiles disk;
+  return disk;
+}
+
+std::string MemoryFiles::normalise(const std::string& path) {
+  std::vector<std::string> parts;
+  size_t i = 0;
+  while (i <= path.size()) {
+    size_t j = path.find('/', i);
+    if (j == std::string::npos) j = path.size();
+    const std::string part = path.substr(i, j - i);
+    if (part == "..") {
+      if (!parts.empty()) parts.pop_back();
+    } else if (!part.empty() && part != ".") {
+      parts.push_back(part);
+    }
+    i = j + 1;
+  }
+  std::string r;
+  for (const std::string& p : parts) r += "/" + p;
+  return r.empty() ? "/" : r;
+}
+
+void MemoryFiles::add(const std::string& path, std::string contents) { files_[normalise(path)] = std::move(contents); }
+
+RootFiles::Kind MemoryFiles::kind(const std::string& path) const {
+  const std::string p = normalise(path);
+  if (files_.count(p)) return Kind::File;
+  // A folder exists when some file lies under it; "/" always exists.
+  if (p == "/") return Kind::Folder;
+  const std::string prefix = p + "/";
+  auto it = files_.lower_bound(prefix);
+  return it != files_.end() && it->first.compare(0, prefix.size(), prefix) == 0 ? Kind::Folder : Kind::Missing;
+}
+
+std::string MemoryFiles::canonical(const std::string& path) const {
+  return kind(path) == Kind::Missing ? std::string() : normalise(path);
+}
+
+std::string MemoryFiles::read(const std::string& path, uint64_t maxBytes) const {
+  auto it = files_.find(normalise(path));
+  if (it == files_.end())
+    throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(ENOENT), "io");
+  if (uint64_t(it->second.size()) > maxBytes)
+    throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
+  return it->second;
+}
+
+}  // namespace hanim::pha
