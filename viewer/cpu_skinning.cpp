@@ -53,6 +53,69 @@ SkinningRig::SkinningRig(const Geometry& g, const std::vector<BoneAssignment>& a
     const float w = std::fabs(s - 1.0) > std::numeric_limits<float>::epsilon() ? float(double(a.weight) / s) : a.weight;
     influences_[fill[a.vertex]++] = {a.bone, w};
   }
+  // per-bone bind boxes of the vertices each bone moves (bone index -1: vertices that stay put)
+  std::vector<int> boxOf(boneCount + 1, -1);
+  auto grow = [&](int bone, const glm::vec3& p) {
+    int& k = boxOf[bone < 0 ? boneCount : size_t(bone)];
+    if (k < 0) {
+      k = int(boneBoxes_.size());
+      boneBoxes_.push_back({bone, p, p});
+    }
+    boneBoxes_[size_t(k)].lo = glm::min(boneBoxes_[size_t(k)].lo, p);
+    boneBoxes_[size_t(k)].hi = glm::max(boneBoxes_[size_t(k)].hi, p);
+  };
+  for (size_t v = 0; v < n; ++v) {
+    if (first_[v] == first_[v + 1]) {
+      grow(followBone_, bindPositions_[v]);
+      continue;
+    }
+    for (uint32_t k = first_[v]; k < first_[v + 1]; ++k) grow(influences_[k].bone, bindPositions_[v]);
+  }
+}
+
+size_t SkinningRig::maxInfluences() const {
+  size_t m = 0;
+  for (size_t v = 0; v + 1 < first_.size(); ++v) m = std::max(m, size_t(first_[v + 1] - first_[v]));
+  if (m == 0 && followBone_ >= 0 && vertexCount() > 0) m = 1;
+  return m;
+}
+
+bool SkinningRig::packInfluences(size_t slots, uint16_t identityBone, float* bones, float* weights) const {
+  const size_t n = vertexCount();
+  for (size_t v = 0; v < n; ++v)
+    if (first_[v + 1] - first_[v] > slots) return false;
+  for (size_t v = 0; v < n; ++v) {
+    float* b = bones + v * slots;
+    float* w = weights + v * slots;
+    for (size_t k = 0; k < slots; ++k) b[k] = float(identityBone), w[k] = 0.0f;
+    const uint32_t f = first_[v], e = first_[v + 1];
+    if (f == e) {
+      // skin(): the follow bone, or the identity, with its full weight
+      b[0] = followBone_ >= 0 ? float(followBone_) : float(identityBone);
+      w[0] = 1.0f;
+      continue;
+    }
+    for (uint32_t k = f; k < e; ++k) {
+      b[k - f] = float(influences_[k].bone);
+      w[k - f] = influences_[k].weight;
+    }
+  }
+  return true;
+}
+
+void SkinningRig::skinnedBounds(const std::vector<glm::mat4>& palette, glm::vec3& lo, glm::vec3& hi) const {
+  lo = glm::vec3(std::numeric_limits<float>::max());
+  hi = glm::vec3(-std::numeric_limits<float>::max());
+  const glm::mat4 identity(1.0f);
+  for (const BoneBox& b : boneBoxes_) {
+    const glm::mat4& m = b.bone >= 0 && size_t(b.bone) < palette.size() ? palette[size_t(b.bone)] : identity;
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 c((k & 1) ? b.hi.x : b.lo.x, (k & 2) ? b.hi.y : b.lo.y, (k & 4) ? b.hi.z : b.lo.z);
+      const glm::vec3 q(m * glm::vec4(c, 1.0f));
+      lo = glm::min(lo, q);
+      hi = glm::max(hi, q);
+    }
+  }
 }
 
 void SkinningRig::skin(const std::vector<glm::mat4>& palette, float* positions, float* normals) const {

@@ -43,6 +43,23 @@ class SkinningRig {
   /// it count as identity.
   void skin(const std::vector<glm::mat4>& palette, float* positions, float* normals) const;
 
+  /// The largest number of influences of one vertex (0 for a static mesh; 1 when only the
+  /// unweighted vertices follow a bone).
+  size_t maxInfluences() const;
+  /// The influences as fixed slots for the GPU (gpu_skinning.h): `slots` bone indices and weights
+  /// per vertex into `bones` and `weights` (vertexCount() * slots floats each), in the order skin()
+  /// sums them, so both paths add the same products in the same order. Unused slots and vertices
+  /// that keep their bind position get bone `identityBone` (a palette entry holding the identity)
+  /// with weight 0 (1 for the bind-position vertices). Returns false, writing nothing, when a vertex
+  /// has more than `slots` influences.
+  bool packInfluences(size_t slots, uint16_t identityBone, float* bones, float* weights) const;
+
+  /// A conservative box of the skinned mesh: for every bone, the bind-pose box of the vertices it
+  /// influences, moved by that bone's matrix (its 8 corners); the union over bones. A skinned
+  /// vertex is a weighted mean (weights sum to 1) of points M_i v each inside bone i's moved box,
+  /// so it lies inside the union's box. Empty geometry gives lo > hi.
+  void skinnedBounds(const std::vector<glm::mat4>& palette, glm::vec3& lo, glm::vec3& hi) const;
+
  private:
   struct Influence {
     uint16_t bone;
@@ -52,6 +69,11 @@ class SkinningRig {
   std::vector<uint32_t> first_;  // CSR: influences of vertex v are [first_[v], first_[v+1])
   std::vector<Influence> influences_;
   int followBone_ = -1;  // bone for unweighted vertices; -1 = they stay put
+  struct BoneBox {
+    int bone;  // -1: the vertices that stay put (identity)
+    glm::vec3 lo, hi;
+  };
+  std::vector<BoneBox> boneBoxes_;  // for skinnedBounds()
 };
 
 }  // namespace hanim::viewer

@@ -1,5 +1,7 @@
 #include "viewer/figure.h"
 
+#include "viewer/gpu_skinning.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <vtkActor.h>
@@ -98,9 +100,23 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
   const size_t boneCount = sk.bones.size();
   std::vector<std::string> dirs{fs::path(model_.meshFile).parent_path().string()};
 
-  auto makeSkinned = [&](const Geometry& g, const std::vector<BoneAssignment>& a) {
+  auto makeSkinned = [&](const Geometry& g, const std::vector<BoneAssignment>& given) {
     Skinned s;
-    s.rig = SkinningRig(g, a, boneCount);
+    // OGRE keeps the 4 largest influences of a vertex and renormalises when it loads a mesh
+    // (Mesh::_rationaliseBoneAssignments, OGRE_MAX_BLEND_WEIGHTS = 4); both skinning paths
+    // draw that
+    std::vector<uint32_t> count(g.vertexCount(), 0);
+    bool over = false;
+    for (const BoneAssignment& a : given)
+      if (a.vertex < count.size() && ++count[a.vertex] > kGpuInfluences) over = true;
+    if (over) {
+      std::vector<BoneAssignment> limited = given;
+      const WeightReport w = limitWeights(limited, g.vertexCount(), kGpuInfluences);
+      overFour_ += w.verticesOverLimit;
+      s.rig = SkinningRig(g, limited, boneCount);
+    } else {
+      s.rig = SkinningRig(g, given, boneCount);
+    }
     s.points = vtkSmartPointer<vtkPoints>::New();
     s.points->SetDataTypeToFloat();
     s.points->SetNumberOfPoints(vtkIdType(g.vertexCount()));
@@ -133,7 +149,7 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
       bindMax_ = glm::max(bindMax_, p);
     }
     Skinned& s = geometries_[size_t(gi)];
-    vtkNew<vtkPolyData> pd;
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
     pd->SetPoints(s.points);
     if (s.normals) pd->GetPointData()->SetNormals(s.normals);
     // triangles as one offsets/connectivity pair (no per-cell insertion)
@@ -184,7 +200,7 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
         }
       }
     }
-    vtkNew<vtkPolyDataMapper> mapper;
+    vtkNew<SkinnedMapper> mapper;
     mapper->SetInputData(pd);
     mapper->StaticOn();  // the pipeline never changes; only the arrays do (viewers.md §2)
     mapper->ScalarVisibilityOff();
@@ -193,9 +209,54 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
     applyMaterial(actor, mat);
     if (tex) actor->SetTexture(tex);
     actors_.push_back(actor);
+    polyData_.push_back(pd);
+    actorGeometry_.push_back(gi);
   }
   if (bindMin_.x > bindMax_.x) bindMin_ = bindMax_ = glm::vec3(0.0f);
+  if (overFour_ > 0)
+    report.note(model_.meshFile, 0, 0,
+                std::to_string(overFour_) +
+                    " vertices have more than 4 bone influences; drawn with their 4 largest, renormalised (as OGRE "
+                    "loads them)",
+                "R11.1");
   skin();
+}
+
+std::string Figure::useGpuSkinning(int maxVertexUniformComponents) {
+  if (mode_ == SkinningMode::Gpu) return {};
+  const size_t bones = skeleton().bones.size();
+  const int limit = gpuBoneLimit(maxVertexUniformComponents);
+  if (bones > size_t(std::max(0, limit)))
+    return std::to_string(bones) + " bones need " + std::to_string((bones + 1) * 16) +
+           " vertex uniform components; this OpenGL allows " + std::to_string(maxVertexUniformComponents) +
+           " (room for " + std::to_string(std::max(0, limit)) + " bones)";
+  for (const Skinned& s : geometries_)
+    if (s.rig.maxInfluences() > kGpuInfluences)
+      return "a vertex has more than " + std::to_string(kGpuInfluences) + " bone influences";
+  // bind pose into the drawn arrays once; from now on they never change
+  for (Skinned& s : geometries_) {
+    float* p = static_cast<float*>(s.points->GetVoidPointer(0));
+    float* n = s.normals ? s.normals->GetPointer(0) : nullptr;
+    std::vector<glm::mat4> none;
+    s.rig.skin(none, p, n);  // an empty palette is the identity for every bone
+    s.points->Modified();
+    if (s.normals) s.normals->Modified();
+  }
+  for (size_t a = 0; a < actors_.size(); ++a) {
+    const Skinned& s = geometries_[size_t(actorGeometry_[a])];
+    auto* mapper = static_cast<SkinnedMapper*>(actors_[a]->GetMapper());
+    const std::string why = configureGpuSkinning(s.rig, bones, bool(s.normals), polyData_[a], mapper, actors_[a]);
+    if (!why.empty()) return why;  // cannot happen after the checks above
+  }
+  mode_ = SkinningMode::Gpu;
+  skin();
+  return {};
+}
+
+std::vector<SkinnedMapper*> Figure::mappers() const {
+  std::vector<SkinnedMapper*> out;
+  for (const auto& a : actors_) out.push_back(static_cast<SkinnedMapper*>(a->GetMapper()));
+  return out;
 }
 
 Figure::~Figure() = default;
@@ -213,6 +274,18 @@ void Figure::pose(double t) {
 }
 
 void Figure::skin() {
+  if (mode_ == SkinningMode::Gpu) {
+    const size_t bones = skeleton().bones.size();
+    for (size_t a = 0; a < actors_.size(); ++a) {
+      uploadPalette(actors_[a], palette_, bones, uniformScratch_);
+      glm::vec3 lo, hi;
+      geometries_[size_t(actorGeometry_[a])].rig.skinnedBounds(palette_, lo, hi);
+      if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+      const double b[6] = {lo.x, hi.x, lo.y, hi.y, lo.z, hi.z};
+      static_cast<SkinnedMapper*>(actors_[a]->GetMapper())->setBoundsOverride(b);
+    }
+    return;
+  }
   for (Skinned& s : geometries_) {
     float* p = static_cast<float*>(s.points->GetVoidPointer(0));
     float* n = s.normals ? s.normals->GetPointer(0) : nullptr;
@@ -249,12 +322,29 @@ void Figure::setVisible(bool visible) {
 
 std::vector<glm::vec3> Figure::worldVertices() const {
   std::vector<glm::vec3> out;
+  std::vector<float> skinned;
   for (const Skinned& s : geometries_) {
     const float* p = static_cast<const float*>(s.points->GetVoidPointer(0));
+    if (mode_ == SkinningMode::Gpu) {  // the arrays hold the bind pose
+      skinned.resize(3 * s.rig.vertexCount());
+      s.rig.skin(palette_, skinned.data(), nullptr);
+      p = skinned.data();
+    }
     for (vtkIdType v = 0; v < s.points->GetNumberOfPoints(); ++v)
       out.push_back(glm::vec3(placement_ * glm::vec4(p[3 * v], p[3 * v + 1], p[3 * v + 2], 1.0f)));
   }
   return out;
+}
+
+void Figure::drawnBounds(glm::vec3& lo, glm::vec3& hi) const {
+  lo = glm::vec3(std::numeric_limits<float>::max());
+  hi = glm::vec3(-std::numeric_limits<float>::max());
+  for (const auto& a : actors_) {
+    double b[6];
+    a->GetMapper()->GetBounds(b);
+    lo = glm::min(lo, glm::vec3(float(b[0]), float(b[2]), float(b[4])));
+    hi = glm::max(hi, glm::vec3(float(b[1]), float(b[3]), float(b[5])));
+  }
 }
 
 glm::vec3 Figure::rootWorld() const {

@@ -7,6 +7,7 @@
 #include "viewer/animation_source.h"
 #include "viewer/cpu_skinning.h"
 #include "viewer/model_loader.h"
+#include "viewer/skinning_mode.h"
 
 #include <vtkSmartPointer.h>
 
@@ -17,9 +18,12 @@
 class vtkActor;
 class vtkFloatArray;
 class vtkPoints;
+class vtkPolyData;
 class vtkRenderer;
 
 namespace hanim::viewer {
+
+class SkinnedMapper;
 
 class Figure {
  public:
@@ -41,8 +45,20 @@ class Figure {
 
   /// Samples and blends the pose at t (seconds) and turns it into skinning matrices.
   void pose(double t);
-  /// Skins every geometry with the matrices of the last pose() into the drawn arrays.
+  /// Applies the matrices of the last pose(): CPU skinning into the drawn arrays, or (GPU
+  /// skinning) the shader's bone matrices and the mappers' bounds.
   void skin();
+
+  /// Switches to skinning in the vertex shader (gpu_skinning.h) when the model fits: at most
+  /// gpuBoneLimit(maxVertexUniformComponents) bones. Returns "" when switched, else why not (the
+  /// figure keeps CPU skinning). Call before the first render; there is no way back.
+  std::string useGpuSkinning(int maxVertexUniformComponents);
+  SkinningMode skinning() const { return mode_; }
+  /// Vertices that had more than 4 bone influences in the file; their 4 largest were kept and
+  /// renormalised (as OGRE does when it loads a mesh) for both skinning paths.
+  size_t verticesOverFourInfluences() const { return overFour_; }
+  /// The mappers (one per submesh), for tests that check what VTK rebuilds.
+  std::vector<SkinnedMapper*> mappers() const;
 
   /// Places the figure: `offsetX` metres along X (side by side), then turned by `yawDeg` about
   /// the vertical axis through its bind-pose centre and `pitchDeg` about the horizontal X axis
@@ -57,8 +73,12 @@ class Figure {
   glm::vec3 bindMax() const { return bindMax_; }
   /// The model-to-world matrix of setPlacement().
   const glm::mat4& placement() const { return placement_; }
-  /// Skinned vertex positions in world space (after placement), for tests and camera checks.
+  /// Skinned vertex positions in world space (after placement), for tests and camera checks
+  /// (skinned on the CPU from the last pose() in GPU mode).
   std::vector<glm::vec3> worldVertices() const;
+  /// The box the renderer is told the figure fills in model space (before placement): in GPU mode
+  /// SkinningRig::skinnedBounds of the last pose, in CPU mode the skinned points' box.
+  void drawnBounds(glm::vec3& lo, glm::vec3& hi) const;
   /// World position of the root bone (the first bone without parent) in the last pose; the
   /// camera follows it (root motion, pha-spec §8). The placement's origin when there are no bones.
   glm::vec3 rootWorld() const;
@@ -76,6 +96,11 @@ class Figure {
   std::vector<glm::mat4> palette_;
   std::vector<Skinned> geometries_;  // [0] = shared geometry when used
   std::vector<vtkSmartPointer<vtkActor>> actors_;
+  std::vector<vtkSmartPointer<vtkPolyData>> polyData_;  // per actor
+  std::vector<int> actorGeometry_;                      // per actor: index into geometries_
+  SkinningMode mode_ = SkinningMode::Cpu;
+  size_t overFour_ = 0;
+  std::vector<float> uniformScratch_;
   glm::vec3 bindMin_{0.0f}, bindMax_{0.0f};
   glm::mat4 placement_{1.0f};
   bool overrideWarned_ = false;

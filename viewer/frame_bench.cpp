@@ -1,5 +1,6 @@
 #include "viewer/frame_bench.h"
 
+#include "viewer/gpu_skinning.h"
 #include "viewer/viewer.h"
 
 #include <vtkRenderWindow.h>
@@ -48,16 +49,18 @@ std::string row(const char* name, std::vector<double> v) {
 }  // namespace
 
 std::string formatBench(const BenchStats& s, Viewer& viewer) {
-  (void)viewer;
-  char head[200];
+  size_t gpu = 0;
+  for (size_t i = 0; i < viewer.figureCount(); ++i) gpu += viewer.figure(i).skinning() == SkinningMode::Gpu;
+  char head[240];
   std::snprintf(head, sizeof head,
-                "pha-view --bench: %zu figures, %zu vertices in all, %dx%d, MSAA off, %zu frames\n\n", s.figures,
-                s.vertices, s.width, s.height, s.total.size());
+                "pha-view --bench: %zu figures, %zu vertices in all, %dx%d, MSAA off, %zu frames, skinning: %zu on "
+                "the GPU, %zu on the CPU\n\n",
+                s.figures, s.vertices, s.width, s.height, s.total.size(), gpu, s.figures - gpu);
   std::string out = head;
   out += "| phase (ms per frame)         |   median |     mean |      p95 |      max |\n";
   out += "|------------------------------|---------:|---------:|---------:|---------:|\n";
   out += row("sampling + blending + FK", s.pose);
-  out += row("CPU skinning", s.skin);
+  out += row(gpu == s.figures ? "bone uniforms + bounds" : "CPU skinning", s.skin);
   out += row("render (until GPU done)", s.render);
   out += row("render, process CPU time", s.renderCpu);
   out += row("whole frame", s.total);

@@ -149,6 +149,7 @@ int run(int argc, char** argv) {
   vo.offscreen = headless;
   vo.width = cli.bench && !cli.sizeGiven ? 800 : cli.width;
   vo.height = cli.bench && !cli.sizeGiven ? 600 : cli.height;
+  vo.skinning = cli.skinning;
   Viewer viewer(vo);
 
   std::vector<ViewerModel> models;
@@ -177,6 +178,7 @@ int run(int argc, char** argv) {
     models = three;
   }
   for (ViewerModel& m : models) viewer.addFigure(std::make_unique<Figure>(std::move(m), settings.material, report));
+  for (const std::string& n : viewer.notes()) report.note("", 0, 0, n);
 
   const std::string clip = cli.clip;
   const std::string program = settings.program, root = settings.root, procedure = cli.procedure;

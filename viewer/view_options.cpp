@@ -110,6 +110,10 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     } else if (a == "--bench-frames") {
       c.benchFrames = parseInt(a, value());
       if (c.benchFrames < 1) throw UsageError("--bench-frames must be >= 1");
+    } else if (a == "--skinning") {
+      const std::string v = value();
+      if (v != "cpu" && v != "gpu") throw UsageError("--skinning must be cpu or gpu");
+      c.skinning = v == "gpu" ? SkinningMode::Gpu : SkinningMode::Cpu;
     } else if (a == "--size") {
       const std::string v = value();
       const size_t x = v.find('x');
@@ -279,6 +283,8 @@ Plays a PHA program (or one clip) on converted humanoids (OGRE .mesh.xml + .skel
   --frames DIR --fps N  render a PNG sequence of the play range (DIR/frame_00000.png ...),
                         plus DIR/animation.mp4 when ffmpeg is installed
   --force               replace existing output files
+  --skinning cpu|gpu    skin in the vertex shader (gpu, default; a model that does not fit
+                        falls back to cpu with a note) or on the CPU every frame
   --bench [--bench-frames N]   frame time statistics (three figures, 800x600, MSAA off)
   --help, --version
 Keys: B faster, V slower, P pause, Space restart, R backwards, T transitions on/off,

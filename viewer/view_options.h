@@ -4,6 +4,7 @@
 
 #include "core/diagnostics.h"
 #include "viewer/animation_source.h"
+#include "viewer/skinning_mode.h"
 
 #include <optional>
 #include <stdexcept>
@@ -21,28 +22,29 @@ class UsageError : public std::runtime_error {
 /// The settings as given on the command line; unset optionals fall back to the configuration
 /// file, then to the defaults documented in docs/viewer.md.
 struct CommandLine {
-  std::string config;                     ///< CONFIG.xml (first positional ending in .xml)
-  std::optional<std::string> program;     ///< FILE.pha (positional); wins over the config's `file`
-  std::vector<std::string> models;        ///< --model M.mesh.xml, repeatable (side by side)
-  std::optional<std::string> root;        ///< --root DIR; wins over `rootDir`
-  std::optional<std::string> material;    ///< --material NAME; wins over `material`
-  std::optional<int> blendMode;           ///< --transition 1|2|3 (also --mode); wins over `transition`
-  std::vector<std::string> resourceDirs;  ///< --resources DIR, repeatable; added before resources.cfg's
-  std::string clip;                       ///< --clip NAME: play one low-level clip
-  std::string procedure;                  ///< --procedure NAME (default main)
-  std::optional<double> from, to;         ///< --from T0 --to T1 (seconds): loop a fragment
-  double speed = 1.0;                     ///< --speed F (> 0)
-  bool noTransitions = false;             ///< --no-transitions (key T at start)
-  Interpolation interpolation;            ///< --rotation lerp|slerp, --translation linear|spline
-  bool offscreen = false;                 ///< --offscreen
-  std::optional<double> time;             ///< --time T (seconds) for --screenshot
-  std::string screenshot;                 ///< --screenshot OUT.png
-  std::string framesDir;                  ///< --frames DIR
-  double fps = 30.0;                      ///< --fps N for --frames (> 0, <= 1000)
-  bool force = false;                     ///< --force: replace existing output files
-  bool bench = false;                     ///< --bench
-  int benchFrames = 300;                  ///< --bench-frames N
-  int width = 1024, height = 768;         ///< --size WxH (window; the bench uses 800x600 unless given)
+  std::string config;                         ///< CONFIG.xml (first positional ending in .xml)
+  std::optional<std::string> program;         ///< FILE.pha (positional); wins over the config's `file`
+  std::vector<std::string> models;            ///< --model M.mesh.xml, repeatable (side by side)
+  std::optional<std::string> root;            ///< --root DIR; wins over `rootDir`
+  std::optional<std::string> material;        ///< --material NAME; wins over `material`
+  std::optional<int> blendMode;               ///< --transition 1|2|3 (also --mode); wins over `transition`
+  std::vector<std::string> resourceDirs;      ///< --resources DIR, repeatable; added before resources.cfg's
+  std::string clip;                           ///< --clip NAME: play one low-level clip
+  std::string procedure;                      ///< --procedure NAME (default main)
+  std::optional<double> from, to;             ///< --from T0 --to T1 (seconds): loop a fragment
+  double speed = 1.0;                         ///< --speed F (> 0)
+  bool noTransitions = false;                 ///< --no-transitions (key T at start)
+  Interpolation interpolation;                ///< --rotation lerp|slerp, --translation linear|spline
+  bool offscreen = false;                     ///< --offscreen
+  std::optional<double> time;                 ///< --time T (seconds) for --screenshot
+  std::string screenshot;                     ///< --screenshot OUT.png
+  std::string framesDir;                      ///< --frames DIR
+  double fps = 30.0;                          ///< --fps N for --frames (> 0, <= 1000)
+  bool force = false;                         ///< --force: replace existing output files
+  bool bench = false;                         ///< --bench
+  int benchFrames = 300;                      ///< --bench-frames N
+  SkinningMode skinning = SkinningMode::Gpu;  ///< --skinning cpu|gpu (gpu falls back per model)
+  int width = 1024, height = 768;             ///< --size WxH (window; the bench uses 800x600 unless given)
   bool sizeGiven = false;
   bool help = false, version = false;
 };

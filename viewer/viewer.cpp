@@ -1,6 +1,7 @@
 #include "viewer/viewer.h"
 
 #include "core/atomic_file.h"
+#include "viewer/gpu_skinning.h"
 #include "viewer/hud.h"
 
 #include <vtkActor.h>
@@ -172,6 +173,11 @@ Viewer::~Viewer() {
 }
 
 void Viewer::addFigure(std::unique_ptr<Figure> figure) {
+  if (options_.skinning == SkinningMode::Gpu) {
+    if (maxVertexUniforms_ < 0) maxVertexUniforms_ = maxVertexUniformComponents(window_);
+    const std::string why = figure->useGpuSkinning(maxVertexUniforms_);
+    if (!why.empty()) notes_.push_back(figure->model().meshFile + ": skinned on the CPU: " + why);
+  }
   figure->addTo(renderer_);
   figures_.push_back(std::move(figure));
   placeFigures();

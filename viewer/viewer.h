@@ -44,6 +44,9 @@ struct ViewerOptions {
   bool offscreen = false;          ///< render into an off-screen buffer (still needs X, viewers.md §1)
   double frameSeconds = 1.0 / 30;  ///< the interactive timer period and the , / . step, seconds
   std::string title = "pha-view";
+  /// Where figures are skinned. Gpu falls back to Cpu, per figure, when the OpenGL limits do not
+  /// allow it (see Viewer::notes()).
+  SkinningMode skinning = SkinningMode::Gpu;
 };
 
 /// An RGB image, rows from the top.
@@ -62,7 +65,7 @@ struct PixelBox {
 /// Wall-clock milliseconds of the last frame's phases.
 struct FrameTimes {
   double pose = 0.0;    ///< sampling + blending + forward kinematics + skinning matrices, all figures
-  double skin = 0.0;    ///< CPU skinning into the drawn arrays, all figures
+  double skin = 0.0;    ///< CPU skinning into the drawn arrays / GPU: bone uniforms and bounds, all figures
   double render = 0.0;  ///< Render() until the GPU finished (WaitForCompletion)
   /// Process CPU time of that render, all threads (llvmpipe rasterises in this process's
   /// threads): on a contended machine this, not the wall time, shows the work done.
@@ -77,8 +80,11 @@ class Viewer {
   Viewer& operator=(const Viewer&) = delete;
 
   /// Adds a figure; figures stand side by side along X, 1.3 x the widest figure apart, centred
-  /// on the origin.
+  /// on the origin. With ViewerOptions::skinning Gpu it is switched to GPU skinning when it fits
+  /// (else a line in notes() says why it stays on the CPU).
   void addFigure(std::unique_ptr<Figure> figure);
+  /// Things worth telling the user that are not errors (a figure kept on CPU skinning).
+  const std::vector<std::string>& notes() const { return notes_; }
   size_t figureCount() const { return figures_.size(); }
   Figure& figure(size_t i) { return *figures_[i]; }
 
@@ -182,6 +188,8 @@ class Viewer {
   glm::vec3 followRef_{0.0f};  // root centroid the camera was last placed for
   glm::vec3 rootCentroid() const;
   FrameTimes times_;
+  std::vector<std::string> notes_;
+  int maxVertexUniforms_ = -1;  // GL_MAX_VERTEX_UNIFORM_COMPONENTS, read once
   std::string screenshotPrefix_ = "pha-view";
   std::string lastScreenshot_;
   int screenshotCounter_ = 0;
