@@ -1,4 +1,5 @@
 // x3d2ogre: X3D H-Anim humanoids and their animations -> OGRE XML (architecture.md §4, issue 3).
+#include "converters/x3d_gltf.h"
 #include "converters/x3d_to_ogre.h"
 #include "core/atomic_file.h"
 
@@ -36,7 +37,7 @@ constexpr const char* kVersion = "x3d2ogre 0.1.0 (hanim_pha)";
 const char* kHelp = R"(Usage: x3d2ogre INPUT... [options]
 
 Converts X3D (XML encoding) H-Anim humanoids and their animations to OGRE 1.12 XML.
-For Foo.x3d it writes DIR/Foo.mesh.xml, DIR/Foo.skeleton.xml and DIR/Foo.material.
+For Foo.x3d it writes DIR/Foo.mesh.xml, DIR/Foo.skeleton.xml and DIR/Foo.material (--gltf: and Foo.glb).
 INPUT may be a folder: every *.x3d file in it is converted.
 
 Options:
@@ -44,6 +45,7 @@ Options:
   --name NAME       output base name instead of the input's (one input only)
   --clips-only      write only NAME.skeleton.xml (skeleton and animations): clip libraries for PHA
   --binary          also write .mesh/.skeleton with `OgreXMLConverter -q -o`
+  --gltf            also write NAME.glb (glTF 2.0 binary: skinned mesh, materials, every clip)
   --keep-names      keep H-Anim 1.x joint names (default: mapped to 2.0 names, with a note)
   --report json     print a JSON report (joints, bones, vertices, clips, every diagnostic) on stdout
   --format json     the same as --report json
@@ -61,7 +63,7 @@ struct Options {
   std::vector<std::string> inputs;
   std::string outDir = ".";
   std::string name;
-  bool clipsOnly = false, binary = false, keepNames = false, json = false, force = false;
+  bool clipsOnly = false, binary = false, gltf = false, keepNames = false, json = false, force = false;
   int jobs = 1;
   std::string xsltDir;
 };
@@ -124,7 +126,7 @@ Options parse(int argc, char** argv) {
       o.xsltDir = value("--xslt-dir");
       if (!isDir(o.xsltDir)) usage("--xslt-dir '" + o.xsltDir + "' is not a folder");
     } else if (a == "--gltf") {
-      usage("--gltf is not available in this version");
+      o.gltf = true;
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       usage("unknown option '" + a + "'");
     } else {
@@ -255,6 +257,11 @@ Result convertOne(const std::string& input, const Options& o) {
     if (!o.clipsOnly && !c.meshXml.empty()) {
       files.push_back({c.baseName + ".mesh.xml", c.meshXml});
       files.push_back({c.baseName + ".material", c.materialScript});
+    }
+    if (o.gltf) {
+      // Written with the others (one OutputSet): a failure anywhere leaves none of them.
+      std::string glb = conversionGlb(c, r.diags);
+      files.push_back({c.baseName + ".glb", std::move(glb)});
     }
     if (o.binary) {
       std::string sk = toBinary(c.skeletonXml, c.baseName + ".skeleton.xml", c.baseName + ".skeleton", r.diags, input);

@@ -109,7 +109,9 @@ std::string baseNameOf(const std::string& path) {
 }
 
 /// Material properties of a Shape's Appearance (X3D defaults; no Material = unlit white).
-Material materialOf(const Node* shape, Diagnostics& d, bool& textured, std::set<const Node*>& warnedTextures) {
+/// `textureFile` receives the image file's path when the texture is usable (for the glTF output).
+Material materialOf(const Node* shape, Diagnostics& d, bool& textured, std::set<const Node*>& warnedTextures,
+                    std::string& textureFile) {
   Material m;
   textured = false;
   const Node* app = firstChild(shape, "appearance");
@@ -146,9 +148,10 @@ Material materialOf(const Node* shape, Diagnostics& d, bool& textured, std::set<
       }
       const std::string bn = baseNameOf(found);
       const bool usable = !found.empty() && bn.find_first_of(" \t\"'{}") == std::string::npos;
-      if (usable)
+      if (usable) {
         m.texture = bn;
-      else if (warnedTextures.insert(tex).second)
+        textureFile = found;
+      } else if (warnedTextures.insert(tex).second)
         d.warning(tex->place.file, tex->place.line, tex->place.column,
                   urls.empty()
                       ? "ImageTexture without url; no texture unit"
@@ -328,7 +331,9 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const s
     const Node* geom = firstChild(s.shape, "geometry");
     if (!geom) continue;
     bool textured = false;
-    Material mat = materialOf(s.shape, d, textured, warnedTextures);
+    std::string textureFile;
+    Material mat = materialOf(s.shape, d, textured, warnedTextures, textureFile);
+    if (!textureFile.empty()) out.textureFiles.emplace(mat.texture, textureFile);
     TriangleMesh tm;
     if (!triangulate(*geom, textured, opt, tm, d)) {
       if (ignoredTypes.insert(geom->type).second)

@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct BindFrames {
 struct MeshBuild {
   Mesh mesh;
   std::vector<Material> materials;  ///< one per submesh, same order
+  /// Material::texture (a bare file name) -> the image file's path as found next to the X3D file;
+  /// the first file found wins when two folders hold images of the same name.
+  std::map<std::string, std::string> textureFiles;
   size_t triangles = 0;
 };
 

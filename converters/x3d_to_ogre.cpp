@@ -523,6 +523,7 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
       }
     }
     out.materials = mb.materials;
+    out.textureFiles = mb.textureFiles;
     out.materialScript = writeMaterialScript(mb.materials);
     out.summary.submeshes = out.mesh.submeshes.size();
     for (const SubMesh& sm : out.mesh.submeshes) {

@@ -17,6 +17,7 @@
 #include "core/mesh.h"
 #include "core/ogre_xml.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,8 @@ struct Conversion {
   SkeletonFile skeleton;  ///< the skeleton file as read back from the stylesheet output
   Mesh mesh;              ///< the mesh (empty when clipsOnly)
   std::vector<Material> materials;
+  /// Material::texture -> the image file's path (for the glTF output, x3d_gltf.h).
+  std::map<std::string, std::string> textureFiles;
   std::string skeletonXml;     ///< OGRE .skeleton.xml text
   std::string meshXml;         ///< OGRE .mesh.xml text ("" when clipsOnly or the humanoid has no geometry)
   std::string materialScript;  ///< OGRE .material text ("" likewise)

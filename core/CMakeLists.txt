@@ -2,6 +2,7 @@ add_library(hanim_core STATIC
   atomic_file.cpp
   clip.cpp
   diagnostics.cpp
+  gltf_writer.cpp
   hanim_tables.cpp
   material.cpp
   mesh.cpp
@@ -13,4 +14,6 @@ add_library(hanim_core STATIC
   xml_document.cpp
 )
 target_link_libraries(hanim_core PUBLIC glm::glm LibXml2::LibXml2)
+# glTF export (gltf_writer.cpp); tinygltf's header is used by no public core header.
+target_link_libraries(hanim_core PRIVATE TinyGLTF::TinyGLTF)
 set_target_properties(hanim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

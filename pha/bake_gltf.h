@@ -1,6 +1,7 @@
-// `pha bake --format gltf`: the baked clip as glTF 2.0 binary (.glb) written with tinygltf: one node
-// per bone (bind pose TRS), a skin, one animation named after the entry procedure (LINEAR samplers:
-// rotation and, where it moves, translation), and the skinned mesh when a mesh is given.
+// `pha bake --format gltf`: the baked clip as glTF 2.0 binary (.glb), written by core/gltf_writer.h:
+// one node per bone (bind pose TRS), a skin, one animation named after the entry procedure (LINEAR
+// samplers: rotation and, where they differ from the bind pose, translation and scale), and the
+// skinned mesh when a mesh is given.
 // Checked by the Khronos gltf-validator in tests (viewers.md §7: joint index 0 where weight is 0).
 #pragma once
 
