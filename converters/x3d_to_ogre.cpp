@@ -173,6 +173,90 @@ bool hasSkin(const Humanoid& h) {
   return false;
 }
 
+/// Inverse of a TRS. Exact for uniform scale; with non-uniform scale the true inverse S^-1 R^-1 is
+/// not a TRS, and this is the closest one (R^-1, 1/S) — callers warn.
+Trs inverse(const Trs& x) {
+  Trs r;
+  r.r = glm::inverse(x.r);
+  r.s = 1.0 / x.s;
+  r.t = -(r.r * (r.s * x.t));
+  return r;
+}
+
+bool isIdentity(const Trs& x) {
+  return glm::length(x.t) < 1e-12 && angleBetween(x.r, glm::dquat(1, 0, 0, 0)) < 1e-12 &&
+         glm::length(x.s - glm::dvec3(1.0)) < 1e-12;
+}
+
+/// Per joint (index into h.joints), the binding transform B = T(position) R(rotation) S(scale) of
+/// its entry in the humanoid's `joints` field (H-Anim 2.0 §4.4, hanim.md). As X_ITE does, an entry
+/// beyond the end of a binding field takes the field's last value (so one value applies to all);
+/// an empty field contributes identity. All identity for BASIC (the fields are unused then, with a
+/// warning when they are not identity) and for humanoids without a skin (nothing is bound).
+std::vector<Trs> bindingTransforms(const Humanoid& h, bool skinned, Diagnostics& d) {
+  std::vector<Trs> out(h.joints.size());
+  const Place& hp = h.node->place;
+  const bool present =
+      !h.jointBindingPositions.empty() || !h.jointBindingRotations.empty() || !h.jointBindingScales.empty();
+  auto entry = [&](size_t k) {
+    Trs b;
+    if (!h.jointBindingPositions.empty())
+      b.t = h.jointBindingPositions[std::min(k, h.jointBindingPositions.size() - 1)];
+    if (!h.jointBindingRotations.empty())
+      b.r = fieldQuat(h.jointBindingRotations[std::min(k, h.jointBindingRotations.size() - 1)], hp);
+    if (!h.jointBindingScales.empty()) b.s = h.jointBindingScales[std::min(k, h.jointBindingScales.size() - 1)];
+    return b;
+  };
+  if (h.skeletalConfiguration == "BASIC") {
+    if (skinned && present)
+      for (size_t k = 0; k < h.jointsList.size(); ++k)
+        if (!isIdentity(entry(k))) {
+          d.warning(hp.file, hp.line, hp.column,
+                    "jointBinding* values are not identity but skeletalConfiguration is BASIC, for which they are "
+                    "unused (hanim.md §4.4); the skin is bound with identity joint transforms",
+                    "hanim.binding");
+          break;
+        }
+    return out;
+  }
+  if (!skinned) {
+    if (present)
+      d.note(hp.file, hp.line, hp.column,
+             "skeletalConfiguration '" + h.skeletalConfiguration +
+                 "': the jointBinding* fields only bind a skin, and this humanoid has none; unused",
+             "hanim.binding");
+    return out;
+  }
+  if (!present)
+    d.warning(hp.file, hp.line, hp.column,
+              "skeletalConfiguration '" + h.skeletalConfiguration +
+                  "' without jointBinding* fields; the skin is bound with identity joint transforms (as BASIC)",
+              "hanim.binding");
+  for (size_t i = 0; i < h.joints.size(); ++i) {
+    const HumanoidJoint& j = h.joints[i];
+    const auto at = std::find(h.jointsList.begin(), h.jointsList.end(), j.node);
+    if (at == h.jointsList.end()) {
+      if (present && !j.skinCoordIndex.empty())
+        d.warning(j.node->place.file, j.node->place.line, j.node->place.column,
+                  "joint '" + j.name +
+                      "' weights skin vertices but is not in the humanoid's joints field, so it has no jointBinding* "
+                      "entry; bound with the identity",
+                  "hanim.binding")
+            .node = j.node->def;
+      continue;
+    }
+    out[i] = entry(size_t(at - h.jointsList.begin()));
+    if (out[i].s != glm::dvec3(out[i].s.x))
+      d.warning(j.node->place.file, j.node->place.line, j.node->place.column,
+                "joint '" + j.name +
+                    "': non-uniform jointBindingScales cannot be inverted into an OGRE bind pose exactly; the bind "
+                    "pose uses 1/scale per axis",
+                "ogre.scale")
+          .node = j.node->def;
+  }
+  return out;
+}
+
 BuiltSkeleton buildSkeleton(const Humanoid& h, const std::vector<std::string>& names, Diagnostics& d) {
   BuiltSkeleton b;
   const Place& hp = h.node->place;
@@ -180,15 +264,22 @@ BuiltSkeleton buildSkeleton(const Humanoid& h, const std::vector<std::string>& n
   if (h.transform.scaleOrientation.w != 0.0 && h.transform.scale != glm::dvec3(h.transform.scale.x))
     d.warning(hp.file, hp.line, hp.column,
               "humanoid scaleOrientation with non-uniform scale cannot be expressed in OGRE; ignored", "ogre.scale");
-  // Skinned humanoids: the skin is given in the binding pose, which for skeletalConfiguration BASIC
-  // has identity joint transforms (hanim.md §4.4). OGRE skins relative to the bind pose, so the
-  // bind pose is that binding pose and every clip carries the default pose (docs/x3d2ogre.md).
+  // Skinned humanoids: the skin is given in the binding pose. For skeletalConfiguration BASIC the
+  // joint transforms are identity there (hanim.md §4.4); otherwise jointBinding* give, per entry
+  // of `joints`, B = T(position) R(rotation) S(scale), which X3D browsers (X_ITE) apply to a skin
+  // vertex before the joint's transform: v' = sum w_j (H^-1 G_j) B_j v. OGRE skins relative to its
+  // bind pose, so the bind pose is that binding pose — bone model = H B_j^-1 T(c_j), which is
+  // H T(c_j) for BASIC — and every clip carries the file's default pose (docs/x3d2ogre.md).
   b.skinBind = hasSkin(h);
-  if (b.skinBind && h.skeletalConfiguration != "BASIC")
-    d.warning(hp.file, hp.line, hp.column,
-              "skeletalConfiguration '" + h.skeletalConfiguration +
-                  "' (jointBinding*) is not supported; the skin is bound as for BASIC",
-              "hanim.binding");
+  for (const char* f : {"skinBindingCoords", "skinBindingNormals", "skinBindingCoord", "skinBindingNormal"})
+    if (b.skinBind && (!h.node->childrenIn(f).empty() || h.node->field(f)))
+      d.warning(hp.file, hp.line, hp.column,
+                std::string(f) + " is not supported: the skin's binding-pose mesh is taken from skinCoord/skinNormal",
+                "hanim.binding");
+  const std::vector<Trs> binding = bindingTransforms(h, b.skinBind, d);
+  // Identity bindings take the direct formula (T(c - parentCenter)), which keeps BASIC output
+  // bytes exactly as they were; the general one goes through model space and rounds differently.
+  const bool bound = std::any_of(binding.begin(), binding.end(), [](const Trs& x) { return !isIdentity(x); });
   for (size_t i = 0; i < h.joints.size(); ++i) {
     const HumanoidJoint& j = h.joints[i];
     const Place& p = j.node->place;
@@ -199,17 +290,25 @@ BuiltSkeleton buildSkeleton(const Humanoid& h, const std::vector<std::string>& n
                 "joint '" + j.name + "': scaleOrientation with non-uniform scale cannot be expressed in OGRE; ignored",
                 "ogre.scale");
     Trs rest = jointLocal(j.pose.translation, rr, j.pose.scale, j.pose.center, pc);
-    Trs bind =
-        b.skinBind ? jointLocal(glm::dvec3(0.0), glm::dquat(1, 0, 0, 0), glm::dvec3(1.0), j.pose.center, pc) : rest;
-    if (j.parent < 0) {
-      rest = compose(b.humanoid, rest);
-      bind = compose(b.humanoid, bind);
+    if (j.parent < 0) rest = compose(b.humanoid, rest);
+    Trs bind = rest, model;
+    if (b.skinBind && !bound) {
+      bind = jointLocal(glm::dvec3(0.0), glm::dquat(1, 0, 0, 0), glm::dvec3(1.0), j.pose.center, pc);
+      if (j.parent < 0) bind = compose(b.humanoid, bind);
+      model = j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind;
+    } else if (b.skinBind) {
+      // Model space first (H B^-1 T(c)), then relative to the parent bone's bind model.
+      const Trs pivot{j.pose.center, glm::dquat(1, 0, 0, 0), glm::dvec3(1.0)};
+      model = compose(b.humanoid, compose(inverse(binding[i]), pivot));
+      bind = j.parent >= 0 ? compose(inverse(b.bindModel[size_t(j.parent)]), model) : model;
+    } else {
+      model = j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind;
     }
     b.parentCenter.push_back(pc);
     b.restRotation.push_back(rr);
     b.restLocal.push_back(rest);
     b.bindLocal.push_back(bind);
-    b.bindModel.push_back(j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind);
+    b.bindModel.push_back(model);
     Bone bone;
     bone.name = names[i];
     bone.parent = j.parent;

@@ -467,3 +467,82 @@ TEST(X3d2OgreFeatures, ClipsFromX3dForPha) {
   // 0.05 rad in one step: no extra keys; 2 keys.
   EXPECT_EQ(f.clips[0].tracks.at(0).keys.size(), 2u);
 }
+
+// H-Anim 2.0 binding fields (hanim.md §4.4): with skeletalConfiguration other than BASIC, the skin
+// is in a binding pose and each `joints` entry has B = T(position) R(rotation) S(scale), applied to
+// a skin vertex before the joint: v' = H J B v. Here the arm is bound raised: l_shoulder (centre
+// c = (0.2, 1.4, 0)) has B = T(c) Rz(-90°) T(-c) = T(c - Rz(-90°) c) Rz(-90°); Rz(-90°) c =
+// (1.4, -0.2, 0), so position = (0.2 - 1.4, 1.4 + 0.2, 0) = (-1.2, 1.6, 0). H = T(1, 0, 0).
+TEST(X3d2OgreFeatures, JointBindingFieldsGiveTheBindPose) {
+  const std::string humanoid = R"(<HAnimHumanoid name='t' translation='1 0 0' skeletalConfiguration='RAISED_ARM'
+    jointBindingPositions='0 0 0 -1.2 1.6 0' jointBindingRotations='0 0 1 0 0 0 1 -1.5707963267948966'>
+ <HAnimJoint DEF='R' containerField='skeleton' name='humanoid_root' center='0 1 0'>
+  <HAnimJoint DEF='S' name='l_shoulder' center='0.2 1.4 0' skinCoordIndex='0 1 2' skinCoordWeight='1 1 1'/>
+ </HAnimJoint>
+ <HAnimJoint USE='R' containerField='joints'/><HAnimJoint USE='S' containerField='joints'/>
+ <Coordinate DEF='SC' containerField='skinCoord' point='0.6 1.4 0 0.6 1.5 0 0.5 1.4 0'/>
+ <Shape containerField='skin'><IndexedFaceSet coordIndex='0 1 2 -1'><Coordinate USE='SC'/></IndexedFaceSet></Shape>
+</HAnimHumanoid>
+<TimeSensor DEF='T'/><OrientationInterpolator DEF='O' key='0 1' keyValue='0 0 1 0 0 0 1 1.5707963267948966'/>
+<ROUTE fromNode='T' fromField='fraction_changed' toNode='O' toField='set_fraction'/>
+<ROUTE fromNode='O' fromField='value_changed' toNode='S' toField='rotation'/>)";
+  auto r = convert(doc(humanoid));
+  EXPECT_FALSE(hasRule(r->d, "hanim.binding", Severity::Warning));
+  const SkeletonFile& f = r->c.skeleton;
+  const int s = f.skeleton.find("l_shoulder");
+  ASSERT_GE(s, 0);
+  // Bone model = H B^-1 T(c) = H T(c) Rz(90°): position (1.2, 1.4, 0), rotation Rz(90°); the root
+  // (identity binding) is at H c_root = (1, 1, 0), so the local bind is (0.2, 0.4, 0), Rz(90°).
+  expectNear(bindPos(f, "l_shoulder"), {1.2, 1.4, 0});
+  expectNear(bindPos(f, "humanoid_root"), {1, 1, 0});
+  expectNear(glm::dvec3(f.skeleton.bones[size_t(s)].bind.translation), {0.2, 0.4, 0});
+  EXPECT_NEAR(angleBetween(glm::dquat(f.skeleton.bones[size_t(s)].bind.rotation),
+                           quatFromAxisAngle(glm::dvec3(0, 0, 1), M_PI / 2)),
+              0.0, 1e-6);
+  // The mesh is the skin in the binding pose: H v = v + (1, 0, 0). Skinned with OGRE's formula:
+  // at t = 0 (J = I) v' = H B v: v - c = (0.4, 0, 0) -> Rz(-90°) (0, -0.4, 0) -> c + that = (0.2, 1, 0),
+  // + H = (1.2, 1, 0); likewise (0.6, 1.5) -> (1.3, 1, 0) and (0.5, 1.4) -> (1.2, 1.1, 0). At t = 1
+  // the joint turns +90° about its centre, J = B^-1, so v' = H v: the mesh as written.
+  ASSERT_EQ(r->c.mesh.submeshes.size(), 1u);
+  const SubMesh& sm = r->c.mesh.submeshes[0];
+  const Clip* c = clip(f, "T");
+  ASSERT_NE(c, nullptr);
+  const std::vector<Transform> bind = f.skeleton.bindModel();
+  const std::vector<std::pair<glm::dvec3, glm::dvec3>> expectAt0{
+      {{1.6, 1.4, 0}, {1.2, 1.0, 0}}, {{1.6, 1.5, 0}, {1.3, 1.0, 0}}, {{1.5, 1.4, 0}, {1.2, 1.1, 0}}};
+  for (double t : {0.0, 1.0}) {
+    const SkinnedVertices v =
+        skin(sm.geometry, sm.assignments, bind, f.skeleton.toModel(samplePose(*c, f.skeleton, float(t))));
+    for (const auto& [rest, at0] : expectAt0) {
+      size_t k = 0;
+      while (k < sm.geometry.positions.size() && glm::length(glm::dvec3(sm.geometry.positions[k]) - rest) > 1e-6) ++k;
+      ASSERT_LT(k, sm.geometry.positions.size()) << "no mesh vertex at the binding position";
+      expectNear(glm::dvec3(v.positions[k]), t == 0.0 ? at0 : rest, 1e-5);
+    }
+  }
+  // BASIC: the binding fields are unused (hanim.md §4.4) — a warning, and the bind pose is T(c).
+  std::string basic = humanoid;
+  basic.replace(basic.find("RAISED_ARM"), 10, "BASIC");
+  auto b = convert(doc(basic));
+  EXPECT_TRUE(hasRule(b->d, "hanim.binding", Severity::Warning));
+  expectNear(bindPos(b->c.skeleton, "l_shoulder"), {1.2, 1.4, 0});
+  const int bs = b->c.skeleton.skeleton.find("l_shoulder");
+  EXPECT_NEAR(angleBetween(glm::dquat(b->c.skeleton.skeleton.bones[size_t(bs)].bind.rotation), glm::dquat(1, 0, 0, 0)),
+              0.0, 1e-7);
+}
+
+// One binding value applies to every joint (and, as X_ITE does, a shorter list's last value to the
+// rest): jointBindingPositions '0 -0.5 0' moves both bones' bind up by 0.5 (B^-1 = T(0, 0.5, 0)).
+TEST(X3d2OgreFeatures, OneJointBindingValueAppliesToAll) {
+  auto r = convert(doc(R"(<HAnimHumanoid name='t' skeletalConfiguration='LIFTED' jointBindingPositions='0 -0.5 0'>
+ <HAnimJoint DEF='R' containerField='skeleton' name='humanoid_root' center='0 1 0' skinCoordIndex='0 1 2' skinCoordWeight='1 1 1'>
+  <HAnimJoint DEF='K' name='l_hip' center='0.1 0.9 0'/>
+ </HAnimJoint>
+ <HAnimJoint USE='R' containerField='joints'/><HAnimJoint USE='K' containerField='joints'/>
+ <Coordinate DEF='SC' containerField='skinCoord' point='0 0 0 1 0 0 0 1 0'/>
+ <Shape containerField='skin'><IndexedFaceSet coordIndex='0 1 2 -1'><Coordinate USE='SC'/></IndexedFaceSet></Shape>
+</HAnimHumanoid>)"));
+  // model = B^-1 T(c) = T(c + (0, 0.5, 0)): root (0, 1.5, 0), l_hip (0.1, 1.4, 0)
+  expectNear(bindPos(r->c.skeleton, "humanoid_root"), {0, 1.5, 0});
+  expectNear(bindPos(r->c.skeleton, "l_hip"), {0.1, 1.4, 0});
+}
