@@ -5,6 +5,7 @@
 #include "converters/x3d_humanoid.h"
 #include "converters/x3d_mesh.h"
 #include "converters/x3d_mesh_output.h"
+#include "converters/x3d_skeleton_output.h"
 #include "converters/xslt_bulk.h"
 #include "converters/xslt_runner.h"
 #include "core/hanim_tables.h"
@@ -471,15 +472,6 @@ std::string meshModelXml(const Mesh& mesh) {
   return s;
 }
 
-std::string runStylesheet(const std::string& dir, const char* file, const std::string& modelXml,
-                          const std::string& what, const std::string& baseName, const BulkData& bulk) {
-  const std::string path = dir + "/" + file;
-  Stylesheet style = Stylesheet::load(path);
-  XmlDocument model = XmlDocument::parseMemory(modelXml, what);
-  Stylesheet::Result result = style.transform(model.get(), {{"name", baseName}});
-  return serialiseWithBulk(result.get(), bulk, path + " output", [&](const xmlDoc* d) { return style.serialise(d); });
-}
-
 std::string stemOf(const std::string& path) {
   std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
   for (const char* ext : {".x3d", ".X3D", ".xml"})
@@ -565,13 +557,29 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
                "clip.none");
 
   const std::string xsltDir = opt.xsltDir.empty() ? defaultXsltDir() : opt.xsltDir;
-  out.skeletonXml = runStylesheet(xsltDir, "skeleton.xsl", skeletonModelXml(b.skeleton, clips, out.baseName),
-                                  path + " (skeleton model)", out.baseName, BulkData{&b.skeleton, &clips, nullptr});
-  try {
-    out.skeleton = readSkeletonXml(XmlDocument::parseMemory(out.skeletonXml, xsltDir + "/skeleton.xsl output"));
-  } catch (const InputError& e) {
-    throw InputError(xsltDir + "/skeleton.xsl", 0, 0,
-                     "the stylesheet's output is not a valid OGRE skeleton: " + e.diagnostic.format(), "xslt");
+  {
+    const std::string skeletonXsl = xsltDir + "/skeleton.xsl";
+    Stylesheet style = Stylesheet::load(skeletonXsl);
+    XmlDocument model =
+        XmlDocument::parseMemory(skeletonModelXml(b.skeleton, clips, out.baseName), path + " (skeleton model)");
+    Stylesheet::Result result = style.transform(model.get(), {{"name", out.baseName}});
+    const BulkData bulk{&b.skeleton, &clips, nullptr};
+    // The SkeletonFile comes from the result tree plus the C++ clips, exactly as core's reader
+    // would read the output (x3d_skeleton_output.h); only an unusual tree is serialised and read back.
+    std::optional<SkeletonFile> fast = readSkeletonOutput(result.get(), bulk, skeletonXsl + " output");
+    out.skeletonXml = serialiseWithBulk(result.get(), bulk, skeletonXsl + " output",
+                                        [&](const xmlDoc* d) { return style.serialise(d); });
+    if (fast) {
+      out.skeleton = std::move(*fast);
+      out.skeletonFromTree = true;
+    } else {
+      try {
+        out.skeleton = readSkeletonXml(XmlDocument::parseMemory(out.skeletonXml, skeletonXsl + " output"));
+      } catch (const InputError& e) {
+        throw InputError(skeletonXsl, 0, 0,
+                         "the stylesheet's output is not a valid OGRE skeleton: " + e.diagnostic.format(), "xslt");
+      }
+    }
   }
 
   // Height and summary from the bind pose.

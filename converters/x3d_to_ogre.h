@@ -7,8 +7,10 @@
 //      intermediate document"), is mapped to OGRE skeleton XML and mesh XML by the stylesheets
 //      xslt/skeleton.xsl and xslt/mesh.xsl; the maths they need (bind deltas, axis-angle) are C++
 //      extension functions (xslt_extensions.h).
-//   3. C++: the stylesheets' output is read back with core's OGRE XML reader, which rejects what
-//      OgreXMLConverter would mangle, so a broken user stylesheet is an error, not a bad file.
+//   3. C++: the stylesheets' output is checked, so a broken user stylesheet is an error, not a bad
+//      file: the skeleton's result tree gives the SkeletonFile core's OGRE XML reader would read from
+//      the output (x3d_skeleton_output.h; an unusual tree is serialised and read back with the
+//      reader itself), the mesh's result tree is checked likewise (x3d_mesh_output.h).
 #pragma once
 
 #include "converters/x3d_scene.h"
@@ -57,8 +59,11 @@ struct ConversionSummary {
 
 struct Conversion {
   std::string baseName;   ///< e.g. "JinLOA4"
-  SkeletonFile skeleton;  ///< the skeleton file as read back from the stylesheet output
-  Mesh mesh;              ///< the mesh (empty when clipsOnly)
+  SkeletonFile skeleton;  ///< the skeleton file as core's reader reads the skeleton output (bit for bit)
+  /// True when `skeleton` was built from the stylesheet's result tree and the C++ clips; false when
+  /// the tree was unusual and the serialised output was read back with core's reader.
+  bool skeletonFromTree = false;
+  Mesh mesh;  ///< the mesh (empty when clipsOnly)
   std::vector<Material> materials;
   /// Material::texture -> the image file's path (for the glTF output, x3d_gltf.h).
   std::map<std::string, std::string> textureFiles;

@@ -30,9 +30,6 @@ struct Out {
   }
 };
 
-/// The double a float reads back as from its %.9g text: the intermediate document used to carry
-/// bind and key poses as text and the stylesheet passed them to h:delta-*, so computing from these
-/// values writes the same numbers as before.
 double viaText(float v) {
   char buf[32];
   const size_t n = formatFloatTo(buf, v);
@@ -48,34 +45,31 @@ glm::dquat quatViaText(const glm::quat& q) {
 void appendKeyframes(std::string& s, const Track& track, const Transform& bind) {
   Out o{s, {}};
   s.reserve(s.size() + track.keys.size() * 330);
-  const glm::dquat bindInv = glm::inverse(glm::normalize(quatViaText(bind.rotation)));
-  const glm::dvec3 bindS(viaText(bind.scale.x), viaText(bind.scale.y), viaText(bind.scale.z));
+  const DeltaBase base(bind);
   for (const Key& k : track.keys) {
-    const Transform& p = k.pose;
+    const KeyDelta kd = keyDelta(k, base);
     o.add("            <keyframe time=\"");
     o.f(k.time);
     o.add("\"><translate x=\"");
-    o.d(double(p.translation.x) - double(bind.translation.x));
+    o.d(kd.translate.x);
     o.add("\" y=\"");
-    o.d(double(p.translation.y) - double(bind.translation.y));
+    o.d(kd.translate.y);
     o.add("\" z=\"");
-    o.d(double(p.translation.z) - double(bind.translation.z));
+    o.d(kd.translate.z);
     o.add("\"/><rotate angle=\"");
-    // The model's quaternions are unit (normalised floats), never zero.
-    const AxisAngle aa = toAxisAngle(glm::normalize(bindInv * glm::normalize(quatViaText(p.rotation))));
-    o.d(aa.angle);
+    o.d(kd.rotate.angle);
     o.add("\"><axis x=\"");
-    o.d(aa.axis.x);
+    o.d(kd.rotate.axis.x);
     o.add("\" y=\"");
-    o.d(aa.axis.y);
+    o.d(kd.rotate.axis.y);
     o.add("\" z=\"");
-    o.d(aa.axis.z);
+    o.d(kd.rotate.axis.z);
     o.add("\"/></rotate><scale x=\"");
-    o.d(viaText(p.scale.x) / bindS.x);
+    o.d(kd.scale.x);
     o.add("\" y=\"");
-    o.d(viaText(p.scale.y) / bindS.y);
+    o.d(kd.scale.y);
     o.add("\" z=\"");
-    o.d(viaText(p.scale.z) / bindS.z);
+    o.d(kd.scale.z);
     o.add("\"/></keyframe>\n");
   }
 }
@@ -180,6 +174,21 @@ size_t estimatedSize(const BulkPlaceholder& p, const BulkData& d) {
 }
 
 }  // namespace
+
+DeltaBase::DeltaBase(const Transform& bind)
+    : translation(bind.translation),
+      inverseRotation(glm::inverse(glm::normalize(quatViaText(bind.rotation)))),
+      scale(viaText(bind.scale.x), viaText(bind.scale.y), viaText(bind.scale.z)) {}
+
+KeyDelta keyDelta(const Key& k, const DeltaBase& b) {
+  const Transform& p = k.pose;
+  KeyDelta d;
+  d.translate = glm::dvec3(p.translation) - glm::dvec3(b.translation);
+  // The model's quaternions are unit (normalised floats), never zero.
+  d.rotate = toAxisAngle(glm::normalize(b.inverseRotation * glm::normalize(quatViaText(p.rotation))));
+  d.scale = glm::dvec3(viaText(p.scale.x), viaText(p.scale.y), viaText(p.scale.z)) / b.scale;
+  return d;
+}
 
 bool isPlaceholder(const xmlNode* n) {
   return n && n->type == XML_ELEMENT_NODE && n->ns && n->ns->href &&

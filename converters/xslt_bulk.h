@@ -21,6 +21,7 @@
 
 #include "core/clip.h"
 #include "core/mesh.h"
+#include "core/quaternion.h"
 #include "core/skeleton.h"
 
 #include <libxml/tree.h>
@@ -43,6 +44,27 @@ struct BulkPlaceholder {
   size_t a = 0;  ///< clip (Keyframes) or submesh index
   size_t b = 0;  ///< track index (Keyframes)
 };
+
+/// The bind pose a track's keyframe deltas are taken from, as the writer uses it: the bind
+/// rotation and scale as they read back from their %.9g text (the intermediate document used to
+/// carry them as text and the stylesheet passed them to h:delta-*, so the numbers written stayed
+/// the same when the lists moved to C++).
+struct DeltaBase {
+  explicit DeltaBase(const Transform& bind);
+  glm::vec3 translation;       ///< bind position
+  glm::dquat inverseRotation;  ///< bind^-1
+  glm::dvec3 scale;            ///< bind scale (non-zero: readPlaceholder checks)
+};
+
+/// One keyframe as written (ogre-xml.md §5.2): translate = key - bind, rotate = axis-angle of
+/// bind^-1 * key (angle in [0, pi]), scale = key / bind, each written with formatDoubleTo (the
+/// shortest text that reads back to the same double).
+struct KeyDelta {
+  glm::dvec3 translate{0.0};
+  AxisAngle rotate;
+  glm::dvec3 scale{1.0};
+};
+KeyDelta keyDelta(const Key& key, const DeltaBase& base);
 
 /// Parses a placeholder element (an element in the converter namespace). Throws InputError(`name`,
 /// 0, 0, why, "xslt") for an unknown name, a missing/non-integer index or one out of `data`'s range.
