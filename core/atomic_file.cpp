@@ -1,6 +1,8 @@
 #include "core/atomic_file.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -18,6 +20,18 @@ std::string dirOf(const std::string& path) {
   return s == std::string::npos ? "." : (s == 0 ? "/" : path.substr(0, s));
 }
 
+// Fault-injection for the kill test (tests/core/kill_test.cpp, docs/reliability.md): with
+// HANIM_TEST_WRITE_STALL_US=N, outputs are written in 64 KiB pieces with an N µs pause after each,
+// and the pause is repeated between the renames of a set, so a test can SIGKILL a run while it is
+// writing or committing. Unset (always, outside tests): one write per file, no pause.
+unsigned stallMicros() {
+  static const unsigned us = [] {
+    const char* e = std::getenv("HANIM_TEST_WRITE_STALL_US");
+    return e ? unsigned(std::strtoul(e, nullptr, 10)) : 0u;
+  }();
+  return us;
+}
+
 std::string stageTemporary(const std::string& path, std::string_view content) {
   std::string tmpl = path + ".tmp-XXXXXX";
   std::vector<char> buf(tmpl.begin(), tmpl.end());
@@ -27,8 +41,9 @@ std::string stageTemporary(const std::string& path, std::string_view content) {
   const std::string tmp(buf.data());
   const char* p = content.data();
   size_t left = content.size();
+  const unsigned stall = stallMicros();
   while (left > 0) {
-    const ssize_t w = ::write(fd, p, left);
+    const ssize_t w = ::write(fd, p, stall ? std::min<size_t>(left, 64 << 10) : left);
     if (w < 0) {
       if (errno == EINTR) continue;
       const int e = errno;
@@ -38,6 +53,7 @@ std::string stageTemporary(const std::string& path, std::string_view content) {
     }
     p += w;
     left -= size_t(w);
+    if (stall) ::usleep(stall);
   }
   if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
     const int e = errno;
@@ -92,6 +108,7 @@ void OutputSet::commit() {
     if (std::rename(temps_[i].c_str(), finals_[i].c_str()) != 0)
       throw std::runtime_error(finals_[i] + ": cannot move output into place: " + std::strerror(errno));
     syncDir(finals_[i]);
+    if (stallMicros() && i + 1 < temps_.size()) ::usleep(stallMicros());
   }
   committed_ = true;
 }
