@@ -72,6 +72,11 @@ vtkSmartPointer<vtkTexture> loadTexture(const ViewerMaterial& m, const std::vect
 void applyMaterial(vtkActor* actor, const ViewerMaterial* m) {
   vtkProperty* p = actor->GetProperty();
   p->SetInterpolationToPhong();
+  // OGRE's default `cull_hardware clockwise`: back faces are not drawn. Besides matching OGRE this
+  // halves what llvmpipe rasterises and shades for a closed skin (bench/README.md).
+  const std::string cull = m ? m->cullHardware : "clockwise";
+  p->SetBackfaceCulling(cull == "clockwise");
+  p->SetFrontfaceCulling(cull == "anticlockwise");
   if (!m) {
     p->SetColor(0.75, 0.75, 0.75);
     p->SetAmbient(0.15);

@@ -192,6 +192,12 @@ void MaterialLibrary::loadScript(const std::string& path, Diagnostics& report) {
       if (inPass && key == "specular") colour(m.specular, &m.shininess);
       if (inPass && key == "emissive") colour(m.emissive, nullptr);
       if (inUnit && key == "texture" && args.size() >= 2) m.texture = args[1];
+      if (inPass && key == "cull_hardware") {
+        if (args.size() >= 2 && (args[1] == "clockwise" || args[1] == "anticlockwise" || args[1] == "none"))
+          m.cullHardware = args[1];
+        else
+          report.warning(path, t.line, 0, "'cull_hardware' takes clockwise, anticlockwise or none", "material.syntax");
+      }
     }
     if (depth != 0) report.warning(path, m.line, 0, "material '" + m.name + "': unbalanced braces", "material.syntax");
     if (!materials_.count(m.name)) {

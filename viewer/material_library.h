@@ -23,6 +23,9 @@ struct ViewerMaterial {
   glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};  ///< RGBA; OGRE default 0 0 0 0 (alpha kept 1)
   float shininess = 0.0f;                      ///< specular exponent (the 5th number of `specular`)
   glm::vec4 emissive{0.0f, 0.0f, 0.0f, 1.0f};
+  /// OGRE `cull_hardware` of the pass: "clockwise" (the default: back faces of counter-clockwise
+  /// triangles are not drawn), "anticlockwise" (front faces are not drawn) or "none".
+  std::string cullHardware = "clockwise";
   std::string texture;    ///< texture file as written (relative to the script); "" = none
   std::string scriptDir;  ///< folder of the .material file, for resolving `texture`
   std::string file;       ///< the .material file and line, for messages

@@ -81,5 +81,23 @@ TEST(MaterialLibrary, BadNumbersAndDuplicatesAreWarningsWithLines) {
   EXPECT_EQ(lib.find("M")->diffuse, glm::vec4(1.0f));  // the bad line left the default; first kept
 }
 
+TEST(MaterialLibrary, CullHardwareDefaultsToClockwiseAsInOgre) {
+  TempDir dir;
+  writeText(dir.file("c.material"),
+            "material A\n{\n technique\n {\n  pass\n  {\n   diffuse 1 0 0\n  }\n }\n}\n"
+            "material B\n{\n technique { pass {\n cull_hardware none\n } }\n}\n"
+            "material C\n{\n technique { pass {\n cull_hardware anticlockwise\n } }\n}\n"
+            "material D\n{\n technique { pass {\n cull_hardware sideways\n } }\n}\n");
+  MaterialLibrary lib;
+  Diagnostics d;
+  lib.loadScript(dir.file("c.material"), d);
+  ASSERT_EQ(d.items.size(), 1u) << d.format();
+  EXPECT_EQ(d.items[0].line, 26);  // A takes lines 1-10, B and C 6 each, D's 4th line: 10 + 12 + 4
+  EXPECT_EQ(lib.find("A")->cullHardware, "clockwise");
+  EXPECT_EQ(lib.find("B")->cullHardware, "none");
+  EXPECT_EQ(lib.find("C")->cullHardware, "anticlockwise");
+  EXPECT_EQ(lib.find("D")->cullHardware, "clockwise");
+}
+
 }  // namespace
 }  // namespace hanim::viewer

@@ -3,6 +3,7 @@
 //
 // The figure's pixels are found independently of the renderer's bookkeeping: the same frame is
 // drawn once with and once without the figure, and every pixel that differs belongs to it.
+// Every test runs with CPU and with GPU skinning (--skinning cpu|gpu).
 #include "tests/viewer/viewer_fixture.h"
 
 #include "viewer/clip_source.h"
@@ -17,9 +18,12 @@ namespace {
 
 using hanim::test::TempDir;
 
-std::unique_ptr<Viewer> walkingViewer(const TempDir& dir, glm::vec3 suit = {0.25f, 0.35f, 0.75f}) {
+class ViewerRender : public ::testing::TestWithParam<SkinningMode> {};
+
+std::unique_ptr<Viewer> walkingViewer(const TempDir& dir, SkinningMode mode, glm::vec3 suit = {0.25f, 0.35f, 0.75f}) {
   const std::string mesh = writeMannequin(dir.path(), suit);
-  auto v = smallViewer({mesh});
+  auto v = smallViewer({mesh}, 320, 240, mode);
+  EXPECT_EQ(v->figure(0).skinning(), mode);
   v->setSourceFactory([](const Figure& f, const PlaySettings& s) -> std::unique_ptr<AnimationSource> {
     auto src = std::make_unique<ClipSource>(loadClipSource(f.model().skeletonFile, "walk", f.skeleton()));
     src->configure(s);
@@ -58,10 +62,10 @@ PixelBox maskBox(const std::vector<uint8_t>& mask, int w, const PixelBox& within
   return b;
 }
 
-TEST(ViewerRender, ScreenshotIsNotBlankAndTheFigureIsWhereTheFramingPutsIt) {
+TEST_P(ViewerRender, ScreenshotIsNotBlankAndTheFigureIsWhereTheFramingPutsIt) {
   requireDisplay();
   TempDir dir;
-  auto v = walkingViewer(dir);
+  auto v = walkingViewer(dir, GetParam());
   Image img;
   const std::vector<uint8_t> mask = figureMask(*v, &img);
   const PixelBox view = v->viewBox();
@@ -109,11 +113,11 @@ glm::dvec3 legColour(Viewer& v) {
   return n > 0 ? sum / n : sum;
 }
 
-TEST(ViewerRender, ColoursComeFromTheMaterial) {
+TEST_P(ViewerRender, ColoursComeFromTheMaterial) {
   requireDisplay();
   TempDir red, green;
-  auto r = walkingViewer(red, {0.8f, 0.1f, 0.1f});
-  auto g = walkingViewer(green, {0.1f, 0.7f, 0.1f});
+  auto r = walkingViewer(red, GetParam(), {0.8f, 0.1f, 0.1f});
+  auto g = walkingViewer(green, GetParam(), {0.1f, 0.7f, 0.1f});
   const glm::dvec3 cr = legColour(*r), cg = legColour(*g);
   // lighting scales the diffuse colour; the channel ratios of the material survive
   EXPECT_GT(cr.r, 2.0 * cr.g) << cr.r << " " << cr.g << " " << cr.b;
@@ -130,10 +134,10 @@ size_t differing(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b, i
   return n;
 }
 
-TEST(ViewerRender, TwoTimesOfTheWalkDifferInTheLegs) {
+TEST_P(ViewerRender, TwoTimesOfTheWalkDifferInTheLegs) {
   requireDisplay();
   TempDir dir;
-  auto v = walkingViewer(dir);
+  auto v = walkingViewer(dir, GetParam());
   v->clock().seek(0.0);
   const std::vector<uint8_t> a = figureMask(*v);
   v->clock().seek(0.25);  // left hip 25 deg forward, right 10 deg back: legs apart
@@ -149,10 +153,10 @@ TEST(ViewerRender, TwoTimesOfTheWalkDifferInTheLegs) {
   EXPECT_EQ(differing(a, a2, w, box), 0u) << "the same time must give the same picture";
 }
 
-TEST(ViewerRender, TurningWithJChangesTheSilhouette) {
+TEST_P(ViewerRender, TurningWithJChangesTheSilhouette) {
   requireDisplay();
   TempDir dir;
-  auto v = walkingViewer(dir);
+  auto v = walkingViewer(dir, GetParam());
   const std::vector<uint8_t> before = figureMask(*v);
   vtkRenderWindowInteractor* iren = v->interactor();
   for (int i = 0; i < 6; ++i) {  // 6 x 15 = 90 degrees: the figure shows its side
@@ -167,10 +171,10 @@ TEST(ViewerRender, TurningWithJChangesTheSilhouette) {
   EXPECT_GT(differing(before, after, w, v->viewBox()), size_t((b0.x1 - b0.x0) * (b0.y1 - b0.y0)) / 10);
 }
 
-TEST(ViewerRender, TurnedSideOnTheBindPoseIsNarrower) {
+TEST_P(ViewerRender, TurnedSideOnTheBindPoseIsNarrower) {
   requireDisplay();
   TempDir dir;
-  auto v = smallViewer({writeMannequin(dir.path())});  // no animation: the bind pose
+  auto v = smallViewer({writeMannequin(dir.path())}, 320, 240, GetParam());  // no animation: the bind pose
   v->setOverlaysVisible(false);
   v->frameCamera();
   const int w = v->window()->GetSize()[0];
@@ -181,6 +185,9 @@ TEST(ViewerRender, TurnedSideOnTheBindPoseIsNarrower) {
   EXPECT_LT(b1.x1 - b1.x0, (b0.x1 - b0.x0) * 3 / 4);
   EXPECT_NEAR(b1.y1 - b1.y0, b0.y1 - b0.y0, 3);  // same height
 }
+
+INSTANTIATE_TEST_SUITE_P(Skinning, ViewerRender, ::testing::Values(SkinningMode::Cpu, SkinningMode::Gpu),
+                         [](const ::testing::TestParamInfo<SkinningMode>& i) { return skinningName(i.param); });
 
 }  // namespace
 }  // namespace hanim::viewer::test
