@@ -152,11 +152,14 @@ SkeletonFile read(const xmlDoc* result, const BulkData& bulk, const std::string&
           // that track's bone; the reader adds them to the bind pose of *this* bone, read above.
           const Track& src = (*bulk.clips)[p.a].tracks[p.b];
           const DeltaBase base(bulk.skeleton->bones[size_t(bulk.skeleton->find(src.bone))].bind);
+          const std::vector<KeyDelta>* deltas = bulk.keyDeltas ? &(*bulk.keyDeltas)[p.a][p.b] : nullptr;
+          if (deltas && deltas->size() != src.keys.size()) deltas = nullptr;
           const glm::dvec3 bt(bone.bind.translation), bs(bone.bind.scale);
           const glm::dquat br(bone.bind.rotation);
           tr.keys.reserve(src.keys.size());
-          for (const Key& k : src.keys) {
-            const KeyDelta d = keyDelta(k, base);
+          for (size_t i = 0; i < src.keys.size(); ++i) {
+            const Key& k = src.keys[i];
+            const KeyDelta d = deltas ? (*deltas)[i] : keyDelta(k, base);
             const glm::dvec3 dt = unsignedZero(d.translate), ds = unsignedZero(d.scale);
             for (int i = 0; i < 3; ++i)
               if (std::fabs(dt[i]) > 3.4028234e38 || std::fabs(ds[i]) > 3.4028234e38) throw Unsure{};

@@ -563,7 +563,8 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
     XmlDocument model =
         XmlDocument::parseMemory(skeletonModelXml(b.skeleton, clips, out.baseName), path + " (skeleton model)");
     Stylesheet::Result result = style.transform(model.get(), {{"name", out.baseName}});
-    const BulkData bulk{&b.skeleton, &clips, nullptr};
+    const KeyDeltas deltas = computeKeyDeltas(b.skeleton, clips);
+    const BulkData bulk{&b.skeleton, &clips, nullptr, &deltas};
     // The SkeletonFile comes from the result tree plus the C++ clips, exactly as core's reader
     // would read the output (x3d_skeleton_output.h); only an unusual tree is serialised and read back.
     std::optional<SkeletonFile> fast = readSkeletonOutput(result.get(), bulk, skeletonXsl + " output");

@@ -42,12 +42,14 @@ glm::dquat quatViaText(const glm::quat& q) {
   return glm::dquat(viaText(q.w), viaText(q.x), viaText(q.y), viaText(q.z));
 }
 
-void appendKeyframes(std::string& s, const Track& track, const Transform& bind) {
+void appendKeyframes(std::string& s, const Track& track, const Transform& bind, const std::vector<KeyDelta>* deltas) {
   Out o{s, {}};
   s.reserve(s.size() + track.keys.size() * 330);
   const DeltaBase base(bind);
-  for (const Key& k : track.keys) {
-    const KeyDelta kd = keyDelta(k, base);
+  if (deltas && deltas->size() != track.keys.size()) deltas = nullptr;
+  for (size_t i = 0; i < track.keys.size(); ++i) {
+    const Key& k = track.keys[i];
+    const KeyDelta kd = deltas ? (*deltas)[i] : keyDelta(k, base);
     o.add("            <keyframe time=\"");
     o.f(k.time);
     o.add("\"><translate x=\"");
@@ -140,7 +142,8 @@ void appendList(std::string& s, const BulkPlaceholder& p, const BulkData& d) {
   switch (p.kind) {
     case BulkPlaceholder::Keyframes: {
       const Track& t = (*d.clips)[p.a].tracks[p.b];
-      appendKeyframes(s, t, d.skeleton->bones[size_t(d.skeleton->find(t.bone))].bind);
+      appendKeyframes(s, t, d.skeleton->bones[size_t(d.skeleton->find(t.bone))].bind,
+                      d.keyDeltas ? &(*d.keyDeltas)[p.a][p.b] : nullptr);
       break;
     }
     case BulkPlaceholder::Vertices:
@@ -188,6 +191,22 @@ KeyDelta keyDelta(const Key& k, const DeltaBase& b) {
   d.rotate = toAxisAngle(glm::normalize(b.inverseRotation * glm::normalize(quatViaText(p.rotation))));
   d.scale = glm::dvec3(viaText(p.scale.x), viaText(p.scale.y), viaText(p.scale.z)) / b.scale;
   return d;
+}
+
+KeyDeltas computeKeyDeltas(const Skeleton& skeleton, const std::vector<Clip>& clips) {
+  KeyDeltas out(clips.size());
+  for (size_t c = 0; c < clips.size(); ++c) {
+    out[c].resize(clips[c].tracks.size());
+    for (size_t t = 0; t < clips[c].tracks.size(); ++t) {
+      const Track& tr = clips[c].tracks[t];
+      const int bone = skeleton.find(tr.bone);
+      if (bone < 0) continue;
+      const DeltaBase base(skeleton.bones[size_t(bone)].bind);
+      out[c][t].reserve(tr.keys.size());
+      for (const Key& k : tr.keys) out[c][t].push_back(keyDelta(k, base));
+    }
+  }
+  return out;
 }
 
 bool isPlaceholder(const xmlNode* n) {
@@ -287,7 +306,7 @@ std::string spliceBulk(const std::string& serialised, const std::vector<BulkPlac
 
 std::string keyframesXml(const Track& track, const Transform& bind) {
   std::string s;
-  appendKeyframes(s, track, bind);
+  appendKeyframes(s, track, bind, nullptr);
   return s;
 }
 std::string verticesXml(const Geometry& g) {

@@ -31,20 +31,6 @@
 
 namespace hanim::x3d {
 
-/// What the placeholders refer to. Pointers are borrowed; null = not available.
-struct BulkData {
-  const Skeleton* skeleton = nullptr;        ///< bind poses of the keyframe deltas (bone by name)
-  const std::vector<Clip>* clips = nullptr;  ///< clips in intermediate-document order
-  const Mesh* mesh = nullptr;                ///< submeshes in intermediate-document order
-};
-
-/// One placeholder element found in a result tree.
-struct BulkPlaceholder {
-  enum Kind { Keyframes, Vertices, Faces, BoneAssignments } kind;
-  size_t a = 0;  ///< clip (Keyframes) or submesh index
-  size_t b = 0;  ///< track index (Keyframes)
-};
-
 /// The bind pose a track's keyframe deltas are taken from, as the writer uses it: the bind
 /// rotation and scale as they read back from their %.9g text (the intermediate document used to
 /// carry them as text and the stylesheet passed them to h:delta-*, so the numbers written stayed
@@ -65,6 +51,27 @@ struct KeyDelta {
   glm::dvec3 scale{1.0};
 };
 KeyDelta keyDelta(const Key& key, const DeltaBase& base);
+
+/// keyDelta() of every key of every track: [clip][track][key], for clips in intermediate-document
+/// order (computed once, used by the splice and by readSkeletonOutput).
+using KeyDeltas = std::vector<std::vector<std::vector<KeyDelta>>>;
+/// The deltas of `clips`' keys from `skeleton`'s bind poses (tracks naming no bone get none).
+KeyDeltas computeKeyDeltas(const Skeleton& skeleton, const std::vector<Clip>& clips);
+
+/// What the placeholders refer to. Pointers are borrowed; null = not available.
+struct BulkData {
+  const Skeleton* skeleton = nullptr;        ///< bind poses of the keyframe deltas (bone by name)
+  const std::vector<Clip>* clips = nullptr;  ///< clips in intermediate-document order
+  const Mesh* mesh = nullptr;                ///< submeshes in intermediate-document order
+  const KeyDeltas* keyDeltas = nullptr;      ///< computeKeyDeltas(*skeleton, *clips); null = computed per list
+};
+
+/// One placeholder element found in a result tree.
+struct BulkPlaceholder {
+  enum Kind { Keyframes, Vertices, Faces, BoneAssignments } kind;
+  size_t a = 0;  ///< clip (Keyframes) or submesh index
+  size_t b = 0;  ///< track index (Keyframes)
+};
 
 /// Parses a placeholder element (an element in the converter namespace). Throws InputError(`name`,
 /// 0, 0, why, "xslt") for an unknown name, a missing/non-integer index or one out of `data`'s range.
