@@ -1,6 +1,7 @@
-// Start tags in the source text. libxml2 gives an element the line where its start tag *ends*, so a
-// tag written over several lines (JoeHAnimKick1a.x3d) would point at its last attribute and get no
-// column; diagnostics and the fixer want the '<'.
+// Start tags in the source text, as offsets for the fixer's byte-preserving edits. XmlDocument puts
+// lineOf()/columnOf() at the '<' of a start tag, also one written over several lines
+// (JoeHAnimKick1a.x3d); the search back from the reported line below is only reached where it
+// cannot (documents past 65535 lines, where libxml2's line of the tag's end is kept).
 #pragma once
 
 #include "core/xml_document.h"

@@ -3,6 +3,7 @@
 #include <libxml/parser.h>
 #include <libxml/xmlerror.h>
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,12 +11,15 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
 namespace hanim {
 
 XmlDocument::XmlDocument(XmlDocument&& o) noexcept
-    : doc_(o.doc_), name_(std::move(o.name_)), text_(std::move(o.text_)), lineStarts_(std::move(o.lineStarts_)) {
+    : doc_(o.doc_),
+      name_(std::move(o.name_)),
+      text_(std::move(o.text_)),
+      lineStarts_(std::move(o.lineStarts_)),
+      tagStarts_(std::move(o.tagStarts_)) {
   o.doc_ = nullptr;
 }
 
@@ -27,6 +31,7 @@ XmlDocument& XmlDocument::operator=(XmlDocument&& o) noexcept {
     name_ = std::move(o.name_);
     text_ = std::move(o.text_);
     lineStarts_ = std::move(o.lineStarts_);
+    tagStarts_ = std::move(o.tagStarts_);
   }
   return *this;
 }
@@ -53,6 +58,43 @@ void structuredError(void* ctx, xmlError* e) {
   cap->column = e->int2;
 }
 
+/// Start tags as the parser meets them. libxml2 calls startElementNs once the start tag is read
+/// and gives the new element the line where the tag *ends*; a start tag cannot contain a '<' (an
+/// attribute value may not hold one: XML 1.0 WFC "No < in Attribute Values"), so the last '<'
+/// before the parser's position is the tag's own. Its line replaces libxml2's; its offset is kept
+/// for columnOf.
+struct StartRecorder {
+  startElementNsSAX2Func next = nullptr;
+  const std::vector<size_t>* lineStarts = nullptr;  // of the source text (exact offsets only)
+  std::vector<std::pair<const xmlNode*, size_t>> starts;
+};
+thread_local StartRecorder* tRecorder = nullptr;
+
+void recordStart(void* ctx, const xmlChar* localname, const xmlChar* prefix, const xmlChar* uri, int nbNamespaces,
+                 const xmlChar** namespaces, int nbAttributes, int nbDefaulted, const xmlChar** attributes) {
+  StartRecorder* r = tRecorder;
+  if (!r || !r->next) return;
+  r->next(ctx, localname, prefix, uri, nbNamespaces, namespaces, nbAttributes, nbDefaulted, attributes);
+  auto* ctxt = static_cast<xmlParserCtxtPtr>(ctx);
+  xmlNode* node = ctxt->node;
+  xmlParserInputPtr in = ctxt->input;
+  if (!node || !in || !in->base || !in->cur || in->cur <= in->base) return;
+  const xmlChar* lt = in->cur - 1;
+  while (lt > in->base && *lt != '<') --lt;
+  if (*lt != '<') return;
+  const bool exact = !(in->buf && in->buf->encoder) && r->lineStarts;  // buffer bytes == source bytes
+  long line = 0;
+  if (exact) {
+    const size_t offset = size_t(in->consumed) + size_t(lt - in->base);
+    r->starts.emplace_back(node, offset);
+    line = long(std::upper_bound(r->lineStarts->begin(), r->lineStarts->end(), offset) - r->lineStarts->begin());
+  } else {
+    line = in->line;
+    for (const xmlChar* c = lt; c < in->cur; ++c) line -= *c == '\n';
+  }
+  if (line > 0 && line < 65535 && node->line != 65535) node->line = static_cast<unsigned short>(line);
+}
+
 void checkLimits(const xmlNode* root, const std::string& name, const XmlLimits& limits) {
   uint64_t elements = 0;
   const xmlNode* n = root;
@@ -65,7 +107,8 @@ void checkLimits(const xmlNode* root, const std::string& name, const XmlLimits& 
         throw InputError(name, lineOf(n), 0, "elements nested deeper than " + std::to_string(limits.maxDepth), "limit");
     } else if (n->type == XML_ENTITY_REF_NODE) {
       throw InputError(name, lineOf(n->parent), 0,
-                       "entity references are not accepted (only the predefined entities and character references)", "xml.entity");
+                       "entity references are not accepted (only the predefined entities and character references)",
+                       "xml.entity");
     }
     if (n->type == XML_ELEMENT_NODE && n->children) {
       n = n->children;
@@ -85,7 +128,8 @@ void checkLimits(const xmlNode* root, const std::string& name, const XmlLimits& 
 
 XmlDocument XmlDocument::parseMemory(std::string_view text, const std::string& name, const XmlLimits& limits) {
   if (text.size() > limits.maxFileBytes)
-    throw InputError(name, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes", "limit");
+    throw InputError(name, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes",
+                     "limit");
   if (text.size() > size_t(INT32_MAX)) throw InputError(name, 0, 0, "file is too large for the XML parser", "limit");
   XmlDocument d;
   d.name_ = name;
@@ -96,8 +140,20 @@ XmlDocument XmlDocument::parseMemory(std::string_view text, const std::string& n
   xmlSetStructuredErrorFunc(&cap, structuredError);
   // No NOENT (no entity substitution), no DTDLOAD/DTDATTR (nothing external), NONET, no HUGE
   // (libxml2's own size and depth limits stay on). BIG_LINES keeps line numbers past 65535.
-  const int options = XML_PARSE_NONET | XML_PARSE_NOWARNING | XML_PARSE_NOERROR | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+  const int options =
+      XML_PARSE_NONET | XML_PARSE_NOWARNING | XML_PARSE_NOERROR | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+  d.lineStarts_.push_back(0);
+  for (const char* c = d.text_.data();
+       (c = static_cast<const char*>(std::memchr(c, '\n', size_t(d.text_.data() + d.text_.size() - c)))); ++c)
+    d.lineStarts_.push_back(size_t(c - d.text_.data()) + 1);
+  StartRecorder recorder;
+  recorder.next = ctxt->sax ? ctxt->sax->startElementNs : nullptr;
+  recorder.lineStarts = &d.lineStarts_;
+  if (recorder.next) ctxt->sax->startElementNs = recordStart;
+  StartRecorder* outer = tRecorder;
+  tRecorder = &recorder;
   d.doc_ = xmlCtxtReadMemory(ctxt, d.text_.data(), int(d.text_.size()), name.c_str(), nullptr, options);
+  tRecorder = outer;
   const bool wellFormed = ctxt->wellFormed;
   xmlFreeParserCtxt(ctxt);
   xmlSetStructuredErrorFunc(nullptr, nullptr);
@@ -111,20 +167,28 @@ XmlDocument XmlDocument::parseMemory(std::string_view text, const std::string& n
   }
   if (d.doc_->intSubset && d.doc_->intSubset->entities) {
     const size_t at = d.text_.find("<!DOCTYPE");
-    const int line = at == std::string::npos ? 0 : 1 + int(std::count(d.text_.begin(), d.text_.begin() + long(at), '\n'));
-    throw InputError(name, line, 0, "the document declares entities in its DOCTYPE; entity declarations are refused (entity expansion and external entities are unsafe)", "xml.entity");
+    const int line =
+        at == std::string::npos ? 0 : 1 + int(std::count(d.text_.begin(), d.text_.begin() + long(at), '\n'));
+    throw InputError(name, line, 0,
+                     "the document declares entities in its DOCTYPE; entity declarations are refused (entity expansion "
+                     "and external entities are unsafe)",
+                     "xml.entity");
   }
   if (!d.root()) throw InputError(name, 0, 0, "XML document has no root element", "xml");
+  d.tagStarts_ = std::move(recorder.starts);
+  std::sort(d.tagStarts_.begin(), d.tagStarts_.end());
   checkLimits(d.root(), name, limits);
   return d;
 }
 
 XmlDocument XmlDocument::parseFile(const std::string& path, const XmlLimits& limits) {
   struct stat st {};
-  if (stat(path.c_str(), &st) != 0) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
+  if (stat(path.c_str(), &st) != 0)
+    throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
   if (!S_ISREG(st.st_mode)) throw InputError(path, 0, 0, "not a regular file", "io");
   if (uint64_t(st.st_size) > limits.maxFileBytes)
-    throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes", "limit");
+    throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes",
+                     "limit");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -135,6 +199,16 @@ XmlDocument XmlDocument::parseFile(const std::string& path, const XmlLimits& lim
 int XmlDocument::columnOf(const xmlNode* n) const {
   const int line = lineOf(n);
   if (line <= 0 || !n->name) return 0;
+  if (!tagStarts_.empty()) {
+    auto it = std::lower_bound(tagStarts_.begin(), tagStarts_.end(), std::make_pair(n, size_t(0)));
+    if (it != tagStarts_.end() && it->first == n) {
+      const size_t offset = it->second;
+      if (size_t(line) > lineStarts_.size()) return 0;
+      const size_t start = lineStarts_[size_t(line) - 1];
+      const size_t end = size_t(line) < lineStarts_.size() ? lineStarts_[size_t(line)] : text_.size();
+      return offset >= start && offset < end ? int(offset - start) + 1 : 0;
+    }
+  }
   if (lineStarts_.empty()) {
     lineStarts_.push_back(0);
     for (size_t i = 0; i < text_.size(); ++i)
@@ -225,12 +299,23 @@ std::string xmlEscape(std::string_view s) {
   r.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      case '\'': r += "&apos;"; break;
-      default: r += c;
+      case '&':
+        r += "&amp;";
+        break;
+      case '<':
+        r += "&lt;";
+        break;
+      case '>':
+        r += "&gt;";
+        break;
+      case '"':
+        r += "&quot;";
+        break;
+      case '\'':
+        r += "&apos;";
+        break;
+      default:
+        r += c;
     }
   }
   return r;

@@ -25,7 +25,7 @@ struct XmlLimits {
 
 /// A parsed document; frees itself.
 class XmlDocument {
-public:
+ public:
   XmlDocument() = default;
   XmlDocument(XmlDocument&&) noexcept;
   XmlDocument& operator=(XmlDocument&&) noexcept;
@@ -43,14 +43,21 @@ public:
   const std::string& name() const { return name_; }
   /// The source text (kept for column numbers and for byte-preserving edits).
   const std::string& text() const { return text_; }
-  /// 1-based column of the element's start tag on its line (0 if it cannot be found).
+  /// 1-based column of the '<' of the element's start tag, on the line lineOf(n) gives (0 if it
+  /// cannot be found). Exact for elements of a parsed document: where libxml2 would give a start
+  /// tag written over several lines the line where it *ends*, parsing sets the element's line
+  /// (xmlGetLineNo, lineOf) to the line of its '<' (below 65535 lines; beyond, libxml2's line is
+  /// kept and the column is 0 for such tags), and records the '<' offset. Documents in another
+  /// encoding than UTF-8/ASCII (transcoded by libxml2) fall back to searching the line's text.
   int columnOf(const xmlNode* n) const;
 
-private:
+ private:
   xmlDoc* doc_ = nullptr;
   std::string name_;
   std::string text_;
   mutable std::vector<size_t> lineStarts_;
+  /// Start tag '<' offsets in text_, by element, sorted by node address (filled while parsing).
+  std::vector<std::pair<const xmlNode*, size_t>> tagStarts_;
 };
 
 // Small accessors over libxml2 nodes.
