@@ -57,6 +57,12 @@ std::string formatBench(const BenchStats& s, Viewer& viewer) {
                 "the GPU, %zu on the CPU\n\n",
                 s.figures, s.vertices, s.width, s.height, s.total.size(), gpu, s.figures - gpu);
   std::string out = head;
+  if (viewer.maxVertexUniforms() >= 0) {
+    char gl[120];
+    std::snprintf(gl, sizeof gl, "GL_MAX_VERTEX_UNIFORM_COMPONENTS %d (GPU skinning room for %d bones)\n\n",
+                  viewer.maxVertexUniforms(), gpuBoneLimit(viewer.maxVertexUniforms()));
+    out += gl;
+  }
   out += "| phase (ms per frame)         |   median |     mean |      p95 |      max |\n";
   out += "|------------------------------|---------:|---------:|---------:|---------:|\n";
   out += row("sampling + blending + FK", s.pose);

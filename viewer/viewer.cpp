@@ -315,7 +315,19 @@ void Viewer::updateFrame() {
   t0 = Clock::now();
   for (auto& f : figures_) f->skin();
   times_.skin = msSince(t0);
-  hud_->SetInput(hudText().c_str());
+  // The HUD is re-rasterised by FreeType whenever its text changes (~1.5 ms a frame on this
+  // machine, bench/README.md). Frames of the running loop refresh it at most 10 times a second
+  // (the tick/time figures change every frame, faster than anyone reads); everything else
+  // (keys, clicks, captures) shows the exact text at once.
+  const auto now = Clock::now();
+  if (!throttleHud_ || now - hudShownAt_ >= std::chrono::milliseconds(100)) {
+    const std::string text = hudText();
+    if (text != hudShown_) {
+      hud_->SetInput(text.c_str());
+      hudShown_ = text;
+    }
+    hudShownAt_ = now;
+  }
   strip_.setCursor(t, clock_.from(), clock_.to());
   help_->SetVisibility(helpVisible_ ? 1 : 0);
 }
@@ -347,7 +359,9 @@ void Viewer::tick(double wallSeconds) {
     sincePoll_ = 0.0;
     reloadIfChanged();
   }
+  throttleHud_ = true;
   updateFrame();
+  throttleHud_ = false;
   render();
 }
 

@@ -19,6 +19,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -85,6 +86,9 @@ class Viewer {
   void addFigure(std::unique_ptr<Figure> figure);
   /// Things worth telling the user that are not errors (a figure kept on CPU skinning).
   const std::vector<std::string>& notes() const { return notes_; }
+  /// GL_MAX_VERTEX_UNIFORM_COMPONENTS as read when the first figure was added for GPU skinning
+  /// (-1 when it was not read).
+  int maxVertexUniforms() const { return maxVertexUniforms_; }
   size_t figureCount() const { return figures_.size(); }
   Figure& figure(size_t i) { return *figures_[i]; }
 
@@ -109,7 +113,7 @@ class Viewer {
   /// Renders the window (and waits for the GPU, so FrameTimes::render is honest).
   void render();
   /// One interactive step: advance the clock by `wallSeconds`, poll for reload once per second
-  /// of wall time, update, render.
+  /// of wall time, update (the HUD text at most every 100 ms of wall time), render.
   void tick(double wallSeconds);
 
   /// A key by its VTK/X11 keysym ("b", "space", "Left", "Prior", "comma", ...; letters in either
@@ -189,6 +193,9 @@ class Viewer {
   glm::vec3 rootCentroid() const;
   FrameTimes times_;
   std::vector<std::string> notes_;
+  bool throttleHud_ = false;  // set during tick(): HUD text refreshed at most every 100 ms
+  std::string hudShown_;      // the text the HUD actor holds
+  std::chrono::steady_clock::time_point hudShownAt_{};
   int maxVertexUniforms_ = -1;  // GL_MAX_VERTEX_UNIFORM_COMPONENTS, read once
   std::string screenshotPrefix_ = "pha-view";
   std::string lastScreenshot_;
