@@ -787,6 +787,7 @@ std::unique_ptr<Scene> Scene::loadMemory(std::string_view text, const std::strin
   auto scene = std::make_unique<Scene>();
   SceneLoader loader(*scene, options);
   loader.loadMain(XmlDocument::parseMemory(text, name, options.limits), name);
+  checkExpansion(*scene, options.expansion);
   return scene;
 }
 
@@ -794,6 +795,7 @@ std::unique_ptr<Scene> Scene::load(const std::string& path, const LoadOptions& o
   auto scene = std::make_unique<Scene>();
   SceneLoader loader(*scene, options);
   loader.loadMain(XmlDocument::parseFile(path, options.limits), path);
+  checkExpansion(*scene, options.expansion);
   return scene;
 }
 

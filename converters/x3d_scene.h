@@ -8,6 +8,7 @@
 // Parsing is safe (core/xml_document.h: no network, no DTD or external entities).
 #pragma once
 
+#include "converters/x3d_scene_limits.h"
 #include "core/diagnostics.h"
 #include "core/xml_document.h"
 
@@ -94,6 +95,8 @@ struct LoadOptions {
   bool loadInlines = true;          ///< load <Inline url> of local files (relative URLs)
   bool resolveExternProtos = true;  ///< read ExternProtoDeclare targets that are local files
   int maxInlineDepth = 8;
+  /// Refuse scenes whose DEF/USE expansion is too large (x3d_scene_limits.h), before anything walks it.
+  ExpansionLimits expansion;
 };
 
 /// A loaded scene. Owns every node (including those of Inline'd files).

@@ -10,6 +10,7 @@ add_compile_definitions(
 
 # Test support: temporary folders, running tools, and OGRE itself as the judge (ogre-xml.md §7).
 add_library(hanim_test_support STATIC
+  support/growth.cpp
   support/ogre_oracle.cpp
   support/test_model.cpp
   support/test_util.cpp)
