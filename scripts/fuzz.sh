@@ -1,31 +1,56 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS (default 60)
-# with seed corpora from samples/, the project's tests and ../shared/corpus.
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]      Findings land in build-fuzz/findings/<target>/.
+# Builds the libFuzzer targets (tests/fuzz/*_fuzz.cpp, clang, ASan + UBSan) in build-fuzz/ and runs
+# each for SECONDS (default 60) with seeds from tests/fuzz/seeds/, samples/, the project's tests and
+# ../shared/corpus, and a dictionary per format (tests/fuzz/dict/).
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]        e.g. scripts/fuzz.sh 600 pha_link_fuzz
+# A crash, leak, timeout or out-of-memory input lands in build-fuzz/findings/<target>/ and the
+# script exits 1: fix it, then keep the input in tests/fuzz-regressions/<harness>/ (the normal
+# suite replays it). Each target's final statistics (runs, coverage) are printed.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 secs="${1:-60}"; shift || true
 build=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHANIM_FUZZ=ON \
-  -DHANIM_BUILD_VIEWER=OFF -DHANIM_BUILD_BENCH=OFF >/dev/null
+  -DHANIM_BUILD_VIEWER=OFF -DHANIM_BUILD_BENCH=OFF -DHANIM_BUILD_TESTS=ON >/dev/null
 targets=("$@")
 if [ "${#targets[@]}" -eq 0 ]; then
   for f in tests/fuzz/*_fuzz.cpp; do targets+=("$(basename "$f" .cpp)"); done
 fi
 cmake --build "$build" --target "${targets[@]}"
 shared="${HANIM_SHARED_DIR:-$here/../shared}"
+export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
+export LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0"
+export TMPDIR="${TMPDIR:-/tmp}"
+found=0
 for t in "${targets[@]}"; do
-  seeds="$build/seeds/$t"; mkdir -p "$seeds" "$build/findings/$t" "$build/corpus-$t"
-  case "$t" in
-    ogre_xml_fuzz) find samples tests -name '*.skeleton.xml' -o -name '*.mesh.xml' 2>/dev/null | head -200 | xargs -r cp -t "$seeds" ;;
-    pha_*) find samples tests -name '*.pha' 2>/dev/null | head -200 | xargs -r cp -t "$seeds" ;;
-    *) [ -d "$shared/corpus/x3d" ] && cp "$shared"/corpus/x3d/*.x3d "$seeds"/ 2>/dev/null || true
-       find samples tests -name '*.x3d' 2>/dev/null | head -200 | xargs -r cp -t "$seeds" ;;
+  h="${t%_fuzz}"
+  seeds="$build/seeds/$t"; rm -rf "$seeds"; mkdir -p "$seeds" "$build/findings/$t" "$build/corpus-$t"
+  cp tests/fuzz/seeds/"$h"/* "$seeds"/ 2>/dev/null || true
+  cp tests/fuzz-regressions/"$h"/* "$seeds"/ 2>/dev/null || true
+  case "$h" in
+    ogre_xml) dict=ogre; find tests -path tests/fuzz -prune -o \( -name "*.skeleton.xml" -o -name "*.mesh.xml" \) -size -64k -print | head -100 | xargs -r cp -t "$seeds" || true ;;
+    pha_parser) dict=pha; find samples tests -path tests/fuzz -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
+    pha_link) dict=pha ;;
+    *) dict=x3d
+       [ -d "$shared/corpus/x3d" ] && find "$shared/corpus/x3d" -name '*.x3d' -size -256k -exec cp -t "$seeds" {} +
+       find samples tests -path tests/fuzz -prune -o -name "*.x3d" -size -256k -print | head -200 | xargs -r cp -t "$seeds" || true ;;
   esac
-  dict=tests/fuzz/xml.dict
-  echo "fuzz: $t for ${secs}s"
+  before=$(ls "$build/findings/$t" | wc -l)
+  echo "== fuzz: $t for ${secs}s ($(ls "$seeds" | wc -l) seeds, dictionary $dict)"
+  set +e
   "$build/tests/fuzz/$t" -max_total_time="$secs" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
-    -dict="$dict" -artifact_prefix="$build/findings/$t/" -print_final_stats=1 "$build/corpus-$t" "$seeds" \
-    2>&1 | tail -n 15
+    -dict="tests/fuzz/dict/$dict.dict" -artifact_prefix="$build/findings/$t/" -print_final_stats=1 \
+    -close_fd_mask=3 "$build/corpus-$t" "$seeds" > "$build/findings/$t.log" 2>&1
+  rc=$?
+  set -e
+  grep -E "^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss_mb|stat::new_units_added)" "$build/findings/$t.log" || true
+  grep -E "cov: [0-9]+" "$build/findings/$t.log" | tail -n 1 | sed -E 's/.*(cov: [0-9]+ ft: [0-9]+ corp: [^ ]+).*/final \1/'
+  after=$(ls "$build/findings/$t" | wc -l)
+  if [ "$rc" -ne 0 ] || [ "$after" -gt "$before" ]; then
+    found=1
+    echo "fuzz: $t FOUND A PROBLEM (exit $rc); see $build/findings/$t.log and $build/findings/$t/"
+    grep -E "ERROR|SUMMARY|Test unit written" "$build/findings/$t.log" | head -n 10
+  fi
 done
+exit "$found"

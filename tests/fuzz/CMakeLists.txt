@@ -1,6 +1,17 @@
-# libFuzzer targets (clang: -DCMAKE_CXX_COMPILER=clang++ -DHANIM_FUZZ=ON). scripts/fuzz.sh builds
-# and runs them; their crash inputs are kept in tests/fuzz-regressions/ and replayed by the
-# normal suite (tests/core/fuzz_regressions_test.cpp and friends).
+# The fuzz harnesses (harness/harness.h) are built in every configuration: the normal suite
+# replays every input under tests/fuzz-regressions/<harness>/ and every seed under
+# tests/fuzz/seeds/<harness>/ through them (fuzz_replay_tests). With -DHANIM_FUZZ=ON (clang) each
+# harness also gets a libFuzzer target <harness>_fuzz; scripts/fuzz.sh builds and runs them.
+if(NOT (TARGET hanim_pha AND TARGET hanim_converters))
+  return()
+endif()
+file(GLOB HANIM_FUZZ_HARNESS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
+add_library(hanim_fuzz_harness STATIC ${HANIM_FUZZ_HARNESS})
+target_link_libraries(hanim_fuzz_harness PUBLIC hanim_core hanim_converters hanim_pha)
+
+hanim_test(fuzz_replay_tests replay_test.cpp)
+target_link_libraries(fuzz_replay_tests PRIVATE hanim_fuzz_harness)
+
 if(NOT HANIM_FUZZ)
   return()
 endif()
@@ -10,10 +21,5 @@ foreach(src ${HANIM_FUZZ_TARGETS})
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${name} PRIVATE hanim_core)
-  foreach(lib hanim_converters hanim_pha)
-    if(TARGET ${lib})
-      target_link_libraries(${name} PRIVATE ${lib})
-    endif()
-  endforeach()
+  target_link_libraries(${name} PRIVATE hanim_fuzz_harness)
 endforeach()
