@@ -126,6 +126,18 @@ TEST(PhaViewCli, ExitStatuses) {
   EXPECT_FALSE(fileExists(dir.file("x.png")));
 }
 
+TEST(PhaViewCli, BenchSkinsOnTheGpuUnlessToldCpu) {
+  requireDisplay();
+  for (const char* mode : {"gpu", "cpu"}) {
+    const auto r = run({kPhaView, "--bench", "--bench-frames", "3", "--size", "160x120", "--skinning", mode});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::string want =
+        std::string(mode) == "gpu" ? "skinning: 3 on the GPU, 0 on the CPU" : "skinning: 0 on the GPU, 3 on the CPU";
+    EXPECT_NE(r.out.find(want), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("| whole frame"), std::string::npos) << r.out;
+  }
+}
+
 TEST(PhaViewCli, OneLowLevelClip) {
   requireDisplay();
   TempDir dir;

@@ -35,6 +35,12 @@ TEST(ViewOptions, ArchitectureCommandLine) {
   EXPECT_EQ(f.to.value_or(-1), 3.0);
 }
 
+TEST(ViewOptions, SkinningDefaultsToGpu) {
+  EXPECT_EQ(parse({}).skinning, SkinningMode::Gpu);
+  EXPECT_EQ(parse({"--skinning", "cpu"}).skinning, SkinningMode::Cpu);
+  EXPECT_EQ(parse({"--skinning", "gpu"}).skinning, SkinningMode::Gpu);
+}
+
 TEST(ViewOptions, UsageErrors) {
   EXPECT_THROW(parse({"--bogus"}), UsageError);
   EXPECT_THROW(parse({"--model"}), UsageError);
@@ -45,6 +51,8 @@ TEST(ViewOptions, UsageErrors) {
   EXPECT_THROW(parse({"--screenshot", "a.png", "--frames", "d"}), UsageError);
   EXPECT_THROW(parse({"--size", "10x10"}), UsageError);
   EXPECT_THROW(parse({"a.pha", "b.pha"}), UsageError);
+  EXPECT_THROW(parse({"--skinning", "shader"}), UsageError);
+  EXPECT_THROW(parse({"--skinning"}), UsageError);
 }
 
 TEST(ViewOptions, ConfigAndResourcesWithOptionsWinning) {
