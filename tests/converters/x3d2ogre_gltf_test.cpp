@@ -4,6 +4,7 @@
 // gives the same joint positions and skinned vertices as OGRE itself (libOgreMain on the binary
 // .skeleton/.mesh of the same run) within 1e-4 of the humanoid's height; the report lists the .glb;
 // textures are embedded; output stays all-or-nothing.
+#include "core/ogre_xml.h"
 #include "tests/support/ogre_oracle.h"
 #include "tests/support/test_util.h"
 
@@ -14,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -221,6 +223,36 @@ TEST_P(GltfOutput, ValidAndPosesLikeOgre) {
     }
     EXPECT_LE(worstV, tol) << c.name << " " << name << " t=" << t << " skinned vertices";
   };
+  // The keys are the OGRE output's: every channel holds exactly the keys core's reader reads from
+  // the written .skeleton.xml (rotations up to sign, times up to the ulp a repeated time moves).
+  const hanim::SkeletonFile ogreXml = hanim::readSkeletonXmlFile(dir.file(std::string(c.name) + ".skeleton.xml"));
+  size_t channels = 0;
+  for (const tinygltf::Animation& an : m.animations) {
+    const hanim::Clip* clip = nullptr;
+    for (const hanim::Clip& k : ogreXml.clips)
+      if (k.name == an.name) clip = &k;
+    ASSERT_NE(clip, nullptr) << an.name;
+    for (const tinygltf::AnimationChannel& ch : an.channels) {
+      const hanim::Track* tr = clip->track(m.nodes[size_t(ch.target_node)].name);
+      ASSERT_NE(tr, nullptr) << an.name << " " << m.nodes[size_t(ch.target_node)].name;
+      const std::vector<float> in = floatsOf(m, an.samplers[size_t(ch.sampler)].input);
+      const std::vector<float> out = floatsOf(m, an.samplers[size_t(ch.sampler)].output);
+      ASSERT_EQ(in.size(), tr->keys.size());
+      for (size_t k = 0; k < in.size(); ++k) {
+        const hanim::Key& key = tr->keys[k];
+        EXPECT_TRUE(in[k] == key.time || (k > 0 && in[k] == std::nextafter(in[k - 1], 1e30f))) << an.name;
+        if (ch.target_path == "rotation") {
+          const glm::quat q(out[k * 4 + 3], out[k * 4], out[k * 4 + 1], out[k * 4 + 2]);
+          EXPECT_TRUE(q == key.pose.rotation || q == -key.pose.rotation) << an.name << " " << tr->bone << " key " << k;
+        } else {
+          const glm::vec3 v(out[k * 3], out[k * 3 + 1], out[k * 3 + 2]);
+          EXPECT_EQ(v, ch.target_path == "translation" ? key.pose.translation : key.pose.scale) << an.name;
+        }
+        ++channels;
+      }
+    }
+  }
+  if (!m.animations.empty()) EXPECT_GT(channels, 0u);
   compare(-1, "bind", 0);
   for (size_t a = 0; a < m.animations.size(); ++a) {
     const tinygltf::Animation& an = m.animations[a];
