@@ -546,3 +546,21 @@ TEST(X3d2OgreFeatures, OneJointBindingValueAppliesToAll) {
   expectNear(bindPos(r->c.skeleton, "humanoid_root"), {0, 1.5, 0});
   expectNear(bindPos(r->c.skeleton, "l_hip"), {0.1, 1.4, 0});
 }
+
+// skinBindingCoords (a separate binding-pose mesh) is not supported: a warning says the skin is
+// taken from skinCoord, and the conversion goes on.
+TEST(X3d2OgreFeatures, SkinBindingCoordsIsWarnedAbout) {
+  auto r = convert(doc(R"(<HAnimHumanoid name='t' skeletalConfiguration='LIFTED' jointBindingPositions='0 -0.5 0'>
+ <HAnimJoint DEF='R' containerField='skeleton' name='humanoid_root' center='0 1 0' skinCoordIndex='0 1 2' skinCoordWeight='1 1 1'/>
+ <HAnimJoint USE='R' containerField='joints'/>
+ <Coordinate DEF='SC' containerField='skinCoord' point='0 0 0 1 0 0 0 1 0'/>
+ <Coordinate containerField='skinBindingCoords' point='0 0.5 0 1 0.5 0 0 1.5 0'/>
+ <Shape containerField='skin'><IndexedFaceSet coordIndex='0 1 2 -1'><Coordinate USE='SC'/></IndexedFaceSet></Shape>
+</HAnimHumanoid>)"));
+  bool warned = false;
+  for (const auto& i : r->d.items)
+    warned |= i.rule == "hanim.binding" && i.message.find("skinBindingCoords is not supported") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_EQ(r->c.mesh.submeshes.size(), 1u);
+  expectNear(bindPos(r->c.skeleton, "humanoid_root"), {0, 1.5, 0});  // B^-1 T(c) = T(0, 1.5, 0)
+}
