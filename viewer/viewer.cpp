@@ -11,6 +11,7 @@
 #include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPNGWriter.h>
@@ -96,12 +97,16 @@ vtkSmartPointer<vtkActor> groundActor(bool grid) {
     a->GetProperty()->SetColor(0.55, 0.57, 0.6);
     a->GetProperty()->LightingOff();
   } else {
-    a->GetProperty()->SetColor(0.78, 0.79, 0.8);
-    a->GetProperty()->SetAmbient(0.3);
-    a->GetProperty()->SetDiffuse(0.7);
+    // drawn unlit with its lit colour computed per frame: Viewer::lightGround()
+    a->GetProperty()->LightingOff();
+    a->GetProperty()->SetAmbient(0.0);
+    a->GetProperty()->SetDiffuse(1.0);
   }
   return a;
 }
+
+constexpr double kGroundColour[3] = {0.78, 0.79, 0.8};
+constexpr double kGroundAmbient = 0.3, kGroundDiffuse = 0.7;
 
 }  // namespace
 
@@ -132,7 +137,8 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
   fill->SetColor(0.9, 0.93, 1.0);
   fill->SetIntensity(0.45);
   renderer_->AddLight(fill);
-  renderer_->AddActor(groundActor(false));
+  ground_ = groundActor(false);
+  renderer_->AddActor(ground_);
   renderer_->AddActor(groundActor(true));
 
   const int font = std::max(10, options_.height / 48);
@@ -342,8 +348,65 @@ std::string Viewer::hudText() const {
   return formatHud(info, clock_, settings_, status_, error_);
 }
 
+void Viewer::setGroundShaderLit(bool on) {
+  groundShaderLit_ = on;
+  vtkProperty* p = ground_->GetProperty();
+  p->SetLighting(on);
+  p->SetAmbient(on ? kGroundAmbient : 0.0);
+  p->SetDiffuse(on ? kGroundDiffuse : 1.0);
+  if (on) p->SetColor(kGroundColour[0], kGroundColour[1], kGroundColour[2]);
+}
+
+void Viewer::lightGround() {
+  if (groundShaderLit_) return;
+  // The ground is flat (normal +Y) and every light is directional with no specular term, so VTK's
+  // per-fragment lighting gives one colour for the whole plane:
+  //   ambient * C + diffuse * C * sum_i intensity_i colour_i max(0, n . -dir_i)
+  // (vtkOpenGLPolyDataMapper's light loop; seen from below VTK 9.1 keeps n = +Y for this plane, as
+  // tests/viewer/ground_lighting_test.cpp checks from four cameras). Computing it
+  // here and drawing the plane unlit gives the same picture for ~3.5 ms less llvmpipe fragment
+  // work a frame (bench/README.md).
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  double pos[3], focal[3], up[3];
+  cam->GetPosition(pos);
+  cam->GetFocalPoint(focal);
+  cam->GetViewUp(up);
+  const glm::dvec3 back = glm::normalize(glm::dvec3(pos[0] - focal[0], pos[1] - focal[1], pos[2] - focal[2]));
+  const glm::dvec3 vup = glm::normalize(glm::dvec3(up[0], up[1], up[2]));
+  const glm::dvec3 right = glm::normalize(glm::cross(vup, back));
+  const glm::dvec3 camUp = glm::cross(back, right);
+  const glm::dvec3 n(0.0, 1.0, 0.0);  // vtkPlaneSource's point normals
+  glm::dvec3 sum(0.0);
+  vtkLightCollection* lights = renderer_->GetLights();
+  lights->InitTraversal();
+  while (vtkLight* l = lights->GetNextItem()) {
+    if (!l->GetSwitch()) continue;
+    glm::dvec3 dir;  // from the light towards its focal point, world coordinates
+    if (l->LightTypeIsHeadlight()) {
+      dir = -back;
+    } else {
+      double lp[3], lf[3];
+      l->GetPosition(lp);
+      l->GetFocalPoint(lf);
+      glm::dvec3 d(lf[0] - lp[0], lf[1] - lp[1], lf[2] - lp[2]);
+      // a camera light's frame: x right, y up, z towards the viewer
+      if (l->LightTypeIsCameraLight()) d = d.x * right + d.y * camUp + d.z * back;
+      dir = glm::normalize(d);
+    }
+    const double df = std::max(0.0, glm::dot(n, -dir));
+    double c[3];
+    l->GetDiffuseColor(c);
+    sum += l->GetIntensity() * df * glm::dvec3(c[0], c[1], c[2]);
+  }
+  double lit[3];
+  for (int k = 0; k < 3; ++k)
+    lit[k] = std::clamp(kGroundAmbient * kGroundColour[k] + kGroundDiffuse * kGroundColour[k] * sum[k], 0.0, 1.0);
+  ground_->GetProperty()->SetDiffuseColor(lit);  // no change, no Modified()
+}
+
 void Viewer::render() {
   renderer_->ResetCameraClippingRange();
+  lightGround();
   const auto t0 = Clock::now();
   const double c0 = cpuMs();
   window_->Render();

@@ -13,6 +13,7 @@
 #include "viewer/playback_clock.h"
 #include "viewer/timeline_strip.h"
 
+#include <vtkActor.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -110,7 +111,8 @@ class Viewer {
 
   /// Poses and skins every figure at the clock's time and refreshes HUD and timeline cursor.
   void updateFrame();
-  /// Renders the window (and waits for the GPU, so FrameTimes::render is honest).
+  /// Renders the window (and waits for the GPU, so FrameTimes::render is honest). Sets the
+  /// ground's colour first: its lit colour for the current camera and lights.
   void render();
   /// One interactive step: advance the clock by `wallSeconds`, poll for reload once per second
   /// of wall time, update (the HUD text at most every 100 ms of wall time), render.
@@ -161,6 +163,12 @@ class Viewer {
   vtkRenderWindow* window() const { return window_; }
   vtkRenderWindowInteractor* interactor() const { return interactor_; }
   vtkRenderer* renderer() const { return renderer_; }
+  /// The ground plane is drawn unlit with the colour VTK's lighting would give it (set in
+  /// render(): it is flat and the lights are directional without specular, so that colour is
+  /// uniform). `true` draws it with VTK's per-fragment lighting instead: the reference the tests
+  /// compare with, ~3.5 ms a frame slower on llvmpipe.
+  void setGroundShaderLit(bool on);
+  vtkActor* ground() const { return ground_; }
 
   /// The folder and prefix of S screenshots (default: current folder, "pha-view").
   void setScreenshotPrefix(const std::string& prefix) { screenshotPrefix_ = prefix; }
@@ -169,6 +177,7 @@ class Viewer {
 
  private:
   void placeFigures();
+  void lightGround();
   void rebuildTimeline();
   void refreshClockLength();
   void applySettings(const PlaySettings& s, const std::string& what);
@@ -178,6 +187,8 @@ class Viewer {
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkTextActor> hud_, help_;
+  vtkSmartPointer<vtkActor> ground_;
+  bool groundShaderLit_ = false;
   TimelineStrip strip_;
   std::vector<std::unique_ptr<Figure>> figures_;
   SourceFactory factory_;
