@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace hanim::x3d {
@@ -65,6 +66,7 @@ void checkExpansion(const Scene& scene, const ExpansionLimits& limits) {
     size_t next;
   };
   std::vector<Frame> stack{{scene.root, 0}};
+  std::unordered_set<const Node*> open{scene.root};  // on the stack: their totals are not known yet
   totals.reserve(1024);
   while (!stack.empty()) {
     Frame& f = stack.back();
@@ -73,18 +75,21 @@ void checkExpansion(const Scene& scene, const ExpansionLimits& limits) {
       const Node* written = n->children[f.next++];
       if (isReferenceList(*written)) continue;
       const Node* c = written->resolved();
-      if (!totals.count(c)) {
-        totals.emplace(c, Totals{UINT64_MAX, 0, 0});  // in progress: a USE of an ancestor counts as "too many"
+      if (!totals.count(c) && !open.count(c)) {
+        open.insert(c);
         stack.push_back({c, 0});
       }
       continue;
     }
     Totals t{1, isJoint(*n) ? 1u : 0u, pointsOf(*n)};
     forCounted(*n, [&](const Node* child) {
+      // A USE of an ancestor (the loader warns about it; consumers stop there) adds nothing.
+      if (open.count(child)) return;
       const Totals& c = totals[child];
       t.nodes = add(t.nodes, c.nodes), t.joints = add(t.joints, c.joints), t.points = add(t.points, c.points);
     });
     totals[n] = t;
+    open.erase(n);
     stack.pop_back();
   }
   const Totals& all = totals[scene.root];

@@ -10,7 +10,8 @@
 // Reader: rejects what OGRE would silently mangle (missing <bonehierarchy>, bone id gaps or
 // duplicates, two tracks for one bone, a missing `weight`, partial <scale>, <rotate> without
 // <axis>, non-finite numbers) with an InputError naming file and line; keys come back as absolute
-// local poses.
+// local poses, within [0, length] (keys after the length are replaced by the pose OGRE shows at
+// the length).
 #pragma once
 
 #include "core/clip.h"

@@ -198,6 +198,16 @@ SkeletonFile readSkeletonXml(const XmlDocument& doc) {
           for (size_t i = 0; i < q.size(); ++i) q[i] = tr.keys[i].pose.rotation;
           makeHemisphereContinuous(q);  // R7.8: continuity on load
           for (size_t i = 0; i < q.size(); ++i) tr.keys[i].pose.rotation = q[i];
+          // Keys after the animation's length: OGRE never reaches them, but it does interpolate
+          // towards the first of them up to `length`. Keep exactly that: one key at `length`
+          // with the pose OGRE shows there (linear, as OGRE's default), the later keys dropped.
+          // Found by the ogre_xml fuzzer (tests/fuzz-regressions/ogre_xml/): such a file was read
+          // and then refused by the writer, and every user of Clip assumes keys in [0, length].
+          if (!tr.keys.empty() && tr.keys.back().time > clip.length) {
+            const Transform atEnd = sampleTrack(tr, clip.length);
+            while (!tr.keys.empty() && tr.keys.back().time >= clip.length) tr.keys.pop_back();
+            tr.keys.push_back(Key{clip.length, atEnd});
+          }
           clip.tracks.push_back(std::move(tr));
         }
       }

@@ -137,3 +137,34 @@ TEST(OgreJudged, ShortestPathBetweenKeysAsOgrePlaysIt) {
   const std::vector<OgreBone> at0 = ogre.pose("model.skeleton", {{"spin", 0.0f, 1.0f}});
   EXPECT_NEAR(angleBetween(at[2].orientation, at0[2].orientation) * 180 / M_PI, 85.0, 0.05);
 }
+
+TEST(OgreJudged, KeysAfterTheLengthReadAsOgrePlaysThemAtTheEnd) {
+  // The ogre_xml fuzzer's first finding (tests/fuzz-regressions/ogre_xml/): l_hip keys at 0, 0.5
+  // and 2 s in an animation 1 s long. OGRE interpolates towards the key at 2 s until the end, so
+  // at t = 1 the delta rotation is nlerp(0.5 rad about X, identity, 1/3): angle
+  // 2 atan2((2/3) sin 0.25, (2/3) cos 0.25 + 1/3) = 0.33596 rad. The reader keeps exactly that as a
+  // key at 1 s; the file can then be written back.
+  const std::string src = std::string(HANIM_SOURCE_DIR) + "/tests/fuzz-regressions/ogre_xml/key-after-length.skeleton.xml";
+  const SkeletonFile f = readSkeletonXmlFile(src);
+  ASSERT_EQ(f.clips.size(), 1u);
+  const Track& hip = f.clips[0].tracks.at(0);
+  ASSERT_EQ(hip.keys.size(), 3u);
+  EXPECT_EQ(hip.keys.back().time, 1.0f);
+  const double expected = 2 * std::atan2((2.0 / 3) * std::sin(0.25), (2.0 / 3) * std::cos(0.25) + 1.0 / 3);
+  const glm::dquat bind(f.skeleton.bones[1].bind.rotation);
+  const glm::dquat delta = glm::inverse(bind) * glm::dquat(hip.keys.back().pose.rotation);
+  EXPECT_NEAR(2 * std::acos(std::min(1.0, std::abs(delta.w))), expected, 1e-6);
+  EXPECT_NEAR(std::abs(delta.x) / std::sqrt(1 - delta.w * delta.w), 1.0, 1e-6);  // about X
+
+  // OGRE itself, at the end of the animation, agrees.
+  TempDir dir;
+  std::string log;
+  ASSERT_EQ(ogreXmlConvert(src, dir.file("k.skeleton"), &log), 0) << log;
+  OgreOracle ogre(dir.path());
+  const std::vector<OgreBone> end = ogre.pose("k.skeleton", {{"swing", 1.0f, 1.0f}});
+  EXPECT_LT(angleBetween(end[1].orientation, glm::dquat(hip.keys.back().pose.rotation)) * 180 / M_PI, kAngTolDeg);
+
+  // And it round-trips through the writer.
+  const SkeletonFile back = readSkeletonXml(XmlDocument::parseMemory(writeSkeletonXml(f.skeleton, f.clips), "back"));
+  EXPECT_EQ(back.clips[0].tracks[0].keys.back().time, 1.0f);
+}
