@@ -17,15 +17,21 @@ uint64_t add(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : 
 
 /// Expanded totals of one node's subtree (the node included), saturating.
 struct Totals {
-  uint64_t nodes = 0, joints = 0, points = 0;
+  uint64_t nodes = 0, joints = 0, vertices = 0;
 };
 
 bool isJoint(const Node& n) {
   return n.type == "HAnimJoint" || n.type == "Joint" || (n.fromProto && n.protoName == "Joint");
 }
 
-/// Points in a Coordinate's `point` field: a third of its numbers, counted without parsing.
-uint64_t pointsOf(const Node& n) {
+/// Vertices a node contributes: a third of the numbers of a Coordinate's `point` field (counted
+/// without parsing), or an upper bound of what a primitive tessellates to at 24 segments
+/// (converters/primitives.cpp: Box 24, Sphere 325, Cylinder 100, Cone 75).
+uint64_t verticesOf(const Node& n) {
+  if (n.type == "Box") return 24;
+  if (n.type == "Sphere") return 400;
+  if (n.type == "Cylinder") return 120;
+  if (n.type == "Cone") return 90;
   if (n.type != "Coordinate" && n.type != "CoordinateDouble") return 0;
   const Field* f = n.field("point");
   if (!f) return 0;
@@ -81,12 +87,12 @@ void checkExpansion(const Scene& scene, const ExpansionLimits& limits) {
       }
       continue;
     }
-    Totals t{1, isJoint(*n) ? 1u : 0u, pointsOf(*n)};
+    Totals t{1, isJoint(*n) ? 1u : 0u, verticesOf(*n)};
     forCounted(*n, [&](const Node* child) {
       // A USE of an ancestor (the loader warns about it; consumers stop there) adds nothing.
       if (open.count(child)) return;
       const Totals& c = totals[child];
-      t.nodes = add(t.nodes, c.nodes), t.joints = add(t.joints, c.joints), t.points = add(t.points, c.points);
+      t.nodes = add(t.nodes, c.nodes), t.joints = add(t.joints, c.joints), t.vertices = add(t.vertices, c.vertices);
     });
     totals[n] = t;
     open.erase(n);
@@ -98,7 +104,7 @@ void checkExpansion(const Scene& scene, const ExpansionLimits& limits) {
   uint64_t Totals::*member = nullptr;
   if (all.nodes > limits.maxNodes) what = "nodes", limit = limits.maxNodes, member = &Totals::nodes;
   else if (all.joints > limits.maxJoints) what = "joints", limit = limits.maxJoints, member = &Totals::joints;
-  else if (all.points > limits.maxPoints) what = "coordinate points", limit = limits.maxPoints, member = &Totals::points;
+  else if (all.vertices > limits.maxVertices) what = "vertices", limit = limits.maxVertices, member = &Totals::vertices;
   if (!what) return;
   // Walk down the largest subtree; the first USE on the way that alone crosses the limit is the
   // place to show.

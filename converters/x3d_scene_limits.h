@@ -17,9 +17,10 @@ struct ExpansionLimits {
   /// Joints (HAnimJoint, H-Anim 1.x Joint prototype instances) after expansion. Default 65,535:
   /// OGRE's bone handles are 16-bit.
   uint64_t maxJoints = 65'535;
-  /// Coordinate points (3 numbers each in Coordinate/CoordinateDouble `point`) after expansion.
-  /// Default 50,000,000 (about 2 GB of vertex data once converted).
-  uint64_t maxPoints = 50'000'000;
+  /// Vertices after expansion: Coordinate/CoordinateDouble points (3 numbers each), plus an upper
+  /// bound for each primitive (Box 24, Sphere 400, Cylinder 120, Cone 90). Default 20,000,000
+  /// (the 20k-vertex sample Mira a thousand times; about 1 GB of OGRE XML once converted).
+  uint64_t maxVertices = 20'000'000;
 };
 
 /// Throws InputError (rule "limit") at the outermost USE whose expansion crosses a limit (or at the

@@ -29,14 +29,14 @@ for t in "${targets[@]}"; do
   cp tests/fuzz/seeds/"$h"/* "$seeds"/ 2>/dev/null || true
   cp tests/fuzz-regressions/"$h"/* "$seeds"/ 2>/dev/null || true
   case "$h" in
-    ogre_xml) dict=ogre; find tests -path tests/fuzz -prune -o \( -name "*.skeleton.xml" -o -name "*.mesh.xml" \) -size -64k -print | head -100 | xargs -r cp -t "$seeds" || true ;;
-    pha_parser) dict=pha; find samples tests -path tests/fuzz -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
+    ogre_xml) dict=ogre; find tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o \( -name "*.skeleton.xml" -o -name "*.mesh.xml" \) -size -64k -print | head -100 | xargs -r cp -t "$seeds" || true ;;
+    pha_parser) dict=pha; find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
     pha_link) dict=pha ;;
     *) dict=x3d
        [ -d "$shared/corpus/x3d" ] && find "$shared/corpus/x3d" -name '*.x3d' -size -256k -exec cp -t "$seeds" {} +
-       find samples tests -path tests/fuzz -prune -o -name "*.x3d" -size -256k -print | head -200 | xargs -r cp -t "$seeds" || true ;;
+       find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.x3d" -size -256k -print | head -200 | xargs -r cp -t "$seeds" || true ;;
   esac
-  before=$(ls "$build/findings/$t" | wc -l)
+  before=$(ls "$build/findings/$t" | grep -cv '^slow-unit-' || true)
   echo "== fuzz: $t for ${secs}s ($(ls "$seeds" | wc -l) seeds, dictionary $dict)"
   set +e
   "$build/tests/fuzz/$t" -max_total_time="$secs" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
@@ -46,7 +46,8 @@ for t in "${targets[@]}"; do
   set -e
   grep -E "^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss_mb|stat::new_units_added)" "$build/findings/$t.log" || true
   grep -E "cov: [0-9]+" "$build/findings/$t.log" | tail -n 1 | sed -E 's/.*(cov: [0-9]+ ft: [0-9]+ corp: [^ ]+).*/final \1/'
-  after=$(ls "$build/findings/$t" | wc -l)
+  # crash-, leak-, timeout- and oom- inputs are findings; libFuzzer's slow-unit- reports are not
+  after=$(ls "$build/findings/$t" | grep -cv '^slow-unit-' || true)
   if [ "$rc" -ne 0 ] || [ "$after" -gt "$before" ]; then
     found=1
     echo "fuzz: $t FOUND A PROBLEM (exit $rc); see $build/findings/$t.log and $build/findings/$t/"

@@ -153,3 +153,39 @@ TEST(X3dWorstCase, ManyJointsAndRoutesCostLinearTime) {
   EXPECT_LT(validateGrowth, kLinearGrowthBound);
   std::printf("growth n -> 8n: convert %.1f, validate %.1f\n", convertGrowth, validateGrowth);
 }
+
+TEST(X3dWorstCase, PrimitivesCountAsTheVerticesTheyBecome) {
+  // 3 Spheres (400 each, an upper bound of the 325 they tessellate to), USEd 4 times: 4,800.
+  const std::string text = humanoid("<Group DEF=\"S\"><Shape><Sphere/></Shape><Shape><Sphere/></Shape><Shape><Sphere/></Shape></Group>"
+                                    "<Group USE=\"S\"/><Group USE=\"S\"/><Group USE=\"S\"/>");
+  x3d::LoadOptions lo;
+  lo.expansion.maxVertices = 4800;
+  EXPECT_NO_THROW(x3d::Scene::loadMemory(text, "s.x3d", lo));
+  lo.expansion.maxVertices = 4799;
+  try {
+    x3d::Scene::loadMemory(text, "s.x3d", lo);
+    FAIL() << "4,800 vertices passed a limit of 4,799";
+  } catch (const InputError& e) {
+    // the first USE alone repeats 1,200: not over the limit, so the scene is named
+    EXPECT_NE(std::string(e.what()).find("the scene has 4800 vertices"), std::string::npos) << e.what();
+  }
+}
+
+TEST(X3dWorstCase, AHugeRotationAngleAddsAHandfulOfKeys) {
+  // keyValue angle 10^12 rad between two keys of a 10^9 s clip: X3D interpolates along the shortest
+  // path between the two orientations (at most pi), so resampling at 0.1 rad steps adds at most
+  // ceil(pi / 0.1) = 32 keys, not 10^13.
+  TempDir dir;
+  const std::string path = dir.path() + "/angle.x3d";
+  writeText(path, humanoid("<Shape><Box/></Shape>", "<HAnimJoint DEF=\"hanim_l_hip\" name=\"l_hip\" center=\"0.1 0.9 0\"/>",
+                           "<HAnimJoint USE=\"hanim_l_hip\" containerField=\"joints\"/>",
+                           "<TimeSensor DEF=\"T\" cycleInterval=\"1e9\"/>\n"
+                           "<OrientationInterpolator DEF=\"R\" key=\"0 1\" keyValue=\"0 1 0 0 0 1 0 1e12\"/>\n"
+                           "<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R\" toField=\"set_fraction\"/>\n"
+                           "<ROUTE fromNode=\"R\" fromField=\"value_changed\" toNode=\"hanim_l_hip\" toField=\"set_rotation\"/>\n"));
+  Diagnostics d;
+  const x3d::Conversion c = x3d::convertX3d(path, {}, d);
+  ASSERT_EQ(c.summary.clips.size(), 1u) << d.format();
+  EXPECT_GE(c.summary.clips[0].keys, 2u);
+  EXPECT_LE(c.summary.clips[0].keys, 2u + 32u);
+}

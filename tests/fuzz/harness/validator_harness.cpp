@@ -10,6 +10,8 @@ void validator(std::string_view bytes) {
   lo.limits.maxFileBytes = 1 << 20;
   lo.loadInlines = false;
   lo.resolveExternProtos = false;
+  lo.expansion.maxNodes = 100'000;  // robustness, not capacity (see x3d_convert_harness.cpp)
+  lo.expansion.maxVertices = 500'000;
   try {
     const auto scene = x3d::Scene::loadMemory(bytes, "fuzz.x3d", lo);
     const validate::FileReport r = validate::validateScene(*scene);

@@ -34,6 +34,10 @@ void x3dConvert(std::string_view bytes) {
   x3d::ConvertOptions options;
   options.load.limits.maxFileBytes = 1 << 20;
   options.load.loadInlines = false;  // an Inline of input.x3d itself would only repeat the work
+  // Robustness, not capacity: small expansion limits keep every run well under the 10 s timeout
+  // (the defaults allow ~1M boxes, several seconds under ASan).
+  options.load.expansion.maxNodes = 100'000;
+  options.load.expansion.maxVertices = 500'000;
   Diagnostics diags;
   try {
     const x3d::Conversion c = x3d::convertX3d(path, options, diags);
