@@ -203,8 +203,9 @@ TEST(X3d2OgreCli, StylesheetsCannotWriteFilesOrReadOutside) {
   writeText(dir.file("xsl/skeleton.xsl"), rd);
   RunResult r2 = run({kTool, dir.file("fig.x3d"), "-o", dir.file("o2"), "--xslt-dir", dir.file("xsl")});
   EXPECT_EQ(r2.exitCode, 1) << r2.err;
-  if (fileExists(dir.file("o2/fig.skeleton.xml")))
+  if (fileExists(dir.file("o2/fig.skeleton.xml"))) {
     EXPECT_EQ(readText(dir.file("o2/fig.skeleton.xml")).find("s3cret"), std::string::npos);
+  }
 }
 
 // Bad input: a clear diagnostic with file:line:col and a rule, exit 1 (2 for unreadable), no output.

@@ -61,8 +61,12 @@ TEST_P(Corpus, ConvertsAndOgreAgreesWithTheIndependentEvaluator) {
   std::string log;
   ASSERT_EQ(ogreXmlConvert(sk, dir.file(std::string(c.file) + ".skeleton"), &log), 0) << log;
   const bool hasMesh = fileExists(me);
-  if (hasMesh) ASSERT_EQ(ogreXmlConvert(me, dir.file(std::string(c.file) + ".mesh"), &log), 0) << log;
-  if (c.skinned) ASSERT_TRUE(hasMesh);
+  if (hasMesh) {
+    ASSERT_EQ(ogreXmlConvert(me, dir.file(std::string(c.file) + ".mesh"), &log), 0) << log;
+  }
+  if (c.skinned) {
+    ASSERT_TRUE(hasMesh);
+  }
 
   X3dEvaluator x3d(input);
   // The humanoid's height: the extent of its joints and skin; files whose joints do not span the
