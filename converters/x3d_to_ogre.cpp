@@ -167,6 +167,31 @@ struct BuiltSkeleton {
   bool skinBind = false;                 // bind = the skin's binding pose (BASIC), not the default pose
 };
 
+bool finite(const Transform& t) {
+  const float v[] = {t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y,
+                     t.rotation.z,    t.rotation.w,    t.scale.x,       t.scale.y,    t.scale.z};
+  for (float x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+/// Numbers that fit 32-bit floats one by one can still overflow once composed (a humanoid scale
+/// of 1e30 times a centre of 1e10): refuse them at the humanoid, before the stylesheets, instead
+/// of letting the stylesheet's output fail the reader (hostile-input table, issue 9).
+void requireFinite(const Skeleton& sk, const std::vector<Clip>& clips, const Place& hp) {
+  for (const Bone& b : sk.bones)
+    if (!finite(b.bind))
+      throw InputError(hp.file, hp.line, hp.column,
+                       "the bind pose of bone '" + b.name + "' overflows 32-bit floats (numbers too large)", "x3d.number");
+  for (const Clip& c : clips)
+    for (const Track& t : c.tracks)
+      for (const Key& k : t.keys)
+        if (!finite(k.pose) || !std::isfinite(k.time))
+          throw InputError(hp.file, hp.line, hp.column,
+                           "clip '" + c.name + "', bone '" + t.bone + "' overflows 32-bit floats (numbers too large)",
+                           "x3d.number");
+}
+
 bool hasSkin(const Humanoid& h) {
   if (!h.skinCoord) return false;
   for (const HumanoidJoint& j : h.joints)
@@ -556,6 +581,11 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
     diags.note(hp.file, hp.line, hp.column, "no animation reaches this humanoid's joints; the skeleton has no clips",
                "clip.none");
 
+  requireFinite(b.skeleton, clips, hp);
+  for (const Clip& c : clips)
+    if (!std::isfinite(c.length))
+      throw InputError(hp.file, hp.line, hp.column, "clip '" + c.name + "' has a length that overflows 32-bit floats",
+                       "x3d.number");
   const std::string xsltDir = opt.xsltDir.empty() ? defaultXsltDir() : opt.xsltDir;
   {
     const std::string skeletonXsl = xsltDir + "/skeleton.xsl";
