@@ -20,6 +20,15 @@ const std::string& inputPath() {
     if (!::mkdtemp(dir.data())) throw std::runtime_error("mkdtemp failed");
     return dir + "/input.x3d";
   }();
+  static const bool cleanup = [] {
+    // leave nothing behind in TMPDIR when the fuzzer or the replay test exits normally
+    std::atexit([] {
+      ::unlink(path.c_str());
+      ::rmdir(path.substr(0, path.rfind('/')).c_str());
+    });
+    return true;
+  }();
+  (void)cleanup;
   return path;
 }
 
