@@ -110,7 +110,8 @@ std::string baseNameOf(const std::string& path) {
 
 /// Material properties of a Shape's Appearance (X3D defaults; no Material = unlit white).
 /// `textureFile` receives the image file's path when the texture is usable (for the glTF output).
-Material materialOf(const Node* shape, Diagnostics& d, bool& textured, std::set<const Node*>& warnedTextures,
+Material materialOf(const Node* shape, const std::string& confineTo, Diagnostics& d, bool& textured,
+                    std::set<const Node*>& warnedTextures,
                     std::string& textureFile) {
   Material m;
   textured = false;
@@ -142,6 +143,16 @@ Material materialOf(const Node* shape, Diagnostics& d, bool& textured, std::set<
         if (u.find("://") != std::string::npos) continue;
         const std::string p = u[0] == '/' ? u : dirOf(tex->place.file) + "/" + u;
         if (fileExists(p)) {
+          // nothing outside the input's folder is read (issue 9), symlinks included
+          const std::string root = confineTo.empty() ? dirOf(tex->place.file) : confineTo;
+          if (!insideFolder(p, root)) {
+            if (warnedTextures.insert(tex).second)
+              d.warning(tex->place.file, tex->place.line, tex->place.column,
+                        "ImageTexture '" + u + "' lies outside the input's folder '" + root + "'; no texture unit",
+                        "x3d.path")
+                  .node = tex->def;
+            continue;
+          }
           found = p;
           break;
         }
@@ -332,7 +343,7 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const s
     if (!geom) continue;
     bool textured = false;
     std::string textureFile;
-    Material mat = materialOf(s.shape, d, textured, warnedTextures, textureFile);
+    Material mat = materialOf(s.shape, opt.load.confineTo, d, textured, warnedTextures, textureFile);
     if (!textureFile.empty()) out.textureFiles.emplace(mat.texture, textureFile);
     TriangleMesh tm;
     if (!triangulate(*geom, textured, opt, tm, d)) {

@@ -5,7 +5,9 @@
 #include <sys/stat.h>
 #include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <cstring>
 #include <functional>
@@ -279,6 +281,18 @@ std::string dirOf(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
 }
 
+}  // namespace
+
+bool insideFolder(const std::string& path, const std::string& folder) {
+  char a[PATH_MAX], b[PATH_MAX];
+  if (!::realpath(path.c_str(), a) || !::realpath(folder.c_str(), b)) return false;
+  const std::string file(a), dir(b);
+  if (dir == "/") return true;
+  return file.size() > dir.size() && file.compare(0, dir.size(), dir) == 0 && file[dir.size()] == '/';
+}
+
+namespace {
+
 bool isRegularFile(const std::string& path) {
   struct stat st {};
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
@@ -349,6 +363,7 @@ class SceneLoader {
   SceneLoader& operator=(const SceneLoader&) = delete;
 
   void loadMain(XmlDocument doc, const std::string& name) {
+    confineTo_ = opt_.confineTo.empty() ? dirOf(name) : opt_.confineTo;
     s_.file_ = name;
     s_.document = std::move(doc);
     const xmlNode* x3d = s_.document.root();
@@ -384,6 +399,7 @@ class SceneLoader {
  private:
   Scene& s_;
   LoadOptions opt_;
+  std::string confineTo_;  // Inline/ExternProto files must lie inside it (LoadOptions::confineTo)
   int nextScope_ = 1;
   std::vector<std::unique_ptr<std::map<std::string, Node*>>> scopeDefs_;
   std::vector<std::shared_ptr<ProtoMap>> protoMaps_;  // every ProtoMap made, emptied on destruction
@@ -553,6 +569,13 @@ class SceneLoader {
       if (!endsWith(*path, ".x3d") && !endsWith(*path, ".xml")) continue;  // ClassicVRML is not read (yet)
       if (!isRegularFile(*path)) {
         tried.push_back(*path);
+        continue;
+      }
+      if (!insideFolder(*path, confineTo_)) {
+        warn(d.place,
+             "ExternProtoDeclare '" + d.name + "': '" + *path + "' lies outside the input's folder '" + confineTo_ +
+                 "'; not read",
+             "x3d.path");
         continue;
       }
       const XmlDocument* doc = nullptr;
@@ -737,6 +760,11 @@ class SceneLoader {
       if (!path) continue;
       if (firstLocal.empty()) firstLocal = *path;
       if (!isRegularFile(*path)) continue;
+      if (!insideFolder(*path, confineTo_)) {
+        warn(n->place, "Inline '" + *path + "' lies outside the input's folder '" + confineTo_ + "'; not loaded",
+             "x3d.path");
+        return;
+      }
       if (!endsWith(*path, ".x3d") && !endsWith(*path, ".xml")) {
         warn(n->place, "Inline '" + *path + "' is not in the XML encoding (only .x3d is read); not loaded",
              "x3d.inline");

@@ -97,7 +97,13 @@ struct LoadOptions {
   int maxInlineDepth = 8;
   /// Refuse scenes whose DEF/USE expansion is too large (x3d_scene_limits.h), before anything walks it.
   ExpansionLimits expansion;
+  /// Inline and ExternProto files must lie inside this folder once symlinks are resolved
+  /// (issue 9); others are a warning "x3d.path" and are not read. "" = the main file's folder.
+  std::string confineTo;
 };
+
+/// True when `path` exists and, symlinks resolved, lies inside `folder` (also resolved).
+bool insideFolder(const std::string& path, const std::string& folder);
 
 /// A loaded scene. Owns every node (including those of Inline'd files).
 class Scene {

@@ -628,7 +628,10 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
       frames.jointChildFrame.push_back(matrixOf(b.bindModel[i]) *
                                        glm::translate(glm::dmat4(1.0), -h.joints[i].pose.center));
     frames.rootBone = 0;
-    MeshBuild mb = buildHumanoidMesh(h, frames, out.baseName, opt, diags);
+    ConvertOptions meshOpt = opt;  // textures are confined like Inlines: to the input's folder by default
+    if (meshOpt.load.confineTo.empty())
+      meshOpt.load.confineTo = path.find('/') == std::string::npos ? "." : path.substr(0, std::max<size_t>(1, path.rfind('/')));
+    MeshBuild mb = buildHumanoidMesh(h, frames, out.baseName, meshOpt, diags);
     mb.mesh.skeletonLink = out.baseName + ".skeleton";
     if (mb.mesh.submeshes.empty()) {
       // OgreXMLConverter rejects a mesh without submeshes, so none is written.

@@ -30,7 +30,7 @@ struct ConvertOptions {
   bool clipsOnly = false;      ///< skeleton + animations only (no mesh, no materials)
   bool keepNames = false;      ///< keep H-Anim 1.x joint names instead of mapping them to 2.0 names
   std::string xsltDir;         ///< folder with skeleton.xsl and mesh.xsl ("" = the installed default)
-  LoadOptions load;            ///< scene loading limits
+  LoadOptions load;            ///< scene loading limits; load.confineTo also bounds texture files
   int primitiveSegments = 24;  ///< divisions around Sphere/Cylinder/Cone (>= 3)
   /// Largest rotation between successive keys of a track, radians (> 0). Longer steps get extra
   /// keys sampled with X3D's slerp, so OGRE's default nlerp plays within ~2e-6 rad of X3D.

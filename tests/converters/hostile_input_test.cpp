@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <string>
 #include <vector>
 
@@ -129,4 +132,49 @@ TEST(HostileInput, NanInfAndHugeNumbersInEveryFieldKind) {
     expectRefused("key", animated("cycleInterval=\"1\"", "key=\"0 " + b + "\" keyValue=\"1 0 0 0 1 0 0 1\""), "[x3d.number]");
     expectRefused("keyvalue", animated("cycleInterval=\"1\"", "key=\"0 1\" keyValue=\"1 0 0 0 1 0 0 " + b + "\""), "[x3d.number]");
   }
+}
+
+TEST(HostileInput, NothingOutsideTheInputsFolderIsRead) {
+  // Inline url="../../...", an absolute ExternProto URL, a texture through "..", and a symlink in
+  // the input's folder that points outside it: each is a warning [x3d.path] and is not read.
+  TempDir dir;
+  const std::string in = dir.file("in"), out = dir.file("outside");
+  ::mkdir(in.c_str(), 0755);
+  ::mkdir(out.c_str(), 0755);
+  const std::string part = "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene><Shape DEF=\"Secret\"><Box/></Shape></Scene></X3D>\n";
+  writeText(out + "/part.x3d", part);
+  writeText(out + "/proto.x3d",
+            "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\"><Scene><ProtoDeclare name=\"J\"><ProtoBody><Group/></ProtoBody>"
+            "</ProtoDeclare></Scene></X3D>\n");
+  writeText(out + "/skin.png", "not really a png");
+  ASSERT_EQ(::symlink((out + "/part.x3d").c_str(), (in + "/link.x3d").c_str()), 0);
+  const std::string text =
+      "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n"
+      "<ExternProtoDeclare name=\"J\" url='\"" + out + "/proto.x3d#J\"'/>\n"
+      "<Inline url='\"../outside/part.x3d\"'/>\n<Inline url='\"link.x3d\"'/>\n<ProtoInstance name=\"J\"/>\n"
+      "<HAnimHumanoid name=\"h\" version=\"2.0\">\n"
+      "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" containerField=\"skeleton\">\n"
+      "<HAnimSegment name=\"sacrum\"><Shape><Appearance><Material/><ImageTexture url='\"../outside/skin.png\"'/></Appearance>"
+      "<IndexedFaceSet coordIndex=\"0 1 2 -1\"><Coordinate point=\"0 1 0 1 1 0 0 2 0\"/></IndexedFaceSet></Shape></HAnimSegment>\n"
+      "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
+  writeText(in + "/fig.x3d", text);
+  const RunResult r = run({kTool, in + "/fig.x3d", "-o", dir.file("o")});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("fig.x3d:3:1: warning: ExternProtoDeclare 'J': '" + out + "/proto.x3d' lies outside"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fig.x3d:4:1: warning: Inline '" + in + "/../outside/part.x3d' lies outside"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fig.x3d:5:1: warning: Inline '" + in + "/link.x3d' lies outside"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ImageTexture '../outside/skin.png' lies outside the input's folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Secret"), std::string::npos);
+  EXPECT_EQ(readText(dir.file("o/fig.material")).find("texture "), std::string::npos);  // no texture unit
+  // Inside the folder the same Inline is read.
+  writeText(in + "/sub.x3d", part);
+  const auto scene = x3d::Scene::load(in + "/fig.x3d");
+  x3d::LoadOptions wide;
+  wide.confineTo = dir.path();  // the caller may widen the sandbox
+  const auto wider = x3d::Scene::load(in + "/fig.x3d", wide);
+  size_t inlinedNarrow = 0, inlinedWide = 0;
+  for (const x3d::Node* n : scene->allNodes()) inlinedNarrow += n->def == "Secret";
+  for (const x3d::Node* n : wider->allNodes()) inlinedWide += n->def == "Secret";
+  EXPECT_EQ(inlinedNarrow, 0u);
+  EXPECT_EQ(inlinedWide, 2u);  // ../outside/part.x3d and the symlink to it
 }
