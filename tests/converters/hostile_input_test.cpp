@@ -46,6 +46,16 @@ std::string figure(const std::string& attrs, const std::string& tail = "") {
          tail + "</Scene></X3D>\n";
 }
 
+// A one-joint humanoid whose segment is one IndexedFaceSet over 3 points with this coordIndex.
+std::string oneFaceSet(const std::string& coordIndex) {
+  return "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n<HAnimHumanoid name=\"h\" version=\"2.0\">\n"
+         "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" containerField=\"skeleton\">\n"
+         "<HAnimSegment name=\"sacrum\"><Shape><IndexedFaceSet coordIndex=\"" +
+         coordIndex +
+         "\"><Coordinate point=\"0 1 0 1 1 0 0 2 0\"/></IndexedFaceSet></Shape></HAnimSegment>\n"
+         "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
+}
+
 std::string animated(const std::string& sensor, const std::string& interpolator) {
   return figure("center=\"0.1 0.9 0\"", "<TimeSensor DEF=\"T\" " + sensor + "/>\n<OrientationInterpolator DEF=\"R\" " + interpolator +
                                             "/>\n<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R\" toField=\"set_fraction\"/>\n"
@@ -90,13 +100,7 @@ TEST(HostileInput, TenMillionIndicesAreRefusedByLibxml2sAttributeLimit) {
   index.reserve(10'000'000 * 2 + 16);
   for (int i = 0; i < 2'500'000; ++i) index += "0 1 2 -1 ";
   index += "0 1 3 -1";
-  const std::string text =
-      "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n<HAnimHumanoid name=\"h\" version=\"2.0\">\n"
-      "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" containerField=\"skeleton\">\n"
-      "<HAnimSegment name=\"sacrum\"><Shape><IndexedFaceSet coordIndex=\"" +
-      index +
-      "\"><Coordinate point=\"0 1 0 1 1 0 0 2 0\"/></IndexedFaceSet></Shape></HAnimSegment>\n"
-      "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
+  const std::string text = oneFaceSet(index);
   expectRefused("indices", text, "AttValue length too long [xml]");
 }
 
@@ -104,13 +108,7 @@ TEST(HostileInput, TwoMillionIndicesWithTheLastOneOutOfRange) {
   std::string index;
   for (int i = 0; i < 500'000; ++i) index += "0 1 2 -1 ";
   index += "0 1 3 -1";
-  const std::string text =
-      "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n<HAnimHumanoid name=\"h\" version=\"2.0\">\n"
-      "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" containerField=\"skeleton\">\n"
-      "<HAnimSegment name=\"sacrum\"><Shape><IndexedFaceSet coordIndex=\"" +
-      index +
-      "\"><Coordinate point=\"0 1 0 1 1 0 0 2 0\"/></IndexedFaceSet></Shape></HAnimSegment>\n"
-      "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
+  const std::string text = oneFaceSet(index);
   expectRefused("indices2m", text, "[x3d.geometry.index]");
 }
 
