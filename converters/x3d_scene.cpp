@@ -276,12 +276,13 @@ std::string defaultContainerField(std::string_view type) {
   return it == table.end() ? "children" : it->second;
 }
 
+}  // namespace
+
 std::string dirOf(const std::string& path) {
   const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? std::string("/") : path.substr(0, slash);
 }
-
-}  // namespace
 
 bool insideFolder(const std::string& path, const std::string& folder) {
   char a[PATH_MAX], b[PATH_MAX];

@@ -102,6 +102,9 @@ struct LoadOptions {
   std::string confineTo;
 };
 
+/// The folder part of a path: "a/b.x3d" -> "a", "b.x3d" -> ".", "/b.x3d" -> "/".
+std::string dirOf(const std::string& path);
+
 /// True when `path` exists and, symlinks resolved, lies inside `folder` (also resolved).
 bool insideFolder(const std::string& path, const std::string& folder);
 

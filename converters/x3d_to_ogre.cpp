@@ -629,8 +629,7 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
                                        glm::translate(glm::dmat4(1.0), -h.joints[i].pose.center));
     frames.rootBone = 0;
     ConvertOptions meshOpt = opt;  // textures are confined like Inlines: to the input's folder by default
-    if (meshOpt.load.confineTo.empty())
-      meshOpt.load.confineTo = path.find('/') == std::string::npos ? "." : path.substr(0, std::max<size_t>(1, path.rfind('/')));
+    if (meshOpt.load.confineTo.empty()) meshOpt.load.confineTo = dirOf(path);
     MeshBuild mb = buildHumanoidMesh(h, frames, out.baseName, meshOpt, diags);
     mb.mesh.skeletonLink = out.baseName + ".skeleton";
     if (mb.mesh.submeshes.empty()) {

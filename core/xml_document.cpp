@@ -181,19 +181,22 @@ XmlDocument XmlDocument::parseMemory(std::string_view text, const std::string& n
   return d;
 }
 
-XmlDocument XmlDocument::parseFile(const std::string& path, const XmlLimits& limits) {
+std::string readInputFile(const std::string& path, uint64_t maxBytes) {
   struct stat st {};
-  if (stat(path.c_str(), &st) != 0)
-    throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
+  if (stat(path.c_str(), &st) != 0) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
   if (!S_ISREG(st.st_mode)) throw InputError(path, 0, 0, "not a regular file", "io");
-  if (uint64_t(st.st_size) > limits.maxFileBytes)
-    throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes",
-                     "limit");
+  const std::string tooLarge = "file is larger than the limit of " + std::to_string(maxBytes) + " bytes";
+  if (uint64_t(st.st_size) > maxBytes) throw InputError(path, 0, 0, tooLarge, "limit");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(path, 0, 0, "read error", "io");
-  return parseMemory(text, path, limits);
+  if (uint64_t(text.size()) > maxBytes) throw InputError(path, 0, 0, tooLarge, "limit");  // grew since stat
+  return text;
+}
+
+XmlDocument XmlDocument::parseFile(const std::string& path, const XmlLimits& limits) {
+  return parseMemory(readInputFile(path, limits.maxFileBytes), path, limits);
 }
 
 int XmlDocument::columnOf(const xmlNode* n) const {

@@ -23,6 +23,10 @@ struct XmlLimits {
   uint64_t maxElements = 20'000'000;     ///< element count
 };
 
+/// The whole of an input file. Throws InputError at (path, 0, 0): rule "io" when it cannot be
+/// read or is not a regular file, "limit" when it is larger than `maxBytes`.
+std::string readInputFile(const std::string& path, uint64_t maxBytes);
+
 /// A parsed document; frees itself.
 class XmlDocument {
  public:

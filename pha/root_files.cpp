@@ -1,6 +1,7 @@
 #include "pha/root_files.h"
 
 #include "core/diagnostics.h"
+#include "core/xml_document.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,8 +9,6 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 namespace hanim::pha {
@@ -34,20 +33,7 @@ class DiskFiles final : public RootFiles {
     return kind(path) == Kind::File && ::access(path.c_str(), R_OK) == 0;
   }
   std::string read(const std::string& path, uint64_t maxBytes) const override {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0)
-      throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
-    if (!S_ISREG(st.st_mode)) throw InputError(path, 0, 0, "not a regular file", "io");
-    if (uint64_t(st.st_size) > maxBytes)
-      throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw InputError(path, 0, 0, "read error", "io");
-    // The file may have grown between stat and read.
-    if (uint64_t(text.size()) > maxBytes)
-      throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
-    return text;
+    return readInputFile(path, maxBytes);
   }
 };
 
