@@ -252,7 +252,9 @@ TEST_P(GltfOutput, ValidAndPosesLikeOgre) {
       }
     }
   }
-  if (!m.animations.empty()) EXPECT_GT(channels, 0u);
+  if (!m.animations.empty()) {
+    EXPECT_GT(channels, 0u);
+  }
   compare(-1, "bind", 0);
   for (size_t a = 0; a < m.animations.size(); ++a) {
     const tinygltf::Animation& an = m.animations[a];

@@ -195,7 +195,9 @@ TEST(Analyze, JsonShapeAndPlot) {
        "sys,zlib,struct\nd=open(sys.argv[1],'rb').read()\ni=d.index(b'IDAT')\nn=struct.unpack('>I',d[i-4:i])[0]\n"
        "print(len(zlib.decompress(d[i+4:i+4+n])))",
        dir.file("p.png")});
-  if (r.exitCode == 0) EXPECT_EQ(r.out, std::to_string(300 * (400 * 3 + 1)) + "\n");
+  if (r.exitCode == 0) {
+    EXPECT_EQ(r.out, std::to_string(300 * (400 * 3 + 1)) + "\n");
+  }
 }
 
 }  // namespace
