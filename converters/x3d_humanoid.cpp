@@ -112,6 +112,8 @@ class HumanoidBuilder {
     auto normals = hn.childrenIn("skinNormal");
     if (!normals.empty()) h_.skinNormal = normals.front();
     // A 1.x/VRML-style skinCoord written as an MFVec3f field instead of a node is not supported.
+    readBinding(hn, {"skinBindingCoords", "skinBindingCoord"}, "point", h_.skinBindingCoords);
+    readBinding(hn, {"skinBindingNormals", "skinBindingNormal"}, "vector", h_.skinBindingNormals);
   }
 
  private:
@@ -121,6 +123,22 @@ class HumanoidBuilder {
 
   void warn(const Node& n, const std::string& msg, const std::string& rule) {
     d_.warning(n.place.file, n.place.line, n.place.column, msg, rule).node = n.def;
+  }
+
+  /// The first of `names` the humanoid has as a node (its `valueField`). The 2.0 VRML PROTO's MFVec3f
+  /// form is not read, as skinCoord's is not (that PROTO's skin cannot be converted anyway).
+  void readBinding(const Node& hn, std::initializer_list<const char*> names, const char* valueField,
+                   Humanoid::BindingArray& out) {
+    for (const char* name : names) {
+      const auto nodes = hn.childrenIn(name);
+      if (!nodes.empty()) {
+        out.present = true;
+        out.place = nodes.front()->place;
+        if (const Field* f = nodes.front()->field(valueField)) out.values = parseMFVec3f(*f);
+        if (nodes.size() > 1) warn(*nodes[1], std::string("more than one ") + name + "; the first is used", "hanim.binding");
+        return;
+      }
+    }
   }
 
   void addJoint(const Node& jn, int parent) {

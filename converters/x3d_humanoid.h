@@ -61,6 +61,16 @@ struct Humanoid {
   std::vector<HumanoidSite> sites;
   const Node* skinCoord = nullptr;   ///< Coordinate/CoordinateDouble in `skinCoord`, or nullptr
   const Node* skinNormal = nullptr;  ///< Normal in `skinNormal`, or nullptr
+  /// The skin in the binding pose (H-Anim 2.0 skinBindingCoords/skinBindingNormals, hanim.md §4.4):
+  /// indexed like skinCoord/skinNormal. Read from the X3D 4 SFNode (a Coordinate/Normal) or older
+  /// X_ITE's singular skinBindingCoord/skinBindingNormal. `present` is false when absent; the values
+  /// may still be unusable (count ≠ skinCoord's), which the mesh builder warns about.
+  struct BindingArray {
+    bool present = false;
+    std::vector<glm::dvec3> values;
+    Place place;  ///< the node or field that gave them
+  };
+  BindingArray skinBindingCoords, skinBindingNormals;
   std::vector<const Node*> skin;     ///< nodes in `skin` (Shapes, Groups, Transforms)
   std::vector<const Node*> motions;  ///< HAnimMotion nodes in `motions`
   std::string skeletalConfiguration = "BASIC";

@@ -182,8 +182,18 @@ std::string materialKey(const Material& m) {
   return buf + m.texture;
 }
 
+/// The skin's binding-pose arrays (skinBindingCoords/Normals) that replace skinCoord's points and
+/// skinNormal's vectors in the skin shapes that use those nodes; null members replace nothing.
+struct BindingMesh {
+  const Node* coord = nullptr;
+  const std::vector<glm::dvec3>* points = nullptr;
+  const Node* normal = nullptr;
+  const std::vector<glm::dvec3>* normals = nullptr;
+};
+
 /// Triangulates one geometry node; returns false (with a note) for node types that are not surfaces.
-bool triangulate(const Node& g, bool textured, const ConvertOptions& opt, TriangleMesh& out, Diagnostics& d) {
+bool triangulate(const Node& g, bool textured, const ConvertOptions& opt, const BindingMesh& binding,
+                 TriangleMesh& out, Diagnostics& d) {
   const GeometryPlace where{g.place.file, g.place.line, g.place.column};
   const std::string& t = g.type;
   if (t == "Box") {
@@ -209,9 +219,14 @@ bool triangulate(const Node& g, bool textured, const ConvertOptions& opt, Triang
                      t == "TriangleFanSet";
   if (!known) return false;
   PolygonInput in;
-  in.coords = coordPoints(firstChild(&g, "coord"));
-  if (const Node* n = firstChild(&g, "normal"))
-    if (const Field* f = n->field("vector")) in.normals = parseMFVec3f(*f);
+  const Node* coord = firstChild(&g, "coord");
+  in.coords = binding.points && coord == binding.coord ? *binding.points : coordPoints(coord);
+  if (const Node* n = firstChild(&g, "normal")) {
+    if (binding.normals && n == binding.normal)
+      in.normals = *binding.normals;
+    else if (const Field* f = n->field("vector"))
+      in.normals = parseMFVec3f(*f);
+  }
   if (const Node* tc = firstChild(&g, "texCoord"))
     if (const Field* f = tc->field("point")) in.texCoords = parseMFVec2f(*f);
   if (const Node* c = firstChild(&g, "color"))
@@ -242,6 +257,37 @@ bool triangulate(const Node& g, bool textured, const ConvertOptions& opt, Triang
   return true;
 }
 
+/// skinBindingCoords/Normals (hanim.md §4.4) as X_ITE uses them: the rest mesh of the skin, in the
+/// binding pose, indexed like skinCoord/skinNormal; without skinBindingNormals the skin's normals
+/// stay skinNormal's. Arrays whose size differs from the node they replace are ignored (warning).
+BindingMesh bindingMesh(const Humanoid& h, size_t skinPoints, Diagnostics& d) {
+  BindingMesh b;
+  const auto usable = [&](const Humanoid::BindingArray& a, const char* field, const Node* replaced,
+                          const char* replacedField, size_t count) {
+    if (!a.present) return false;
+    std::string why;
+    if (!replaced)
+      why = std::string("the humanoid has no ") + replacedField;
+    else if (a.values.size() != count)
+      why = std::to_string(a.values.size()) + " values for the " + std::to_string(count) + " of " + replacedField;
+    if (why.empty()) return true;
+    d.warning(a.place.file, a.place.line, a.place.column,
+              std::string(field) + ": " + why + "; ignored, the skin is taken from " + replacedField, "hanim.binding");
+    return false;
+  };
+  if (usable(h.skinBindingCoords, "skinBindingCoords", h.skinCoord, "skinCoord", skinPoints)) {
+    b.coord = h.skinCoord;
+    b.points = &h.skinBindingCoords.values;
+  }
+  const Field* nv = h.skinNormal ? h.skinNormal->field("vector") : nullptr;
+  const size_t normalCount = nv ? parseMFVec3f(*nv).size() : 0;
+  if (usable(h.skinBindingNormals, "skinBindingNormals", h.skinNormal, "skinNormal", normalCount)) {
+    b.normal = h.skinNormal;
+    b.normals = &h.skinBindingNormals.values;
+  }
+  return b;
+}
+
 struct Part {
   Material material;
   std::string nameHint;
@@ -270,6 +316,7 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const s
 
   // Per skinCoord vertex: the joints' weights (hanim.md §5).
   const std::vector<glm::dvec3> skinPoints = coordPoints(h.skinCoord);
+  const BindingMesh binding = bindingMesh(h, skinPoints.size(), d);
   std::vector<std::vector<std::pair<uint16_t, float>>> skinWeights(skinPoints.size());
   for (size_t j = 0; j < h.joints.size(); ++j) {
     const HumanoidJoint& jt = h.joints[j];
@@ -341,7 +388,7 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const s
     Material mat = materialOf(s.shape, opt.load.confineTo, d, textured, warnedTextures, textureFile);
     if (!textureFile.empty()) out.textureFiles.emplace(mat.texture, textureFile);
     TriangleMesh tm;
-    if (!triangulate(*geom, textured, opt, tm, d)) {
+    if (!triangulate(*geom, textured, opt, binding, tm, d)) {
       if (ignoredTypes.insert(geom->type).second)
         d.note(geom->place.file, geom->place.line, geom->place.column,
                geom->type + " is not a surface; not converted (noted once per type)", "mesh.ignored");

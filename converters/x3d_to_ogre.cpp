@@ -297,11 +297,6 @@ BuiltSkeleton buildSkeleton(const Humanoid& h, const std::vector<std::string>& n
   // bind pose, so the bind pose is that binding pose — bone model = H B_j^-1 T(c_j), which is
   // H T(c_j) for BASIC — and every clip carries the file's default pose (docs/x3d2ogre.md).
   b.skinBind = hasSkin(h);
-  for (const char* f : {"skinBindingCoords", "skinBindingNormals", "skinBindingCoord", "skinBindingNormal"})
-    if (b.skinBind && (!h.node->childrenIn(f).empty() || h.node->field(f)))
-      d.warning(hp.file, hp.line, hp.column,
-                std::string(f) + " is not supported: the skin's binding-pose mesh is taken from skinCoord/skinNormal",
-                "hanim.binding");
   const std::vector<Trs> binding = bindingTransforms(h, b.skinBind, d);
   // Identity bindings take the direct formula (T(c - parentCenter)), which keeps BASIC output
   // bytes exactly as they were; the general one goes through model space and rounds differently.

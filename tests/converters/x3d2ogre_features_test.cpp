@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -547,20 +548,63 @@ TEST(X3d2OgreFeatures, OneJointBindingValueAppliesToAll) {
   expectNear(bindPos(r->c.skeleton, "l_hip"), {0.1, 1.4, 0});
 }
 
-// skinBindingCoords (a separate binding-pose mesh) is not supported: a warning says the skin is
-// taken from skinCoord, and the conversion goes on.
-TEST(X3d2OgreFeatures, SkinBindingCoordsIsWarnedAbout) {
-  auto r = convert(doc(R"(<HAnimHumanoid name='t' skeletalConfiguration='LIFTED' jointBindingPositions='0 -0.5 0'>
- <HAnimJoint DEF='R' containerField='skeleton' name='humanoid_root' center='0 1 0' skinCoordIndex='0 1 2' skinCoordWeight='1 1 1'/>
- <HAnimJoint USE='R' containerField='joints'/>
- <Coordinate DEF='SC' containerField='skinCoord' point='0 0 0 1 0 0 0 1 0'/>
- <Coordinate containerField='skinBindingCoords' point='0 0.5 0 1 0.5 0 0 1.5 0'/>
- <Shape containerField='skin'><IndexedFaceSet coordIndex='0 1 2 -1'><Coordinate USE='SC'/></IndexedFaceSet></Shape>
-</HAnimHumanoid>)"));
+// skinBindingCoords/skinBindingNormals (hanim.md §4.4; X_ITE): the skin's rest mesh in the binding
+// pose, indexed like skinCoord, which then holds the default-pose skin. The raised-arm humanoid of
+// JointBindingFieldsGiveTheBindPose with its binding-pose points moved to skinBindingCoords and
+// skinCoord holding the default pose (worked out there: H B v - H): the mesh is H times the binding
+// points, and OGRE's skinning at t = 0 gives the same default pose as before.
+const char* kBoundSkin = R"(<HAnimHumanoid name='t' translation='1 0 0' skeletalConfiguration='RAISED_ARM'
+    jointBindingPositions='0 0 0 -1.2 1.6 0' jointBindingRotations='0 0 1 0 0 0 1 -1.5707963267948966'>
+ <HAnimJoint DEF='R' containerField='skeleton' name='humanoid_root' center='0 1 0'>
+  <HAnimJoint DEF='S' name='l_shoulder' center='0.2 1.4 0' skinCoordIndex='0 1 2' skinCoordWeight='1 1 1'/>
+ </HAnimJoint>
+ <HAnimJoint USE='R' containerField='joints'/><HAnimJoint USE='S' containerField='joints'/>
+ <Coordinate DEF='SC' containerField='skinCoord' point='0.2 1 0 0.3 1 0 0.2 1.1 0'/>
+ <Coordinate containerField='skinBindingCoords' point='BINDING'/>
+ <Normal DEF='SN' containerField='skinNormal' vector='0 0 1 0 0 1 0 0 1'/>
+ <Normal containerField='skinBindingNormals' vector='0 1 0 1 0 0 0 0 -1'/>
+ <Shape containerField='skin'><IndexedFaceSet coordIndex='0 1 2 -1'><Coordinate USE='SC'/><Normal USE='SN'/></IndexedFaceSet></Shape>
+</HAnimHumanoid>
+<TimeSensor DEF='T'/><OrientationInterpolator DEF='O' key='0 1' keyValue='0 0 1 0 0 0 1 1.5707963267948966'/>
+<ROUTE fromNode='T' fromField='fraction_changed' toNode='O' toField='set_fraction'/>
+<ROUTE fromNode='O' fromField='value_changed' toNode='S' toField='rotation'/>)";
+
+std::string boundSkin(const std::string& binding) {
+  std::string s = kBoundSkin;
+  s.replace(s.find("BINDING"), 7, binding);
+  return doc(s);
+}
+
+TEST(X3d2OgreFeatures, SkinBindingCoordsAreTheRestMesh) {
+  auto r = convert(boundSkin("0.6 1.4 0 0.6 1.5 0 0.5 1.4 0"));
+  EXPECT_FALSE(hasRule(r->d, "hanim.binding", Severity::Warning));
+  ASSERT_EQ(r->c.mesh.submeshes.size(), 1u);
+  const SubMesh& sm = r->c.mesh.submeshes[0];
+  const SkeletonFile& f = r->c.skeleton;
+  const Clip* c = clip(f, "T");
+  ASSERT_NE(c, nullptr);
+  const SkinnedVertices at0 =
+      skin(sm.geometry, sm.assignments, f.skeleton.bindModel(), f.skeleton.toModel(samplePose(*c, f.skeleton, 0.0f)));
+  // {rest (H v_binding), skinned at t = 0, binding normal}: vertex k is skin coordinate k
+  const std::vector<std::array<glm::dvec3, 3>> expect{{{{1.6, 1.4, 0}, {1.2, 1.0, 0}, {0, 1, 0}}},
+                                                     {{{1.6, 1.5, 0}, {1.3, 1.0, 0}, {1, 0, 0}}},
+                                                     {{{1.5, 1.4, 0}, {1.2, 1.1, 0}, {0, 0, -1}}}};
+  ASSERT_EQ(sm.geometry.positions.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    expectNear(glm::dvec3(sm.geometry.positions[k]), expect[k][0]);
+    expectNear(glm::dvec3(at0.positions[k]), expect[k][1], 1e-5);
+    expectNear(glm::dvec3(sm.geometry.normals[k]), expect[k][2]);
+  }
+}
+
+// A skinBindingCoords whose size is not skinCoord's is ignored with a warning; the mesh is skinCoord.
+TEST(X3d2OgreFeatures, SkinBindingCoordsOfTheWrongSizeAreIgnored) {
+  auto r = convert(boundSkin("0.6 1.4 0 0.6 1.5 0"));
   bool warned = false;
   for (const auto& i : r->d.items)
-    warned |= i.rule == "hanim.binding" && i.message.find("skinBindingCoords is not supported") != std::string::npos;
+    warned |= i.rule == "hanim.binding" && i.message.find("skinBindingCoords: 2 values for the 3 of skinCoord") == 0;
   EXPECT_TRUE(warned);
-  EXPECT_EQ(r->c.mesh.submeshes.size(), 1u);
-  expectNear(bindPos(r->c.skeleton, "humanoid_root"), {0, 1.5, 0});  // B^-1 T(c) = T(0, 1.5, 0)
+  ASSERT_EQ(r->c.mesh.submeshes.size(), 1u);
+  expectNear(glm::dvec3(r->c.mesh.submeshes[0].geometry.positions[1]), {1.3, 1, 0});  // H (0.3, 1, 0)
+  expectNear(glm::dvec3(r->c.mesh.submeshes[0].geometry.normals[1]), {1, 0, 0});  // the normals still apply
 }
