@@ -1,4 +1,5 @@
 #include "viewer/figure.h"
+#include "viewer/vertex_lighting.h"
 
 #include "viewer/gpu_skinning.h"
 
@@ -256,6 +257,12 @@ std::string Figure::useGpuSkinning(int maxVertexUniformComponents) {
   mode_ = SkinningMode::Gpu;
   skin();
   return {};
+}
+
+size_t Figure::useVertexLighting(int lights) {
+  size_t lit = 0;
+  for (const auto& a : actors_) lit += hanim::viewer::useVertexLighting(a, lights);
+  return lit;
 }
 
 std::vector<SkinnedMapper*> Figure::mappers() const {

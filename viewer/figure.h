@@ -54,6 +54,10 @@ class Figure {
   /// figure keeps CPU skinning). Call before the first render; there is no way back.
   std::string useGpuSkinning(int maxVertexUniformComponents);
   SkinningMode skinning() const { return mode_; }
+  /// Lights the submeshes per vertex (vertex_lighting.h) for a renderer with `lights` directional
+  /// lights; submeshes that cannot be (two-sided, unlit) keep VTK's per-fragment lighting. Call
+  /// before the first render. Returns how many submeshes are lit per vertex.
+  size_t useVertexLighting(int lights);
   /// Vertices that had more than 4 bone influences in the file; their 4 largest were kept and
   /// renormalised (as OGRE does when it loads a mesh) for both skinning paths.
   size_t verticesOverFourInfluences() const { return overFour_; }

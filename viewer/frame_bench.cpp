@@ -54,8 +54,9 @@ std::string formatBench(const BenchStats& s, Viewer& viewer) {
   char head[240];
   std::snprintf(head, sizeof head,
                 "pha-view --bench: %zu figures, %zu vertices in all, %dx%d, MSAA off, %zu frames, skinning: %zu on "
-                "the GPU, %zu on the CPU\n\n",
-                s.figures, s.vertices, s.width, s.height, s.total.size(), gpu, s.figures - gpu);
+                "the GPU, %zu on the CPU; figures lit per %s\n\n",
+                s.figures, s.vertices, s.width, s.height, s.total.size(), gpu, s.figures - gpu,
+                viewer.options().shading == Shading::Vertex ? "vertex" : "fragment");
   std::string out = head;
   if (viewer.maxVertexUniforms() >= 0) {
     char gl[120];

@@ -150,6 +150,7 @@ int run(int argc, char** argv) {
   vo.width = cli.bench && !cli.sizeGiven ? 800 : cli.width;
   vo.height = cli.bench && !cli.sizeGiven ? 600 : cli.height;
   vo.skinning = cli.skinning;
+  vo.shading = cli.shading;
   Viewer viewer(vo);
 
   std::vector<ViewerModel> models;

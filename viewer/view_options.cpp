@@ -114,6 +114,10 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
       const std::string v = value();
       if (v != "cpu" && v != "gpu") throw UsageError("--skinning must be cpu or gpu");
       c.skinning = v == "gpu" ? SkinningMode::Gpu : SkinningMode::Cpu;
+    } else if (a == "--shading") {
+      const std::string v = value();
+      if (v != "vertex" && v != "fragment") throw UsageError("--shading must be vertex or fragment");
+      c.shading = v == "vertex" ? Shading::Vertex : Shading::Fragment;
     } else if (a == "--size") {
       const std::string v = value();
       const size_t x = v.find('x');
@@ -285,6 +289,8 @@ Plays a PHA program (or one clip) on converted humanoids (OGRE .mesh.xml + .skel
   --force               replace existing output files
   --skinning cpu|gpu    skin in the vertex shader (gpu, default; a model that does not fit
                         falls back to cpu with a note) or on the CPU every frame
+  --shading vertex|fragment   light the figures per vertex (default; same look on dense
+                        skins, much faster on software OpenGL) or per pixel (VTK's own)
   --bench [--bench-frames N]   frame time statistics (three figures, 800x600, MSAA off)
   --help, --version
 Keys: B faster, V slower, P pause, Space restart, R backwards, T transitions on/off,

@@ -5,6 +5,7 @@
 #include "core/diagnostics.h"
 #include "viewer/animation_source.h"
 #include "viewer/skinning_mode.h"
+#include "viewer/vertex_lighting.h"
 
 #include <optional>
 #include <stdexcept>
@@ -44,6 +45,7 @@ struct CommandLine {
   bool bench = false;                         ///< --bench
   int benchFrames = 300;                      ///< --bench-frames N
   SkinningMode skinning = SkinningMode::Gpu;  ///< --skinning cpu|gpu (gpu falls back per model)
+  Shading shading = Shading::Vertex;          ///< --shading vertex|fragment
   int width = 1024, height = 768;             ///< --size WxH (window; the bench uses 800x600 unless given)
   bool sizeGiven = false;
   bool help = false, version = false;

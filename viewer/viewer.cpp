@@ -184,6 +184,7 @@ void Viewer::addFigure(std::unique_ptr<Figure> figure) {
     const std::string why = figure->useGpuSkinning(maxVertexUniforms_);
     if (!why.empty()) notes_.push_back(figure->model().meshFile + ": skinned on the CPU: " + why);
   }
+  if (options_.shading == Shading::Vertex) figure->useVertexLighting(renderer_->GetLights()->GetNumberOfItems());
   figure->addTo(renderer_);
   figures_.push_back(std::move(figure));
   placeFigures();

@@ -12,6 +12,7 @@
 #include "viewer/file_watcher.h"
 #include "viewer/playback_clock.h"
 #include "viewer/timeline_strip.h"
+#include "viewer/vertex_lighting.h"
 
 #include <vtkActor.h>
 #include <vtkRenderWindow.h>
@@ -49,6 +50,8 @@ struct ViewerOptions {
   /// Where figures are skinned. Gpu falls back to Cpu, per figure, when the OpenGL limits do not
   /// allow it (see Viewer::notes()).
   SkinningMode skinning = SkinningMode::Gpu;
+  /// How figures are lit (vertex_lighting.h); the ground, grid and overlays are not affected.
+  Shading shading = Shading::Vertex;
 };
 
 /// An RGB image, rows from the top.
@@ -77,6 +80,7 @@ struct FrameTimes {
 class Viewer {
  public:
   explicit Viewer(const ViewerOptions& options);
+  const ViewerOptions& options() const { return options_; }
   ~Viewer();
   Viewer(const Viewer&) = delete;
   Viewer& operator=(const Viewer&) = delete;

@@ -34,15 +34,17 @@ inline std::string writeMannequin(const std::string& dir, glm::vec3 suit = {0.25
   return dir + "/mannequin.mesh.xml";
 }
 
-/// A small off-screen viewer (320x240 unless told) with the given models, skinned on the GPU
-/// unless told.
+/// A small off-screen viewer (320x240 unless told) with the given models, skinned on the GPU and
+/// lit per vertex unless told.
 inline std::unique_ptr<Viewer> smallViewer(const std::vector<std::string>& meshes, int w = 320, int h = 240,
-                                           SkinningMode skinning = SkinningMode::Gpu) {
+                                           SkinningMode skinning = SkinningMode::Gpu,
+                                           Shading shading = Shading::Vertex) {
   ViewerOptions o;
   o.width = w;
   o.height = h;
   o.offscreen = true;
   o.skinning = skinning;
+  o.shading = shading;
   auto v = std::make_unique<Viewer>(o);
   Diagnostics report;
   for (const std::string& m : meshes) v->addFigure(std::make_unique<Figure>(loadModel(m, {}, report), "", report));
