@@ -119,9 +119,9 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
 
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   renderer_->SetViewport(0.0, TimelineStrip::kHeight, 1.0, 1.0);
-  renderer_->GradientBackgroundOn();
-  renderer_->SetBackground(0.93, 0.94, 0.96);  // bottom
-  renderer_->SetBackground2(0.62, 0.7, 0.82);  // top
+  // a plain sky: VTK's gradient background is a full-window fill that cost ~1 ms of the 16 ms
+  // frame budget on llvmpipe (bench/README.md), while a plain colour is a cheap clear
+  renderer_->SetBackground(0.74, 0.8, 0.88);
   // soft lighting with two lights: a warm key light above the camera's left and a weaker camera
   // headlight as fill. (vtkLightKit's four lights cost ~30 % more render time on llvmpipe.)
   renderer_->AutomaticLightCreationOff();
