@@ -39,6 +39,9 @@ TEST(ViewOptions, SkinningDefaultsToGpu) {
   EXPECT_EQ(parse({}).skinning, SkinningMode::Gpu);
   EXPECT_EQ(parse({"--skinning", "cpu"}).skinning, SkinningMode::Cpu);
   EXPECT_EQ(parse({"--skinning", "gpu"}).skinning, SkinningMode::Gpu);
+  EXPECT_EQ(parse({}).shading, Shading::Vertex);
+  EXPECT_EQ(parse({"--shading", "fragment"}).shading, Shading::Fragment);
+  EXPECT_EQ(parse({"--shading", "vertex"}).shading, Shading::Vertex);
 }
 
 TEST(ViewOptions, UsageErrors) {
@@ -53,6 +56,8 @@ TEST(ViewOptions, UsageErrors) {
   EXPECT_THROW(parse({"a.pha", "b.pha"}), UsageError);
   EXPECT_THROW(parse({"--skinning", "shader"}), UsageError);
   EXPECT_THROW(parse({"--skinning"}), UsageError);
+  EXPECT_THROW(parse({"--shading", "phong"}), UsageError);
+  EXPECT_THROW(parse({"--shading"}), UsageError);
 }
 
 TEST(ViewOptions, ConfigAndResourcesWithOptionsWinning) {
