@@ -1,4 +1,5 @@
 #include "viewer/figure.h"
+#include "viewer/triangle_order.h"
 #include "viewer/vertex_lighting.h"
 
 #include "viewer/gpu_skinning.h"
@@ -164,7 +165,10 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
     offsets->SetNumberOfTuples(nt + 1);
     conn->SetNumberOfTuples(nt * 3);
     for (vtkIdType t = 0; t <= nt; ++t) offsets->SetValue(t, 3 * t);
-    for (vtkIdType k = 0; k < nt * 3; ++k) conn->SetValue(k, vtkIdType(sm.indices[size_t(k)]));
+    // drawn in vertex-cache order when that is better: fewer vertices skinned and lit again
+    // (triangle_order.h)
+    const std::vector<uint32_t> drawn = cacheFriendlyIndices(sm.indices, g.vertexCount());
+    for (vtkIdType k = 0; k < nt * 3; ++k) conn->SetValue(k, vtkIdType(drawn[size_t(k)]));
     vtkNew<vtkCellArray> cells;
     cells->SetData(offsets, conn);
     pd->SetPolys(cells);
