@@ -10,7 +10,8 @@ file(GLOB HANIM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(FILTER HANIM_VIEWER_SOURCES EXCLUDE REGEX "_main\\.cpp$")
 if(HANIM_VIEWER_SOURCES)
   add_library(hanim_viewer STATIC ${HANIM_VIEWER_SOURCES})
-  target_link_libraries(hanim_viewer PUBLIC hanim_core ${VTK_LIBRARIES})
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL)  # glFlush (gpu_skinning.cpp): the GLVND library VTK uses
+  target_link_libraries(hanim_viewer PUBLIC hanim_core ${VTK_LIBRARIES} OpenGL::OpenGL)
   if(TARGET hanim_pha)
     target_link_libraries(hanim_viewer PUBLIC hanim_pha)
   endif()

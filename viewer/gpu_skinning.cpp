@@ -1,5 +1,6 @@
 #include "viewer/gpu_skinning.h"
 
+#include <vtk_glew.h>  // glFlush
 #include <vtkActor.h>
 #include <vtkFloatArray.h>
 #include <vtkObjectFactory.h>
@@ -16,6 +17,15 @@
 namespace hanim::viewer {
 
 vtkStandardNewMacro(SkinnedMapper);
+
+void SkinnedMapper::RenderPiece(vtkRenderer* ren, vtkActor* act) {
+  Superclass::RenderPiece(ren, act);
+  // Hand the figure to the rasteriser now: Mesa llvmpipe then rasterises it on its worker threads
+  // while this thread shades and bins the next figure, instead of all figures after the last
+  // (about 1 ms of a three-figure frame on 2 cores, bench/README.md). A hardware driver just
+  // submits its command buffer a little earlier.
+  glFlush();
+}
 
 void SkinnedMapper::setBoundsOverride(const double bounds[6]) {
   std::copy(bounds, bounds + 6, bounds_);
