@@ -17,15 +17,10 @@
 #include "core/mesh.h"
 #include "viewer/clip_source.h"
 #include "viewer/gpu_skinning.h"
-#include "viewer/pha_source.h"
-
-#include <filesystem>
 
 namespace hanim::viewer::test {
 namespace {
 
-using hanim::test::fileExists;
-using hanim::test::run;
 using hanim::test::TempDir;
 
 constexpr int kChannelSlack = 2;
@@ -89,23 +84,14 @@ TEST(GpuSkinning, GpuDrawsWhatCpuDrawsForTheMannequinMidWalk) {
 }
 
 TEST(GpuSkinning, GpuDrawsWhatCpuDrawsForMiraWalking) {
-  const std::string mira = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Mira.x3d";
-  const std::string walks = std::string(HANIM_SOURCE_DIR) + "/samples/programs/Walks.pha";
-  const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
-  if (!fileExists(mira) || !fileExists(walks) || !fileExists(x3d2ogre)) GTEST_SKIP() << "samples or x3d2ogre missing";
-#ifndef HANIM_VIEWER_HAS_PHA
-  GTEST_SKIP() << "viewer built without the pha library";
-#endif
-  requireDisplay();
   TempDir dir;
-  const auto conv = run({x3d2ogre, mira, "-o", dir.path()});
-  ASSERT_EQ(conv.exitCode, 0) << conv.err;
-  const std::string mesh = dir.file("Mira.mesh.xml");
+  const WalkingMira mira = convertMira(dir.path());
+  if (!mira.skip.empty()) GTEST_SKIP() << mira.skip;
+  ASSERT_EQ(mira.error, "");
+  requireDisplay();
   auto make = [&](SkinningMode mode) {
-    auto v = smallViewer({mesh}, 320, 240, mode);
-    v->setSourceFactory([&](const Figure& f, const PlaySettings& s) {
-      return makePhaSource({walks, std::filesystem::path(walks).parent_path().string(), "main"}, f.skeleton(), s);
-    });
+    auto v = smallViewer({mira.mesh}, 320, 240, mode);
+    playProgram(*v, mira.program);
     v->setOverlaysVisible(false);
     v->frameCamera();
     return v;

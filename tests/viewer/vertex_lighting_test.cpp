@@ -10,7 +10,6 @@
 // than 1.
 #include "tests/viewer/viewer_fixture.h"
 
-#include "viewer/pha_source.h"
 #include "viewer/vertex_lighting.h"
 
 #include <vtkActor.h>
@@ -18,13 +17,9 @@
 #include <vtkProperty.h>
 #include <vtkShaderProperty.h>
 
-#include <filesystem>
-
 namespace hanim::viewer::test {
 namespace {
 
-using hanim::test::fileExists;
-using hanim::test::run;
 using hanim::test::TempDir;
 
 struct Comparison {
@@ -82,23 +77,15 @@ TEST(VertexLighting, OnlyCulledLitSurfacesAreLitPerVertex) {
 }
 
 TEST(VertexLighting, MiraWalkingLooksAsVtkLightsHerPerFragment) {
-  const std::string mira = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Mira.x3d";
-  const std::string walks = std::string(HANIM_SOURCE_DIR) + "/samples/programs/Walks.pha";
-  const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
-  if (!fileExists(mira) || !fileExists(walks) || !fileExists(x3d2ogre)) GTEST_SKIP() << "samples or x3d2ogre missing";
-#ifndef HANIM_VIEWER_HAS_PHA
-  GTEST_SKIP() << "viewer built without the pha library";
-#endif
-  requireDisplay();
   TempDir dir;
-  const auto conv = run({x3d2ogre, mira, "-o", dir.path()});
-  ASSERT_EQ(conv.exitCode, 0) << conv.err;
+  const WalkingMira mira = convertMira(dir.path());
+  if (!mira.skip.empty()) GTEST_SKIP() << mira.skip;
+  ASSERT_EQ(mira.error, "");
+  requireDisplay();
   auto make = [&](Shading shading) {
     // the bench's window size: triangles a few pixels wide, as when playing
-    auto v = smallViewer({dir.file("Mira.mesh.xml")}, 800, 600, SkinningMode::Gpu, shading);
-    v->setSourceFactory([&](const Figure& f, const PlaySettings& s) {
-      return makePhaSource({walks, std::filesystem::path(walks).parent_path().string(), "main"}, f.skeleton(), s);
-    });
+    auto v = smallViewer({mira.mesh}, 800, 600, SkinningMode::Gpu, shading);
+    playProgram(*v, mira.program);
     v->setOverlaysVisible(false);
     v->frameCamera();
     return v;

@@ -7,10 +7,12 @@
 #include "viewer/headless_display.h"
 #include "viewer/mannequin.h"
 #include "viewer/model_loader.h"
+#include "viewer/pha_source.h"
 #include "viewer/viewer.h"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 namespace hanim::viewer::test {
@@ -49,6 +51,40 @@ inline std::unique_ptr<Viewer> smallViewer(const std::vector<std::string>& meshe
   Diagnostics report;
   for (const std::string& m : meshes) v->addFigure(std::make_unique<Figure>(loadModel(m, {}, report), "", report));
   return v;
+}
+
+/// The sample humanoid Mira converted by this build's x3d2ogre into `dir`, with the sample walk
+/// program to play on her. `skip` says why the test cannot run here (samples, converter or the
+/// pha library missing); `error` is the converter's complaint when it failed.
+struct WalkingMira {
+  std::string mesh, program, skip, error;
+};
+inline WalkingMira convertMira(const std::string& dir) {
+  WalkingMira m;
+  const std::string mira = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Mira.x3d";
+  const std::string walks = std::string(HANIM_SOURCE_DIR) + "/samples/programs/Walks.pha";
+  const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
+#ifndef HANIM_VIEWER_HAS_PHA
+  m.skip = "viewer built without the pha library";
+#else
+  using hanim::test::fileExists;
+  if (!fileExists(mira) || !fileExists(walks) || !fileExists(x3d2ogre)) {
+    m.skip = "samples or x3d2ogre missing";
+  } else {
+    const auto conv = hanim::test::run({x3d2ogre, mira, "-o", dir});
+    if (conv.exitCode != 0) m.error = conv.err.empty() ? "x3d2ogre failed" : conv.err;
+    m.mesh = dir + "/Mira.mesh.xml";
+    m.program = walks;
+  }
+#endif
+  return m;
+}
+
+/// Every figure of `v` plays `program`'s main procedure (its folder is the PHA root).
+inline void playProgram(Viewer& v, const std::string& program) {
+  v.setSourceFactory([program](const Figure& f, const PlaySettings& s) {
+    return makePhaSource({program, std::filesystem::path(program).parent_path().string(), "main"}, f.skeleton(), s);
+  });
 }
 
 /// Pixels that are not background: the background is a vertical gradient of greys/blues and the
