@@ -279,7 +279,8 @@ BindingMesh bindingMesh(const Humanoid& h, size_t skinPoints, Diagnostics& d) {
     b.coord = h.skinCoord;
     b.points = &h.skinBindingCoords.values;
   }
-  const Field* nv = h.skinNormal ? h.skinNormal->field("vector") : nullptr;
+  // skinNormal is parsed here only to count it, and only when there are binding normals to check
+  const Field* nv = h.skinBindingNormals.present && h.skinNormal ? h.skinNormal->field("vector") : nullptr;
   const size_t normalCount = nv ? parseMFVec3f(*nv).size() : 0;
   if (usable(h.skinBindingNormals, "skinBindingNormals", h.skinNormal, "skinNormal", normalCount)) {
     b.normal = h.skinNormal;

@@ -20,8 +20,8 @@ vtkStandardNewMacro(SkinnedMapper);
 
 void SkinnedMapper::RenderPiece(vtkRenderer* ren, vtkActor* act) {
   Superclass::RenderPiece(ren, act);
-  // Hand the figure to the rasteriser now: Mesa llvmpipe then rasterises it on its worker threads
-  // while this thread shades and bins the next figure, instead of all figures after the last
+  // Hand this submesh to the rasteriser now: Mesa llvmpipe then rasterises it on its worker
+  // threads while this thread shades and bins the next one, instead of everything after the last
   // (about 1 ms of a three-figure frame on 2 cores, bench/README.md). A hardware driver just
   // submits its command buffer a little earlier.
   glFlush();

@@ -51,7 +51,7 @@ class SkinnedMapper : public vtkOpenGLPolyDataMapper {
   /// When the triangle shader program was last rebuilt, for tests.
   vtkMTimeType shaderBuildTime() const { return this->Primitives[PrimitiveTris].ShaderSourceTime.GetMTime(); }
 
-  /// Draws as VTK does, then flushes (the next figure's vertex work overlaps this one's
+  /// Draws as VTK does, then flushes (the next submesh's vertex work overlaps this one's
   /// rasterisation on a software OpenGL).
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
 
