@@ -2,7 +2,7 @@
 // (skeleton, clips, mesh, materials, through the stylesheets and the output checks), against a
 // libxml2 baseline measured in the same run on the same bytes: parsing the input and serialising
 // documents holding exactly the converter's output. Target: conversion <= 3x the baseline.
-#include "converters/x3d_to_ogre.h"
+#include "converters/x3d2ogre/conversion.h"
 #include "core/atomic_file.h"
 
 #include <benchmark/benchmark.h>

@@ -22,7 +22,7 @@
 // - Each clip is one animation of the same name. Per track: a rotation channel always, translation
 //   and scale channels only when some key differs from the bind value (a missing channel keeps the
 //   node's bind TRS, which is what OGRE does). Samplers are LINEAR (slerp for rotations; the
-//   converter's keys are dense enough that OGRE's nlerp and slerp agree, x3d_to_ogre.h). Key values
+//   converter's keys are dense enough that OGRE's nlerp and slerp agree, converters/x3d2ogre/conversion.h). Key values
 //   are the clip's absolute local poses unchanged; quaternions are made sign-continuous (same
 //   rotations). glTF needs strictly increasing key times: a repeated time (a step) is moved forward
 //   by one float ulp.

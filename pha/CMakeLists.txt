@@ -4,9 +4,9 @@ list(FILTER HANIM_PHA_SOURCES EXCLUDE REGEX "_main\\.cpp$")
 if(HANIM_PHA_SOURCES)
   add_library(hanim_pha STATIC ${HANIM_PHA_SOURCES})
   target_link_libraries(hanim_pha PUBLIC hanim_core nlohmann_json::nlohmann_json)
-  if(TARGET hanim_converters)
-    target_link_libraries(hanim_pha PUBLIC hanim_converters)
-    # `.x3d` clip files are converted on the fly (pha/cli.cpp wires converters/x3d_to_ogre.h in).
+  if(TARGET hanim_x3d2ogre)
+    target_link_libraries(hanim_pha PUBLIC hanim_x3d2ogre)
+    # `.x3d` clip files are converted on the fly (pha/cli.cpp wires converters/x3d2ogre/conversion.h in).
     target_compile_definitions(hanim_pha PRIVATE HANIM_PHA_WITH_X3D)
   endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pha_main.cpp)

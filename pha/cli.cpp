@@ -8,7 +8,7 @@
 #include <ostream>
 
 #if defined(HANIM_PHA_WITH_X3D)
-#include "converters/x3d_to_ogre.h"
+#include "converters/x3d2ogre/conversion.h"
 #endif
 
 namespace hanim::pha::cli {

@@ -1,6 +1,6 @@
 // Where the clips of a `load` come from (R4.4): OGRE skeleton XML is read by core; `.x3d` clip
 // files need the X3D converter, which lives in another library, so the loader takes it as a
-// pluggable function set by the program (the `pha` CLI wires converters/x3d_to_ogre.h in when
+// pluggable function set by the program (the `pha` CLI wires converters/x3d2ogre/conversion.h in when
 // that library is built).
 #pragma once
 

@@ -8,7 +8,7 @@
   the skeleton link. Triangulation, vertex splitting, normals and weight selection (at most 4 per
   vertex, summing to 1) were done in C++ before. The long lists (the <vertex>, <face> and
   <vertexboneassignment> elements of submesh @index) are written by C++ in place of the
-  placeholders h:vertices, h:faces and h:bone-assignments (converters/xslt_bulk.h): mapping them
+  placeholders h:vertices, h:faces and h:bone-assignments (converters/x3d2ogre/xslt_bulk.h): mapping them
   node by node made libxslt allocate per vertex attribute (issue 3, speed).
 -->
 <xsl:stylesheet version="1.0"

@@ -7,7 +7,7 @@
   parent names, one animation per clip, one track per animated bone. The maths is C++ (namespace
   urn:hanim:x3d2ogre, prefix h): rotations become unit axis + angle (h:axis-angle); a track's
   keyframe list (one <keyframe> per key, a delta from the bind pose, ogre-xml.md §5.2) is written
-  by C++ in place of the placeholder <h:keyframes clip="C" track="T"/> (converters/xslt_bulk.h),
+  by C++ in place of the placeholder <h:keyframes clip="C" track="T"/> (converters/x3d2ogre/xslt_bulk.h),
   because mapping it node by node made libxslt allocate per keyframe attribute (issue 3, speed). h:delta-translate,
   h:delta-rotate and h:delta-scale remain available for edited copies. Parameter `name`: the
   output base name (unused by default; for users' copies).

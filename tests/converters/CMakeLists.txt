@@ -1,11 +1,6 @@
-file(GLOB CONVERTERS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-if(CONVERTERS_TESTS AND TARGET hanim_converters)
-  hanim_test(converters_tests ${CONVERTERS_TESTS})
-  target_link_libraries(converters_tests PRIVATE hanim_converters)
-  # the CLI tests run the real programs
-  foreach(tool x3d2ogre hanim-validate)
-    if(TARGET ${tool})
-      add_dependencies(converters_tests ${tool})
-    endif()
-  endforeach()
-endif()
+# The converter libraries' tests, one folder per library (x3d/, x3d2ogre/, validator/).
+file(GLOB_RECURSE CONVERTERS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+hanim_test(converters_tests ${CONVERTERS_TESTS})
+target_link_libraries(converters_tests PRIVATE hanim_x3d2ogre hanim_validator)
+# the CLI tests run the real programs
+add_dependencies(converters_tests x3d2ogre hanim-validate)

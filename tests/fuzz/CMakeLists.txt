@@ -2,12 +2,12 @@
 # replays every input under tests/fuzz-regressions/<harness>/ and every seed under
 # tests/fuzz/seeds/<harness>/ through them (fuzz_replay_tests). With -DHANIM_FUZZ=ON (clang) each
 # harness also gets a libFuzzer target <harness>_fuzz; scripts/fuzz.sh builds and runs them.
-if(NOT (TARGET hanim_pha AND TARGET hanim_converters))
+if(NOT (TARGET hanim_pha AND TARGET hanim_x3d2ogre))
   return()
 endif()
 file(GLOB HANIM_FUZZ_HARNESS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
 add_library(hanim_fuzz_harness STATIC ${HANIM_FUZZ_HARNESS})
-target_link_libraries(hanim_fuzz_harness PUBLIC hanim_core hanim_converters hanim_pha)
+target_link_libraries(hanim_fuzz_harness PUBLIC hanim_core hanim_x3d2ogre hanim_validator hanim_pha)
 
 hanim_test(fuzz_replay_tests replay_test.cpp)
 target_link_libraries(fuzz_replay_tests PRIVATE hanim_fuzz_harness)

@@ -2,7 +2,7 @@ file(GLOB SAMPLES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
 if(SAMPLES_TESTS AND TARGET hanim_samples)
   hanim_test(samples_tests ${SAMPLES_TESTS})
   target_link_libraries(samples_tests PRIVATE hanim_samples)
-  foreach(t hanim_converters hanim_pha)
+  foreach(t hanim_x3d2ogre hanim_validator hanim_pha)
     if(TARGET ${t})
       target_link_libraries(samples_tests PRIVATE ${t})
     endif()

@@ -1,5 +1,5 @@
-#include "converters/validator.h"
-#include "converters/x3d_scene.h"
+#include "converters/validator/validator.h"
+#include "converters/x3d/scene.h"
 #include "core/xml_document.h"
 #include "tests/fuzz/harness/harness.h"
 

@@ -1,4 +1,4 @@
-#include "converters/x3d_to_ogre.h"
+#include "converters/x3d2ogre/conversion.h"
 #include "tests/fuzz/harness/harness.h"
 
 #include <unistd.h>

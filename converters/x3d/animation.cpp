@@ -1,0 +1,413 @@
+// TimeSensor -> interpolator -> joint clips (through ROUTEs and IS/connect), and HAnimMotion clips.
+#include "converters/x3d/animation.h"
+
+#include "core/hanim_tables.h"
+#include "core/quaternion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace hanim::x3d {
+
+namespace {
+
+/// `set_rotation`, `rotation_changed` and `rotation` are one inputOutput field (X3D 19775-1 4.4.2.2).
+std::string baseField(std::string f) {
+  if (f.rfind("set_", 0) == 0) f = f.substr(4);
+  if (f.size() > 8 && f.compare(f.size() - 8, 8, "_changed") == 0) f = f.substr(0, f.size() - 8);
+  return f;
+}
+
+struct Endpoint {
+  const Node* node;
+  std::string field;
+  bool operator<(const Endpoint& o) const { return node != o.node ? node < o.node : field < o.field; }
+};
+
+/// The event graph: ROUTEs plus IS/connect links between ProtoBody nodes and their instance.
+class EventGraph {
+ public:
+  explicit EventGraph(const Scene& scene) {
+    for (const Route& r : scene.routes)
+      if (r.from && r.to) add({r.from->resolved(), baseField(r.fromField)}, {r.to->resolved(), baseField(r.toField)});
+    for (const Node* n : scene.allNodes())
+      for (const IsConnect& c : n->connects) {
+        // Events flow out of the body through outputs and in through inputs; the access type is not
+        // needed to follow them, both directions are linked.
+        Endpoint body{n, baseField(c.nodeField)}, inst{c.instance, baseField(c.protoField)};
+        add(body, inst);
+        add(inst, body);
+      }
+  }
+  const std::vector<Endpoint>& next(const Endpoint& e) const {
+    static const std::vector<Endpoint> none;
+    auto it = edges_.find(e);
+    return it == edges_.end() ? none : it->second;
+  }
+
+ private:
+  std::map<Endpoint, std::vector<Endpoint>> edges_;
+  void add(const Endpoint& a, const Endpoint& b) { edges_[a].push_back(b); }
+};
+
+bool isInterpolator(const Node& n) { return n.type == "OrientationInterpolator" || n.type == "PositionInterpolator"; }
+
+void warnAt(Diagnostics& d, const Node& n, const std::string& msg, const std::string& rule) {
+  d.warning(n.place.file, n.place.line, n.place.column, msg, rule).node = n.def;
+}
+
+std::string label(const Node& n) { return n.type + (n.def.empty() ? "" : " '" + n.def + "'"); }
+
+/// Key times (fractions) of an interpolator, checked: non-decreasing, within [0, 1].
+std::vector<double> interpolatorKeys(const Node& interp, size_t& valueCount, size_t keyValueCount, Diagnostics& d) {
+  std::vector<double> keys;
+  if (const Field* f = interp.field("key")) keys = parseMFFloat(*f);
+  if (keys.size() != keyValueCount) {
+    warnAt(d, interp,
+           label(interp) + ": " + std::to_string(keys.size()) + " keys but " + std::to_string(keyValueCount) +
+               " keyValues; the extra entries are ignored",
+           "x3d.interpolator");
+  }
+  valueCount = std::min(keys.size(), keyValueCount);
+  keys.resize(valueCount);
+  bool clamped = false;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (keys[i] < 0.0 || keys[i] > 1.0) clamped = true;
+    keys[i] = std::clamp(keys[i], 0.0, 1.0);
+    if (i > 0 && keys[i] < keys[i - 1]) {
+      warnAt(
+          d, interp,
+          label(interp) + ": keys decrease at index " + std::to_string(i) + "; the key is moved up to its predecessor",
+          "x3d.interpolator");
+      keys[i] = keys[i - 1];
+    }
+  }
+  if (clamped) warnAt(d, interp, label(interp) + ": keys outside [0, 1] are clamped", "x3d.interpolator");
+  return keys;
+}
+
+struct Channel {
+  std::vector<double> times;
+  std::vector<glm::dquat> rotations;
+  std::vector<glm::dvec3> vectors;
+};
+
+Channel readInterpolator(const Node& interp, double cycle, Diagnostics& d) {
+  Channel c;
+  const Field* kv = interp.field("keyValue");
+  if (interp.type == "OrientationInterpolator") {
+    std::vector<glm::dvec4> values = kv ? parseMFRotation(*kv) : std::vector<glm::dvec4>{};
+    size_t n = 0;
+    std::vector<double> keys = interpolatorKeys(interp, n, values.size(), d);
+    bool badAxis = false;
+    for (size_t i = 0; i < n; ++i) {
+      // Checked here rather than by catching quatFromAxisAngle's exception: GCC 12 -O2 was seen to
+      // keep the previous iteration's value in `q` on the throwing path.
+      const glm::dvec3 axis(values[i]);
+      const bool zeroAxis = glm::length(axis) < 1e-12;
+      if (zeroAxis && std::abs(values[i].w) >= 1e-12) badAxis = true;
+      glm::dquat q = zeroAxis ? glm::dquat(1, 0, 0, 0) : quatFromAxisAngle(axis, values[i].w);
+      if (!c.rotations.empty()) q = glm::dot(c.rotations.back(), q) < 0 ? -q : q;  // continuity (R7.8)
+      c.rotations.push_back(q);
+      c.times.push_back(keys[i] * cycle);
+    }
+    if (badAxis)
+      warnAt(d, interp, label(interp) + ": a keyValue has a zero axis and a non-zero angle; taken as no rotation",
+             "x3d.rotation");
+  } else {
+    std::vector<glm::dvec3> values = kv ? parseMFVec3f(*kv) : std::vector<glm::dvec3>{};
+    size_t n = 0;
+    std::vector<double> keys = interpolatorKeys(interp, n, values.size(), d);
+    for (size_t i = 0; i < n; ++i) {
+      c.vectors.push_back(values[i]);
+      c.times.push_back(keys[i] * cycle);
+    }
+  }
+  return c;
+}
+
+double cycleIntervalOf(const Node& ts, Diagnostics& d) {
+  double cycle = 1.0;
+  if (const Field* f = ts.field("cycleInterval")) cycle = parseSFFloat(*f);
+  if (!(cycle > 0.0)) {
+    warnAt(d, ts, label(ts) + ": cycleInterval " + std::to_string(cycle) + " is not positive; 1 s is used",
+           "x3d.timesensor");
+    cycle = 1.0;
+  }
+  return cycle;
+}
+
+// ---- HAnimMotion ------------------------------------------------------------------------------
+
+std::vector<std::string> splitWords(const std::string& s) {
+  std::vector<std::string> out;
+  std::string w;
+  for (char c : s) {
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == '"') {
+      if (!w.empty()) out.push_back(w), w.clear();
+    } else {
+      w += c;
+    }
+  }
+  if (!w.empty()) out.push_back(w);
+  return out;
+}
+
+/// Joint lookup by name: exact, else through the 1.x alias tables on both sides (the motion may
+/// say HumanoidRoot where the skeleton says humanoid_root, or the other way round).
+int jointByName(const Humanoid& h, const std::string& name) {
+  for (size_t i = 0; i < h.joints.size(); ++i)
+    if (h.joints[i].name == name) return int(i);
+  auto want = standardJointName(name);
+  if (!want) return -1;
+  for (size_t i = 0; i < h.joints.size(); ++i)
+    if (standardJointName(h.joints[i].name) == want) return int(i);
+  return -1;
+}
+
+void readMotion(const Node& m, const Humanoid& h, std::vector<X3dClip>& out, Diagnostics& d) {
+  X3dClip clip;
+  clip.source = "HAnimMotion";
+  clip.place = m.place;
+  const Field* nameField = m.field("name");
+  clip.name = nameField && !nameField->value.empty() ? nameField->value : m.def;
+  std::vector<std::string> joints = splitWords(m.field("joints") ? m.field("joints")->value : "");
+  std::vector<std::string> chanWords = splitWords(m.field("channels") ? m.field("channels")->value : "");
+  std::vector<double> values = m.field("values") ? parseMFFloat(*m.field("values")) : std::vector<double>{};
+  double frameDuration = 0.1;
+  if (const Field* f = m.field("frameDuration")) frameDuration = parseSFFloat(*f);
+  if (!(frameDuration > 0)) {
+    warnAt(d, m, "HAnimMotion: frameDuration is not positive; 0.1 s is used", "hanim.motion");
+    frameDuration = 0.1;
+  }
+  if (const Field* f = m.field("enabled"))
+    if (!parseSFBool(*f))
+      d.note(m.place.file, m.place.line, m.place.column,
+             "HAnimMotion '" + clip.name + "' has enabled='false'; converted anyway as a clip", "hanim.motion");
+  // channels: per group a count, then that many channel names.
+  std::vector<std::vector<std::string>> groups;
+  for (size_t i = 0; i < chanWords.size();) {
+    char* end = nullptr;
+    long n = std::strtol(chanWords[i].c_str(), &end, 10);
+    if (*end != '\0' || n < 0 || size_t(n) > chanWords.size() - i - 1) {
+      warnAt(d, m,
+             "HAnimMotion: malformed channels list near word " + std::to_string(i + 1) + " ('" + chanWords[i] + "')",
+             "hanim.motion");
+      return;
+    }
+    groups.emplace_back(chanWords.begin() + long(i) + 1, chanWords.begin() + long(i) + 1 + n);
+    i += size_t(n) + 1;
+  }
+  if (groups.size() != joints.size()) {
+    warnAt(d, m,
+           "HAnimMotion: " + std::to_string(joints.size()) + " joints but " + std::to_string(groups.size()) +
+               " channel groups; the shorter count is used",
+           "hanim.motion");
+  }
+  size_t perFrame = 0;
+  for (auto& g : groups) perFrame += g.size();
+  if (perFrame == 0) return warnAt(d, m, "HAnimMotion: no channels", "hanim.motion");
+  const size_t frames = values.size() / perFrame;
+  if (values.size() % perFrame != 0)
+    warnAt(d, m,
+           "HAnimMotion: " + std::to_string(values.size()) + " values is not a multiple of " +
+               std::to_string(perFrame) + " channels; the partial last frame is ignored",
+           "hanim.motion");
+  if (frames == 0) return warnAt(d, m, "HAnimMotion: no complete frame of values", "hanim.motion");
+  clip.length = frames > 1 ? double(frames - 1) * frameDuration : frameDuration;
+  const double degree = M_PI / 180.0;
+  size_t offset = 0;
+  std::set<std::string> unknown;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const std::vector<std::string>& ch = groups[g];
+    const size_t groupOffset = offset;
+    offset += ch.size();
+    if (g >= joints.size() || joints[g] == "IGNORED") continue;
+    const int j = jointByName(h, joints[g]);
+    if (j < 0) {
+      unknown.insert(joints[g]);
+      continue;
+    }
+    FieldTrack t;
+    t.joint = j;
+    bool hasRot = false, hasPos = false, hasScale = false;
+    for (const std::string& c : ch) {
+      hasRot |= c.find("rotation") != std::string::npos;
+      hasPos |= c.find("position") != std::string::npos;
+      hasScale |= c.find("scale") != std::string::npos;
+    }
+    for (size_t f = 0; f < frames; ++f) {
+      const double* v = &values[f * perFrame + groupOffset];
+      glm::dquat q(1, 0, 0, 0);
+      glm::dvec3 pos = h.joints[size_t(j)].pose.translation, scale = h.joints[size_t(j)].pose.scale;
+      for (size_t k = 0; k < ch.size(); ++k) {
+        const std::string& c = ch[k];
+        const int axis = c.empty()                    ? -1
+                         : c[0] == 'X' || c[0] == 'x' ? 0
+                         : c[0] == 'Y' || c[0] == 'y' ? 1
+                         : c[0] == 'Z' || c[0] == 'z' ? 2
+                                                      : -1;
+        if (axis < 0) continue;
+        if (c.find("rotation") != std::string::npos) {
+          glm::dvec3 a(0.0);
+          a[axis] = 1.0;
+          q = q * glm::angleAxis(v[k] * degree, a);  // listed order, intrinsic (BVH)
+        } else if (c.find("position") != std::string::npos) {
+          pos[axis] = v[k];
+        } else if (c.find("scale") != std::string::npos) {
+          scale[axis] = v[k];
+        }
+      }
+      const double time = double(f) * frameDuration;
+      if (hasRot) {
+        if (!t.rotations.empty() && glm::dot(t.rotations.back(), q) < 0) q = -q;
+        t.rotationTimes.push_back(time);
+        t.rotations.push_back(q);
+      }
+      if (hasPos) t.translationTimes.push_back(time), t.translations.push_back(pos);
+      if (hasScale) t.scaleTimes.push_back(time), t.scales.push_back(scale);
+    }
+    // Two groups for one joint: the later wins.
+    auto it = std::find_if(clip.tracks.begin(), clip.tracks.end(), [&](const FieldTrack& x) { return x.joint == j; });
+    if (it != clip.tracks.end())
+      *it = t;
+    else
+      clip.tracks.push_back(t);
+  }
+  for (const std::string& u : unknown)
+    warnAt(d, m, "HAnimMotion '" + clip.name + "': joint '" + u + "' is not in the humanoid; its channels are ignored",
+           "hanim.motion");
+  if (!clip.tracks.empty()) out.push_back(std::move(clip));
+}
+
+}  // namespace
+
+glm::dquat sampleRotation(const std::vector<double>& times, const std::vector<glm::dquat>& values, double t) {
+  if (times.empty()) return glm::dquat(1, 0, 0, 0);
+  if (t <= times.front()) return values.front();
+  if (t >= times.back()) return values.back();
+  size_t i = size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());  // times[i-1] <= t < times[i]
+  const double t0 = times[i - 1], t1 = times[i];
+  const double u = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+  return slerp(values[i - 1], values[i], u);
+}
+
+glm::dvec3 sampleVector(const std::vector<double>& times, const std::vector<glm::dvec3>& values, double t) {
+  if (times.empty()) return glm::dvec3(0.0);
+  if (t <= times.front()) return values.front();
+  if (t >= times.back()) return values.back();
+  size_t i = size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+  const double t0 = times[i - 1], t1 = times[i];
+  const double u = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+  return values[i - 1] + (values[i] - values[i - 1]) * u;
+}
+
+std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostics& d) {
+  std::vector<X3dClip> clips;
+  EventGraph graph(scene);
+  std::map<const Node*, int> jointOf;
+  for (size_t i = 0; i < h.joints.size(); ++i) jointOf[h.joints[i].node] = int(i);
+  jointOf[h.node] = -1;
+
+  std::vector<const Node*> nodes = scene.allNodes();
+  // Clips in document order of their TimeSensor / HAnimMotion.
+  std::set<const Node*> motions(h.motions.begin(), h.motions.end());
+  int unnamed = 0;
+  for (const Node* n : nodes) {
+    if (n->use) continue;
+    if (n->type == "HAnimMotion" || n->type == "Motion") {
+      if (motions.count(n) || motions.empty()) readMotion(*n, h, clips, d);
+      continue;
+    }
+    if (n->type == "Script") {
+      d.note(n->place.file, n->place.line, n->place.column,
+             "Script" + std::string(n->def.empty() ? "" : " '" + n->def + "'") + " ignored (scripts are not converted)",
+             "x3d.ignored");
+      continue;
+    }
+    if (n->type != "TimeSensor") {
+      if (n->type.size() > 6 && n->type.compare(n->type.size() - 6, 6, "Sensor") == 0)
+        d.note(n->place.file, n->place.line, n->place.column,
+               label(*n) + " ignored (interactive sensors are not converted)", "x3d.ignored");
+      continue;
+    }
+    ++unnamed;
+    // Follow fraction_changed through the graph; state = (endpoint, the interpolator on the path).
+    struct State {
+      Endpoint at;
+      const Node* interp;
+    };
+    std::deque<State> queue{{{n, "fraction"}, nullptr}};
+    std::set<std::pair<Endpoint, const Node*>> seen;
+    std::map<std::pair<int, std::string>, const Node*> targets;  // (joint, field) -> interpolator
+    while (!queue.empty()) {
+      State s = queue.front();
+      queue.pop_front();
+      if (!seen.insert({s.at, s.interp}).second) continue;
+      for (const Endpoint& e : graph.next(s.at)) {
+        if (isInterpolator(*e.node) && e.field == "fraction") {
+          queue.push_back({{e.node, "value"}, e.node});
+          continue;
+        }
+        auto j = jointOf.find(e.node);
+        if (j != jointOf.end() && s.interp &&
+            (e.field == "rotation" || e.field == "translation" || e.field == "scale")) {
+          const bool isRot = s.interp->type == "OrientationInterpolator";
+          if (isRot != (e.field == "rotation")) {
+            warnAt(d, *s.interp, label(*s.interp) + " is routed to '" + e.field + "', which has another type; ignored",
+                   "x3d.route.type");
+            continue;
+          }
+          auto key = std::make_pair(j->second, e.field);
+          if (targets.count(key) && targets[key] != s.interp)
+            warnAt(d, *s.interp,
+                   label(*s.interp) +
+                       " drives a joint field that another interpolator of the same TimeSensor drives too; the later "
+                       "one is used",
+                   "clip.conflict");
+          targets[key] = s.interp;
+          continue;
+        }
+        queue.push_back({e, s.interp});
+      }
+    }
+    if (targets.empty()) continue;
+    X3dClip clip;
+    clip.source = "TimeSensor";
+    clip.place = n->place;
+    clip.name = n->def;  // "" = numbered below
+    clip.length = cycleIntervalOf(*n, d);
+    std::map<int, FieldTrack> tracks;
+    for (auto& [key, interp] : targets) {
+      FieldTrack& t = tracks[key.first];
+      t.joint = key.first;
+      Channel c = readInterpolator(*interp, clip.length, d);
+      if (c.times.empty()) {
+        warnAt(d, *interp, label(*interp) + " has no keys; ignored", "x3d.interpolator");
+        continue;
+      }
+      if (key.second == "rotation")
+        t.rotationTimes = c.times, t.rotations = c.rotations;
+      else if (key.second == "translation")
+        t.translationTimes = c.times, t.translations = c.vectors;
+      else
+        t.scaleTimes = c.times, t.scales = c.vectors;
+    }
+    for (auto& [j, t] : tracks)
+      if (!t.rotationTimes.empty() || !t.translationTimes.empty() || !t.scaleTimes.empty()) clip.tracks.push_back(t);
+    if (!clip.tracks.empty()) clips.push_back(std::move(clip));
+  }
+  // Clip numbering counts every clip in document order (architecture.md §4: clip1, clip2...).
+  int k = 0;
+  for (X3dClip& c : clips) {
+    ++k;
+    if (c.name.empty()) c.name = "clip" + std::to_string(k);
+  }
+  return clips;
+}
+
+}  // namespace hanim::x3d

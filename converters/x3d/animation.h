@@ -1,0 +1,54 @@
+// Animation clips of a humanoid, read from the X3D event graph: each TimeSensor whose
+// fraction_changed reaches joint (or humanoid) rotation/translation/scale through
+// OrientationInterpolator / PositionInterpolator (through ROUTEs in any spelling — `rotation`,
+// `set_rotation`, `rotation_changed` — and through ProtoInstance IS/connect) is one clip; each
+// H-Anim 2.0 HAnimMotion is one clip. Values are the X3D field values (absolute, not deltas);
+// the mapping to OGRE bones is converters/x3d2ogre/conversion.h's job.
+//
+// HAnimMotion angle unit: DEGREES (decision; docs/x3d2ogre.md "HAnimMotion"). ISO/IEC 19774-2
+// carries BVH MOTION data, BVH rotation channels are degrees, X_ITE (the one implementation)
+// converts degrees to radians, and the Web3D example KoreanCharacterMotionAnnexD01Jin has
+// rotation values such as -76.67 and 102.2, which as radians would be dozens of turns per frame.
+#pragma once
+
+#include "converters/x3d/humanoid.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <string>
+#include <vector>
+
+namespace hanim::x3d {
+
+/// The animated fields of one joint (or of the humanoid itself) in one clip. Each channel is a
+/// key list sorted by time (equal times = a step); an empty channel is not animated.
+struct FieldTrack {
+  int joint = -1;                     ///< index into Humanoid::joints; -1 = the humanoid node itself
+  std::vector<double> rotationTimes;  ///< seconds from the clip start, in [0, length]
+  std::vector<glm::dquat> rotations;  ///< unit quaternions of the rotation field values
+  std::vector<double> translationTimes;
+  std::vector<glm::dvec3> translations;  ///< translation field values (file units)
+  std::vector<double> scaleTimes;
+  std::vector<glm::dvec3> scales;
+};
+
+struct X3dClip {
+  std::string name;                ///< TimeSensor DEF / HAnimMotion name or DEF / "clipN" (not yet uniquified)
+  double length = 1.0;             ///< seconds, > 0 (cycleInterval; HAnimMotion: (frames-1) * frameDuration)
+  std::vector<FieldTrack> tracks;  ///< at most one per joint
+  Place place;                     ///< the TimeSensor / HAnimMotion
+  std::string source;              ///< "TimeSensor" or "HAnimMotion"
+};
+
+/// Clips that animate `humanoid` (a clip that reaches none of its joints is left out, with a note).
+/// Bad key data (key/keyValue length mismatch, keys outside [0,1] or decreasing, zero rotation axes)
+/// is repaired with a warning naming the interpolator; Scripts and other sensors are ignored with
+/// one note each. Malformed numbers throw InputError.
+std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& humanoid, Diagnostics& diags);
+
+/// The shortest-arc spherical interpolation X3D's OrientationInterpolator specifies, for a channel
+/// at time t (holds the first/last value outside the keys; steps at equal times take the later).
+glm::dquat sampleRotation(const std::vector<double>& times, const std::vector<glm::dquat>& values, double t);
+glm::dvec3 sampleVector(const std::vector<double>& times, const std::vector<glm::dvec3>& values, double t);
+
+}  // namespace hanim::x3d
