@@ -6,9 +6,11 @@ add_library(hanim_core STATIC
   hanim_tables.cpp
   material.cpp
   mesh.cpp
+  ogre_xml_keys.cpp
   ogre_xml_reader.cpp
   ogre_xml_writer.cpp
   quaternion.cpp
+  rules.cpp
   skeleton.cpp
   transform.cpp
   xml_document.cpp

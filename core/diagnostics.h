@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hanim {
@@ -14,12 +15,12 @@ const char* severityName(Severity s);
 
 struct Diagnostic {
   Severity severity = Severity::Error;
-  std::string file;     ///< path as given by the user; "" when not about a file
-  int line = 0;         ///< 1-based; 0 = unknown
-  int column = 0;       ///< 1-based; 0 = unknown
+  std::string file;  ///< path as given by the user; "" when not about a file
+  int line = 0;      ///< 1-based; 0 = unknown
+  int column = 0;    ///< 1-based; 0 = unknown
   std::string message;
-  std::string rule;     ///< rule id (`R4.11`, `name.alias`, ...); "" = none
-  std::string node;     ///< optional: DEF or name of the node concerned
+  std::string rule;        ///< rule id (`R4.11`, `name.alias`, ...); "" = none
+  std::string node;        ///< optional: DEF or name of the node concerned
   std::string suggestion;  ///< optional: replacement the user may want
 
   /// `file:line:col: severity: message [rule]` (parts that are unknown are left out).
@@ -27,7 +28,7 @@ struct Diagnostic {
 };
 
 class Diagnostics {
-public:
+ public:
   std::vector<Diagnostic> items;
 
   Diagnostic& add(Severity s, std::string file, int line, int column, std::string message, std::string rule = {});
@@ -43,15 +44,26 @@ public:
   size_t count(Severity s) const;
   bool hasErrors() const { return count(Severity::Error) > 0; }
   void append(const Diagnostics& other);
+  /// Puts the diagnostics in input order: those about `mainFile` (or no file) first, then each
+  /// other file in the order it first appears; within a file by line, then column (line 0, a
+  /// finding about the whole file, first). Stable: equal places keep their order.
+  void sortByPlace(const std::string& mainFile);
   /// All diagnostics, one formatted line each.
   std::string format() const;
 };
 
+/// Aborts when HANIM_STRICT_RULES=1 and a non-empty `rule` is not in core's rule catalogue
+/// (core/rules.h); every Diagnostic and InputError core makes passes through it.
+void checkRuleId(std::string_view rule);
+
 /// An input problem that stops processing of one file; carries its place.
 class InputError : public std::runtime_error {
-public:
+ public:
   InputError(std::string file, int line, int column, const std::string& message, std::string rule = {})
-      : std::runtime_error(message), diagnostic{Severity::Error, std::move(file), line, column, message, std::move(rule), {}, {}} {}
+      : std::runtime_error(message), diagnostic{Severity::Error, std::move(file), line, column,
+                                                message,         std::move(rule), {},   {}} {
+    checkRuleId(diagnostic.rule);
+  }
   Diagnostic diagnostic;
 };
 

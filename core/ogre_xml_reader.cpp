@@ -1,5 +1,6 @@
 #include "core/ogre_xml.h"
 
+#include "core/ogre_xml_keys.h"
 #include "core/quaternion.h"
 
 #include <algorithm>
@@ -59,7 +60,8 @@ struct Reader {
     const double d = std::strtod(b, &e);
     while (e && (*e == ' ' || *e == '\t' || *e == '\n' || *e == '\r')) ++e;
     if (e == b || *e != '\0') fail(n, std::string("'") + name + "' is not a number: '" + s + "'");
-    if (!std::isfinite(d) || std::fabs(d) > 3.4028234e38) fail(n, std::string("'") + name + "' is not a finite float: '" + s + "'");
+    if (!std::isfinite(d) || std::fabs(d) > 3.4028234e38)
+      fail(n, std::string("'") + name + "' is not a finite float: '" + s + "'");
     return float(d);
   }
 
@@ -67,7 +69,8 @@ struct Reader {
     const std::string s = str(n, name);
     if (s.empty() || s.size() > 18 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
       fail(n, std::string("'") + name + "' is not a non-negative integer: '" + s + "'");
-    if (s.size() > 1 && s[0] == '0') fail(n, std::string("'") + name + "' has a leading zero ('" + s + "'); OGRE would read it as octal");
+    if (s.size() > 1 && s[0] == '0')
+      fail(n, std::string("'") + name + "' has a leading zero ('" + s + "'); OGRE would read it as octal");
     return std::stoull(s);
   }
 
@@ -97,13 +100,8 @@ struct Reader {
     const xmlNode* axis = child(n, "axis");
     if (!axis) fail(n, std::string("<") + std::string(nodeName(n)) + "> has no <axis>");
     const glm::dvec3 a = xyzD(axis);
-    const double len = glm::length(a);
-    if (len < 1e-12 && std::fabs(angle) < 1e-12) return glm::dquat(1, 0, 0, 0);
-    if (len < 1e-12) fail(axis, "rotation axis is zero with a non-zero angle");
-    // OGRE does not normalise the axis (a non-unit axis changes the effective angle); we follow
-    // OGRE's resulting orientation: FromAngleAxis on the raw axis, then normalise.
-    const double h = 0.5 * angle;
-    return glm::normalize(glm::dquat(std::cos(h), a.x * std::sin(h), a.y * std::sin(h), a.z * std::sin(h)));
+    if (glm::length(a) < 1e-12 && std::fabs(angle) >= 1e-12) fail(axis, "rotation axis is zero with a non-zero angle");
+    return ogreRotation(angle, a);
   }
 
   std::vector<xmlNode*> children(const xmlNode* n, const char* name) const {
@@ -119,13 +117,15 @@ struct Reader {
 SkeletonFile readSkeletonXml(const XmlDocument& doc) {
   Reader rd{doc};
   const xmlNode* root = doc.root();
-  if (nodeName(root) != "skeleton") rd.fail(root, "not an OGRE skeleton: the root element is <" + std::string(nodeName(root)) + ">");
+  if (nodeName(root) != "skeleton")
+    rd.fail(root, "not an OGRE skeleton: the root element is <" + std::string(nodeName(root)) + ">");
   SkeletonFile out;
   if (auto bm = attribute(root, "blendmode")) out.cumulative = *bm == "cumulative";
   const xmlNode* bonesEl = child(root, "bones");
   if (!bonesEl) rd.fail(root, "<skeleton> has no <bones>");
   const xmlNode* hier = child(root, "bonehierarchy");
-  if (!hier) rd.fail(root, "<skeleton> has no <bonehierarchy>; OGRE 1.12 would silently drop every bone position and animation");
+  if (!hier)
+    rd.fail(root, "<skeleton> has no <bonehierarchy>; OGRE 1.12 would silently drop every bone position and animation");
   const auto boneEls = rd.children(bonesEl, "bone");
   std::vector<const xmlNode*> byId(boneEls.size(), nullptr);
   Skeleton& sk = out.skeleton;
@@ -134,8 +134,11 @@ SkeletonFile readSkeletonXml(const XmlDocument& doc) {
   for (const xmlNode* b : boneEls) {
     const uint64_t id = rd.integer(b, "id");
     if (id >= boneEls.size())
-      rd.fail(b, "bone id " + std::to_string(id) + " leaves a gap: ids must be 0.." + std::to_string(boneEls.size() - 1) + " (OGRE crashes on gaps)");
-    if (byId[id]) rd.fail(b, "bone id " + std::to_string(id) + " is used twice (first at line " + std::to_string(lineOf(byId[id])) + ")");
+      rd.fail(b, "bone id " + std::to_string(id) + " leaves a gap: ids must be 0.." +
+                     std::to_string(boneEls.size() - 1) + " (OGRE crashes on gaps)");
+    if (byId[id])
+      rd.fail(b, "bone id " + std::to_string(id) + " is used twice (first at line " + std::to_string(lineOf(byId[id])) +
+                     ")");
     byId[id] = b;
     Bone& bone = sk.bones[id];
     bone.name = rd.str(b, "name");
@@ -160,7 +163,8 @@ SkeletonFile readSkeletonXml(const XmlDocument& doc) {
       Clip clip;
       clip.name = rd.str(a, "name");
       clip.length = rd.real(a, "length");
-      if (!(clip.length > 0.0f)) rd.fail(a, "animation '" + clip.name + "' has length " + formatFloat(clip.length) + " (must be > 0)");
+      if (!(clip.length > 0.0f))
+        rd.fail(a, "animation '" + clip.name + "' has length " + formatFloat(clip.length) + " (must be > 0)");
       for (const Clip& other : out.clips)
         if (other.name == clip.name) rd.fail(a, "two animations are named '" + clip.name + "'");
       if (child(a, "baseinfo")) rd.fail(child(a, "baseinfo"), "<baseinfo> (additive base key frames) is not supported");
@@ -170,7 +174,8 @@ SkeletonFile readSkeletonXml(const XmlDocument& doc) {
           Track tr;
           tr.bone = rd.str(t, "bone");
           auto bi = index.find(tr.bone);
-          if (bi == index.end()) rd.fail(t, "animation '" + clip.name + "' has a track for '" + tr.bone + "', which is not a bone");
+          if (bi == index.end())
+            rd.fail(t, "animation '" + clip.name + "' has a track for '" + tr.bone + "', which is not a bone");
           if (auto [it, fresh] = seen.emplace(bi->second, t); !fresh)
             rd.fail(t, "animation '" + clip.name + "' has two tracks for bone '" + tr.bone + "' (first at line " +
                            std::to_string(lineOf(it->second)) + "); OGRE cannot load that");
@@ -188,9 +193,7 @@ SkeletonFile readSkeletonXml(const XmlDocument& doc) {
             if (const xmlNode* e = child(k, "scale")) ds = rd.scaleD(e);
             // keys are deltas from the bind pose (ogre-xml.md §5.2): back to absolute local
             // poses, in double so that what the writer wrote comes back bit for bit
-            key.pose.translation = glm::vec3(glm::dvec3(bone.bind.translation) + dt);
-            key.pose.rotation = glm::quat(glm::normalize(glm::dquat(bone.bind.rotation) * dr));
-            key.pose.scale = glm::vec3(glm::dvec3(bone.bind.scale) * ds);
+            key.pose = keyFromDelta(dt, dr, ds, bone.bind);
             tr.keys.push_back(key);
           }
           std::stable_sort(tr.keys.begin(), tr.keys.end(), [](const Key& x, const Key& y) { return x.time < y.time; });
@@ -233,7 +236,8 @@ Geometry readGeometry(const Reader& rd, const xmlNode* g) {
     for (size_t k = 0; k < sets; ++k) {
       const std::string key = "texture_coord_dimensions_" + std::to_string(k);
       auto d = attribute(vb, key.c_str());
-      if (d && *d != "2" && *d != "float2") rd.fail(vb, "texture coordinates of dimension '" + *d + "' are not supported (only float2)");
+      if (d && *d != "2" && *d != "float2")
+        rd.fail(vb, "texture coordinates of dimension '" + *d + "' are not supported (only float2)");
     }
     const auto verts = rd.children(vb, "vertex");
     if (pos) geo.positions.reserve(verts.size());
@@ -265,13 +269,16 @@ Geometry readGeometry(const Reader& rd, const xmlNode* g) {
         if (!attribute(tc, "v")) rd.fail(tc, "texcoord has no 'v'");
         ++k;
       }
-      if (k < sets) rd.fail(v, "vertex has " + std::to_string(k) + " texcoords, the buffer declares " + std::to_string(sets));
+      if (k < sets)
+        rd.fail(v, "vertex has " + std::to_string(k) + " texcoords, the buffer declares " + std::to_string(sets));
     }
     setBase += sets;
   }
   const size_t n = geo.positions.size();
-  if (!geo.normals.empty() && geo.normals.size() != n) rd.fail(g, "normals and positions are in buffers of different sizes");
-  if (!geo.colours.empty() && geo.colours.size() != n) rd.fail(g, "colours and positions are in buffers of different sizes");
+  if (!geo.normals.empty() && geo.normals.size() != n)
+    rd.fail(g, "normals and positions are in buffers of different sizes");
+  if (!geo.colours.empty() && geo.colours.size() != n)
+    rd.fail(g, "colours and positions are in buffers of different sizes");
   for (const auto& uv : geo.uvs)
     if (uv.size() != n) rd.fail(g, "texture coordinates and positions are in buffers of different sizes");
   return geo;
@@ -283,9 +290,11 @@ std::vector<BoneAssignment> readAssignments(const Reader& rd, const xmlNode* ba,
   for (const xmlNode* a : rd.children(ba, "vertexboneassignment")) {
     BoneAssignment x;
     const uint64_t v = rd.integer(a, "vertexindex"), b = rd.integer(a, "boneindex");
-    if (v >= vertexCount) rd.fail(a, "vertexindex " + std::to_string(v) + " out of range (" + std::to_string(vertexCount) + " vertices)");
+    if (v >= vertexCount)
+      rd.fail(a, "vertexindex " + std::to_string(v) + " out of range (" + std::to_string(vertexCount) + " vertices)");
     if (b > 65535) rd.fail(a, "boneindex " + std::to_string(b) + " out of range");
-    if (!attribute(a, "weight")) rd.fail(a, "<vertexboneassignment> has no 'weight' (OGRE reads it as 0, which gives NaN positions)");
+    if (!attribute(a, "weight"))
+      rd.fail(a, "<vertexboneassignment> has no 'weight' (OGRE reads it as 0, which gives NaN positions)");
     x.vertex = uint32_t(v);
     x.bone = uint16_t(b);
     x.weight = rd.real(a, "weight");
@@ -299,7 +308,8 @@ std::vector<BoneAssignment> readAssignments(const Reader& rd, const xmlNode* ba,
 Mesh readMeshXml(const XmlDocument& doc) {
   Reader rd{doc};
   const xmlNode* root = doc.root();
-  if (nodeName(root) != "mesh") rd.fail(root, "not an OGRE mesh: the root element is <" + std::string(nodeName(root)) + ">");
+  if (nodeName(root) != "mesh")
+    rd.fail(root, "not an OGRE mesh: the root element is <" + std::string(nodeName(root)) + ">");
   Mesh m;
   if (const xmlNode* sg = child(root, "sharedgeometry")) m.shared = readGeometry(rd, sg);
   const xmlNode* subs = child(root, "submeshes");
@@ -321,7 +331,9 @@ Mesh readMeshXml(const XmlDocument& doc) {
       for (const xmlNode* f : rd.children(faces, "face")) {
         for (const char* k : {"v1", "v2", "v3"}) {
           const uint64_t ix = rd.integer(f, k);
-          if (ix >= nv) rd.fail(f, std::string(k) + "=" + std::to_string(ix) + " out of range (" + std::to_string(nv) + " vertices)");
+          if (ix >= nv)
+            rd.fail(f,
+                    std::string(k) + "=" + std::to_string(ix) + " out of range (" + std::to_string(nv) + " vertices)");
           sm.indices.push_back(uint32_t(ix));
         }
       }

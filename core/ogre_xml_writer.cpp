@@ -1,5 +1,6 @@
 #include "core/ogre_xml.h"
 
+#include "core/ogre_xml_keys.h"
 #include "core/quaternion.h"
 
 #include <algorithm>
@@ -12,9 +13,12 @@ namespace hanim {
 
 namespace {
 
+/// What libxml2 writes first; every OGRE XML file of the suite starts with it.
+constexpr const char* kXmlDeclaration = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+
 /// Appends XML text quickly (the converter's speed target is measured against libxml2).
 class Out {
-public:
+ public:
   std::string s;
   Out& operator<<(std::string_view v) {
     s.append(v.data(), v.size());
@@ -63,7 +67,9 @@ public:
 };
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-bool finite(const glm::quat& q) { return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); }
+bool finite(const glm::quat& q) {
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
 
 // Rotations are computed in double and written in shortest round-trip form: the reader rebuilds
 // the quaternion in double and rounds it to float, which gives back the model's float quaternion.
@@ -80,13 +86,51 @@ void checkTransform(const Transform& t, const std::string& what) {
   if (glm::length(t.rotation) < 1e-6f) throw std::invalid_argument(what + " has a zero rotation quaternion");
 }
 
+/// One <track>: keys at 0 and at the clip length (OGRE holds the first key before it but wraps
+/// back to the first key after the last one; pinning both ends makes OGRE play what core's sampler
+/// plays), each key one line, written as a delta from the bind pose.
+void writeTrack(Out& o, const Clip& c, const Track& t, const Bone& b, Diagnostics* report) {
+  for (size_t k = 0; k < t.keys.size(); ++k) {
+    const Key& key = t.keys[k];
+    if (!std::isfinite(key.time) || key.time < 0.0f || key.time > c.length)
+      throw std::invalid_argument("clip '" + c.name + "', bone '" + t.bone + "': key time " + std::to_string(key.time) +
+                                  " outside [0, length]");
+    if (k > 0 && key.time < t.keys[k - 1].time)
+      throw std::invalid_argument("clip '" + c.name + "', bone '" + t.bone + "': key times are not sorted");
+    checkTransform(key.pose, "clip '" + c.name + "', bone '" + t.bone + "'");
+  }
+  const bool pinStart = t.keys.front().time > 0.0f, pinEnd = t.keys.back().time < c.length;
+  if (report && (pinStart || pinEnd))
+    report->note("", 0, 0, "clip '" + c.name + "', bone '" + t.bone + "': hold keys added at 0 and/or the clip length",
+                 "ogre.endkeys");
+  auto line = [&](float time, const Transform& p) {
+    const KeyDelta d = keyDelta(p, b.bind);
+    o << "            <keyframe";
+    o.attr("time", time) << "><translate";
+    o.xyzD(d.translate) << "/><rotate";
+    o.attrD("angle", d.rotate.angle) << "><axis";
+    o.xyzD(d.rotate.axis) << "/></rotate><scale";
+    o.xyzD(d.scale) << "/></keyframe>\n";
+  };
+  o << "        <track";
+  o.attr("bone", t.bone) << ">\n          <keyframes>\n";
+  if (pinStart) line(0.0f, t.keys.front().pose);
+  for (const Key& key : t.keys) line(key.time, key.pose);
+  if (pinEnd) line(c.length, t.keys.back().pose);
+  o << "          </keyframes>\n        </track>\n";
+}
+
 }  // namespace
 
-std::string writeSkeletonXml(const Skeleton& skeleton, const std::vector<Clip>& clips, Diagnostics* report) {
+std::string writeSkeletonXml(const Skeleton& skeleton, const std::vector<Clip>& clips, Diagnostics* report,
+                             bool cumulative) {
   if (std::string e = skeleton.validate(); !e.empty()) throw std::invalid_argument("skeleton: " + e);
   Out o;
-  o.s.reserve(4096 + skeleton.bones.size() * 256);
-  o << "<skeleton blendmode=\"average\">\n  <bones>\n";
+  size_t estimate = 4096 + skeleton.bones.size() * 256;
+  for (const Clip& c : clips)
+    for (const Track& t : c.tracks) estimate += 64 + t.keys.size() * 330;
+  o.s.reserve(estimate);
+  o << kXmlDeclaration << "<skeleton blendmode=\"" << (cumulative ? "cumulative" : "average") << "\">\n  <bones>\n";
   for (size_t i = 0; i < skeleton.bones.size(); ++i) {
     const Bone& b = skeleton.bones[i];
     checkTransform(b.bind, "bone '" + b.name + "'");
@@ -98,13 +142,20 @@ std::string writeSkeletonXml(const Skeleton& skeleton, const std::vector<Clip>& 
     o << "      <scale";
     o.xyz(b.bind.scale) << "/>\n    </bone>\n";
   }
-  o << "  </bones>\n  <bonehierarchy>\n";
-  for (const Bone& b : skeleton.bones) {
-    if (b.parent < 0) continue;
-    o << "    <boneparent";
-    o.attr("bone", b.name).attr("parent", skeleton.bones[size_t(b.parent)].name) << "/>\n";
+  o << "  </bones>\n";
+  bool anyParent = false;
+  for (const Bone& b : skeleton.bones) anyParent = anyParent || b.parent >= 0;
+  if (!anyParent)
+    o << "  <bonehierarchy/>\n";
+  else {
+    o << "  <bonehierarchy>\n";
+    for (const Bone& b : skeleton.bones) {
+      if (b.parent < 0) continue;
+      o << "    <boneparent";
+      o.attr("bone", b.name).attr("parent", skeleton.bones[size_t(b.parent)].name) << "/>\n";
+    }
+    o << "  </bonehierarchy>\n";
   }
-  o << "  </bonehierarchy>\n";
   if (!clips.empty()) o << "  <animations>\n";
   std::set<std::string> clipNames;
   for (const Clip& c : clips) {
@@ -112,58 +163,25 @@ std::string writeSkeletonXml(const Skeleton& skeleton, const std::vector<Clip>& 
       throw std::invalid_argument("clip '" + c.name + "' has length " + std::to_string(c.length) + " (must be > 0)");
     if (!clipNames.insert(c.name).second) throw std::invalid_argument("two clips are named '" + c.name + "'");
     o << "    <animation";
-    o.attr("name", c.name).attr("length", c.length) << ">\n      <tracks>\n";
+    o.attr("name", c.name).attr("length", c.length);
     std::set<int> seen;
+    bool anyTrack = false;
     for (const Track& t : c.tracks) {
       const int bi = skeleton.find(t.bone);
-      if (bi < 0) throw std::invalid_argument("clip '" + c.name + "' has a track for '" + t.bone + "', which is not a bone of the skeleton");
-      if (!seen.insert(bi).second) throw std::invalid_argument("clip '" + c.name + "' has two tracks for bone '" + t.bone + "'");
+      if (bi < 0)
+        throw std::invalid_argument("clip '" + c.name + "' has a track for '" + t.bone +
+                                    "', which is not a bone of the skeleton");
+      if (!seen.insert(bi).second)
+        throw std::invalid_argument("clip '" + c.name + "' has two tracks for bone '" + t.bone + "'");
       if (t.keys.empty()) continue;
-      const Bone& b = skeleton.bones[size_t(bi)];
-      const glm::dquat bindInv = glm::inverse(glm::dquat(b.bind.rotation));
-      std::vector<Key> keys = t.keys;
-      for (size_t k = 0; k < keys.size(); ++k) {
-        if (!std::isfinite(keys[k].time) || keys[k].time < 0.0f || keys[k].time > c.length)
-          throw std::invalid_argument("clip '" + c.name + "', bone '" + t.bone + "': key time " + std::to_string(keys[k].time) +
-                                      " outside [0, length]");
-        if (k > 0 && keys[k].time < keys[k - 1].time)
-          throw std::invalid_argument("clip '" + c.name + "', bone '" + t.bone + "': key times are not sorted");
-        checkTransform(keys[k].pose, "clip '" + c.name + "', bone '" + t.bone + "'");
-      }
-      // OGRE holds the first key before it and wraps back to the first key after the last one:
-      // pin both ends so OGRE plays what core's sampler (hold at both ends) plays.
-      if (keys.front().time > 0.0f) {
-        Key k0 = keys.front();
-        k0.time = 0.0f;
-        keys.insert(keys.begin(), k0);
-      }
-      if (keys.back().time < c.length) {
-        Key kn = keys.back();
-        kn.time = c.length;
-        keys.push_back(kn);
-      }
-      if (report && keys.size() != t.keys.size())
-        report->note("", 0, 0, "clip '" + c.name + "', bone '" + t.bone + "': hold keys added at 0 and/or the clip length", "ogre.endkeys");
-      // deltas from the bind pose, made sign-continuous (R7.8) so OGRE's shortest path follows
-      std::vector<glm::dquat> rot(keys.size());
-      for (size_t k = 0; k < keys.size(); ++k) {
-        rot[k] = glm::normalize(bindInv * glm::dquat(keys[k].pose.rotation));
-        if (k > 0 && glm::dot(rot[k - 1], rot[k]) < 0.0) rot[k] = -rot[k];
-      }
-      o << "        <track";
-      o.attr("bone", t.bone) << ">\n          <keyframes>\n";
-      for (size_t k = 0; k < keys.size(); ++k) {
-        const Transform& p = keys[k].pose;
-        o << "            <keyframe";
-        o.attr("time", keys[k].time) << ">\n              <translate";
-        o.xyzD(glm::dvec3(p.translation) - glm::dvec3(b.bind.translation)) << "/>\n";
-        writeRotation(o, "rotate", rot[k], "              ");
-        o << "              <scale";
-        o.xyzD(glm::dvec3(p.scale) / glm::dvec3(b.bind.scale)) << "/>\n            </keyframe>\n";
-      }
-      o << "          </keyframes>\n        </track>\n";
+      if (!anyTrack) o << ">\n      <tracks>\n";
+      anyTrack = true;
+      writeTrack(o, c, t, skeleton.bones[size_t(bi)], report);
     }
-    o << "      </tracks>\n    </animation>\n";
+    if (anyTrack)
+      o << "      </tracks>\n    </animation>\n";
+    else
+      o << ">\n      <tracks/>\n    </animation>\n";
   }
   if (!clips.empty()) o << "  </animations>\n";
   o << "</skeleton>\n";
@@ -174,15 +192,18 @@ namespace {
 
 void writeGeometry(Out& o, const Geometry& g, const char* element, const std::string& what, const std::string& in) {
   const size_t n = g.vertexCount();
-  if (!g.normals.empty() && g.normals.size() != n) throw std::invalid_argument(what + ": normals do not match the vertex count");
-  if (!g.colours.empty() && g.colours.size() != n) throw std::invalid_argument(what + ": colours do not match the vertex count");
+  if (!g.normals.empty() && g.normals.size() != n)
+    throw std::invalid_argument(what + ": normals do not match the vertex count");
+  if (!g.colours.empty() && g.colours.size() != n)
+    throw std::invalid_argument(what + ": colours do not match the vertex count");
   if (g.uvs.size() > 8) throw std::invalid_argument(what + ": more than 8 texture coordinate sets");
   for (const auto& uv : g.uvs)
     if (uv.size() != n) throw std::invalid_argument(what + ": texture coordinates do not match the vertex count");
   for (const glm::vec3& p : g.positions)
     if (!finite(p)) throw std::invalid_argument(what + ": a vertex position is NaN or infinite");
   o << in << "<" << element << " vertexcount=\"";
-  o.u(n) << "\">\n" << in << "  <vertexbuffer positions=\"true\" normals=\"" << (g.normals.empty() ? "false" : "true")
+  o.u(n) << "\">\n"
+         << in << "  <vertexbuffer positions=\"true\" normals=\"" << (g.normals.empty() ? "false" : "true")
          << "\" colours_diffuse=\"" << (g.colours.empty() ? "false" : "true") << "\" texture_coords=\"";
   o.u(g.uvs.size()) << "\"";
   for (size_t k = 0; k < g.uvs.size(); ++k) {
@@ -190,44 +211,47 @@ void writeGeometry(Out& o, const Geometry& g, const char* element, const std::st
     o.u(k) << "=\"float2\"";
   }
   o << ">\n";
-  const std::string v4 = in + "    ", v6 = in + "      ";
+  // One vertex per line: a third of the text nodes an indented layout gives a reader to allocate.
+  const std::string v4 = in + "    ";
   for (size_t v = 0; v < n; ++v) {
-    o << v4 << "<vertex>\n" << v6 << "<position";
-    o.xyz(g.positions[v]) << "/>\n";
+    o << v4 << "<vertex><position";
+    o.xyz(g.positions[v]) << "/>";
     if (!g.normals.empty()) {
-      o << v6 << "<normal";
-      o.xyz(g.normals[v]) << "/>\n";
+      o << "<normal";
+      o.xyz(g.normals[v]) << "/>";
     }
     if (!g.colours.empty()) {
       const glm::vec4& c = g.colours[v];
-      o << v6 << "<colour_diffuse value=\"";
+      o << "<colour_diffuse value=\"";
       o.f(c.r) << " ";
       o.f(c.g) << " ";
       o.f(c.b) << " ";
-      o.f(c.a) << "\"/>\n";
+      o.f(c.a) << "\"/>";
     }
     for (const auto& uv : g.uvs) {
-      o << v6 << "<texcoord";
-      o.attr("u", uv[v].x).attr("v", uv[v].y) << "/>\n";
+      o << "<texcoord";
+      o.attr("u", uv[v].x).attr("v", uv[v].y) << "/>";
     }
-    o << v4 << "</vertex>\n";
+    o << "</vertex>\n";
   }
   o << in << "  </vertexbuffer>\n" << in << "</" << element << ">\n";
 }
 
-void writeAssignments(Out& o, std::vector<BoneAssignment> a, size_t vertexCount, size_t boneCount, const std::string& what,
-                      const char* indent, Diagnostics* report) {
+void writeAssignments(Out& o, std::vector<BoneAssignment> a, size_t vertexCount, size_t boneCount,
+                      const std::string& what, const char* indent, Diagnostics* report) {
   for (const BoneAssignment& x : a) {
-    if (x.vertex >= vertexCount) throw std::invalid_argument(what + ": bone assignment for vertex " + std::to_string(x.vertex) + " out of range");
-    if (boneCount && x.bone >= boneCount) throw std::invalid_argument(what + ": bone index " + std::to_string(x.bone) + " out of range");
+    if (x.vertex >= vertexCount)
+      throw std::invalid_argument(what + ": bone assignment for vertex " + std::to_string(x.vertex) + " out of range");
+    if (boneCount && x.bone >= boneCount)
+      throw std::invalid_argument(what + ": bone index " + std::to_string(x.bone) + " out of range");
     if (!std::isfinite(x.weight)) throw std::invalid_argument(what + ": a bone weight is NaN or infinite");
   }
   const WeightReport r = limitWeights(a, vertexCount, 4);
   if (report && r.verticesOverLimit)
     report->warning("", 0, 0,
                     what + ": " + std::to_string(r.verticesOverLimit) + " vertices had more than 4 bone weights; " +
-                        std::to_string(r.influencesDropped) + " lowest dropped (largest " + formatFloat(r.maxDroppedWeight) +
-                        ") and the rest renormalised",
+                        std::to_string(r.influencesDropped) + " lowest dropped (largest " +
+                        formatFloat(r.maxDroppedWeight) + ") and the rest renormalised",
                     "ogre.weights");
   if (a.empty()) return;
   o << indent << "<boneassignments>\n";
@@ -247,7 +271,7 @@ std::string writeMeshXml(const Mesh& mesh, size_t boneCount, Diagnostics* report
   size_t estimate = 4096 + mesh.shared.vertexCount() * 200;
   for (const SubMesh& s : mesh.submeshes) estimate += s.geometry.vertexCount() * 200 + s.indices.size() * 12;
   o.s.reserve(estimate);
-  o << "<mesh>\n";
+  o << kXmlDeclaration << "<mesh>\n";
   if (mesh.shared.vertexCount() > 0) writeGeometry(o, mesh.shared, "sharedgeometry", "shared geometry", "  ");
   o << "  <submeshes>\n";
   std::set<std::string> materials;
@@ -262,11 +286,13 @@ std::string writeMeshXml(const Mesh& mesh, size_t boneCount, Diagnostics* report
     const Geometry& g = mesh.geometryOf(s);
     if (s.indices.size() % 3) throw std::invalid_argument(what + ": index count is not a multiple of 3");
     for (uint32_t ix : s.indices)
-      if (ix >= g.vertexCount()) throw std::invalid_argument(what + ": vertex index " + std::to_string(ix) + " out of range");
+      if (ix >= g.vertexCount())
+        throw std::invalid_argument(what + ": vertex index " + std::to_string(ix) + " out of range");
     const bool big = g.vertexCount() > 65535;
     o << "    <submesh";
-    o.attr("material", s.material) << " usesharedvertices=\"" << (s.useSharedVertices ? "true" : "false") << "\" use32bitindexes=\""
-                                   << (big ? "true" : "false") << "\" operationtype=\"triangle_list\">\n      <faces count=\"";
+    o.attr("material", s.material) << " usesharedvertices=\"" << (s.useSharedVertices ? "true" : "false")
+                                   << "\" use32bitindexes=\"" << (big ? "true" : "false")
+                                   << "\" operationtype=\"triangle_list\">\n      <faces count=\"";
     o.u(s.indices.size() / 3) << "\">\n";
     for (size_t t = 0; t < s.indices.size(); t += 3) {
       o << "        <face v1=\"";

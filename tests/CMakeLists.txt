@@ -22,7 +22,8 @@ target_compile_options(hanim_test_support PRIVATE -Wno-deprecated-copy -Wno-unus
 function(hanim_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hanim_test_support GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # HANIM_STRICT_RULES: any diagnostic id outside core's catalogue aborts (core/rules.h).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT HANIM_STRICT_RULES=1)
 endfunction()
 
 file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)

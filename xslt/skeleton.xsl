@@ -1,70 +1,165 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  x3d2ogre: the converter's model of a humanoid skeleton (hanim-model, docs/x3d2ogre.md
-  "The intermediate document") -> OGRE 1.12 .skeleton.xml (ogre-xml.md §3).
+  x3d2ogre: the normalised H-Anim document (what x3d2ogre's normalized option writes;
+  docs/x3d2ogre.md "The normalised document") -> an OGRE 1.12 skeleton (ogre-xml.md §3).
 
-  The structural mapping is here: bones with ids in model order, the bone hierarchy from the
-  parent names, one animation per clip, one track per animated bone. The maths is C++ (namespace
-  urn:hanim:x3d2ogre, prefix h): rotations become unit axis + angle (h:axis-angle); a track's
-  keyframe list (one <keyframe> per key, a delta from the bind pose, ogre-xml.md §5.2) is written
-  by C++ in place of the placeholder <h:keyframes clip="C" track="T"/> (converters/x3d2ogre/xslt_bulk.h),
-  because mapping it node by node made libxslt allocate per keyframe attribute (issue 3, speed). h:delta-translate,
-  h:delta-rotate and h:delta-scale remain available for edited copies. Parameter `name`: the
-  output base name (unused by default; for users' copies).
+  This stylesheet makes the skeleton's mapping decisions:
+    - which humanoid: the first (the others are skipped with a warning [hanim.multiple]);
+    - bone names: the joint's name; a known H-Anim 1.x or alias name becomes its 2.0 name
+      (h:standard; a note [name.alias]) unless the parameter keep-names is 'true'; a joint without
+      a name takes its DEF, else joint_N (N = its h:index) [name.missing]; a repeated name gets _2,
+      _3, ... [name.duplicate];
+    - bone ids: the joint order (h:index), parents before children; the bone hierarchy is the
+      joint tree;
+    - which clips: every clip of the humanoid, in document order; names: the TimeSensor's DEF, or
+      the HAnimMotion's name, else its DEF, else clipN (N = its position among the humanoid's
+      clips, from 1); a repeated name gets _2, _3, ... [clip.duplicate].
+  The numbers are C++ (docs/x3d2ogre.md): each bone's bind pose comes from h:bind-position,
+  h:bind-rotation and h:bind-scale, and an animation's tracks are written by the converter for
+  every bone its clip moves, in place of <h:tracks clip="C"/>. What this stylesheet writes is read
+  back and checked, then the OGRE skeleton is written by the converter (converters/x3d2ogre/
+  skeleton_output.h): anything OGRE's skeleton does not have, or numbers other than the
+  converter's, is an error naming the line here.
+
+  Decisions are reported as <h:diagnostic severity rule ref [node] [suggestion]>message</h:diagnostic>
+  anywhere in the output (ref: the h:ref of the element the message is about).
+
+  Parameters: name (the output base name), keep-names ('true' keeps H-Anim 1.x names).
 -->
 <xsl:stylesheet version="1.0"
     xmlns:xsl="http://www.w3.org/1999/XSL/Transform"
     xmlns:h="urn:hanim:x3d2ogre"
     xmlns:str="http://exslt.org/strings"
-    exclude-result-prefixes="h str">
+    xmlns:exsl="http://exslt.org/common"
+    exclude-result-prefixes="str exsl">
   <xsl:output method="xml" indent="yes" encoding="UTF-8"/>
   <xsl:param name="name" select="''"/>
+  <xsl:param name="keep-names" select="'false'"/>
 
-  <xsl:template match="/hanim-model">
-    <skeleton blendmode="average">
+  <xsl:variable name="humanoid" select="(/X3D/Scene/HAnimHumanoid)[1]"/>
+  <xsl:variable name="hi" select="$humanoid/@h:index"/>
+
+  <!-- Each joint's bone name before duplicates are resolved. -->
+  <xsl:variable name="base-names">
+    <xsl:for-each select="$humanoid//HAnimJoint">
+      <xsl:sort select="@h:index" data-type="number"/>
+      <xsl:variable name="base">
+        <xsl:choose>
+          <xsl:when test="string(@name) = '' and string(@DEF) != ''"><xsl:value-of select="@DEF"/></xsl:when>
+          <xsl:when test="string(@name) = ''"><xsl:value-of select="concat('joint_', @h:index)"/></xsl:when>
+          <xsl:when test="$keep-names != 'true' and @h:standard and @h:standard != @name">
+            <xsl:value-of select="@h:standard"/>
+          </xsl:when>
+          <xsl:otherwise><xsl:value-of select="@name"/></xsl:otherwise>
+        </xsl:choose>
+      </xsl:variable>
+      <j index="{@h:index}" ref="{@h:ref}" def="{@DEF}" base="{$base}">
+        <xsl:if test="parent::HAnimJoint"><xsl:attribute name="parent"><xsl:value-of select="../@h:index"/></xsl:attribute></xsl:if>
+      </j>
+      <xsl:choose>
+        <xsl:when test="string(@name) = ''">
+          <h:diagnostic severity="warning" rule="name.missing" ref="{@h:ref}" node="{@DEF}">joint without a name; its bone is named '<xsl:value-of select="$base"/>'</h:diagnostic>
+        </xsl:when>
+        <xsl:when test="$base != @name">
+          <h:diagnostic severity="note" rule="name.alias" ref="{@h:ref}" suggestion="{$base}">joint '<xsl:value-of select="@name"/>' is an H-Anim 1.x/alias name; its bone is named '<xsl:value-of select="$base"/>'</h:diagnostic>
+        </xsl:when>
+      </xsl:choose>
+    </xsl:for-each>
+  </xsl:variable>
+  <xsl:key name="by-base" match="j" use="@base"/>
+  <xsl:key name="by-index" match="b" use="@index"/>
+
+  <!-- The final names: the n-th joint of one base name is base_n (n >= 2). -->
+  <xsl:variable name="bone-list">
+    <xsl:for-each select="exsl:node-set($base-names)/j">
+      <xsl:variable name="n">
+        <xsl:choose>
+          <xsl:when test="count(key('by-base', @base)) = 1">1</xsl:when>
+          <xsl:otherwise><xsl:value-of select="count(preceding-sibling::j[@base = current()/@base]) + 1"/></xsl:otherwise>
+        </xsl:choose>
+      </xsl:variable>
+      <xsl:variable name="final">
+        <xsl:choose>
+          <xsl:when test="$n = 1"><xsl:value-of select="@base"/></xsl:when>
+          <xsl:otherwise><xsl:value-of select="concat(@base, '_', $n)"/></xsl:otherwise>
+        </xsl:choose>
+      </xsl:variable>
+      <b index="{@index}" name="{$final}">
+        <xsl:copy-of select="@parent"/>
+      </b>
+      <xsl:if test="$n != 1">
+        <h:diagnostic severity="warning" rule="name.duplicate" ref="{@ref}" node="{@def}">a second joint is named '<xsl:value-of select="@base"/>'; its bone is named '<xsl:value-of select="$final"/>'</h:diagnostic>
+      </xsl:if>
+    </xsl:for-each>
+  </xsl:variable>
+  <xsl:variable name="bones" select="exsl:node-set($bone-list)/b"/>
+
+  <xsl:template match="/">
+    <skeleton blendmode="average" h:humanoid="{$hi}">
+      <xsl:for-each select="/X3D/Scene/HAnimHumanoid[position() &gt; 1]">
+        <h:diagnostic severity="warning" rule="hanim.multiple" ref="{@h:ref}">only the first humanoid of a file is converted; '<xsl:value-of select="@name"/>' is skipped</h:diagnostic>
+      </xsl:for-each>
+      <xsl:copy-of select="exsl:node-set($base-names)/h:diagnostic | exsl:node-set($bone-list)/h:diagnostic"/>
       <bones>
-        <xsl:apply-templates select="skeleton/bone"/>
+        <xsl:for-each select="$bones">
+          <xsl:variable name="p" select="str:tokenize(h:bind-position($hi, @index), ' ')"/>
+          <xsl:variable name="r" select="str:tokenize(h:bind-rotation($hi, @index), ' ')"/>
+          <xsl:variable name="s" select="str:tokenize(h:bind-scale($hi, @index), ' ')"/>
+          <bone id="{@index}" name="{@name}" h:joint="{@index}">
+            <position x="{$p[1]}" y="{$p[2]}" z="{$p[3]}"/>
+            <rotation angle="{$r[1]}">
+              <axis x="{$r[2]}" y="{$r[3]}" z="{$r[4]}"/>
+            </rotation>
+            <scale x="{$s[1]}" y="{$s[2]}" z="{$s[3]}"/>
+          </bone>
+        </xsl:for-each>
       </bones>
       <!-- Always present: without it OgreXMLConverter 1.12 drops bone positions and animations. -->
       <bonehierarchy>
-        <xsl:for-each select="skeleton/bone[@parent]">
-          <boneparent bone="{@name}" parent="{@parent}"/>
+        <xsl:for-each select="$bones[@parent]">
+          <boneparent bone="{@name}" parent="{key('by-index', @parent)/@name}"/>
         </xsl:for-each>
       </bonehierarchy>
-      <xsl:if test="clips/clip">
-        <animations>
-          <xsl:apply-templates select="clips/clip"/>
-        </animations>
-      </xsl:if>
+      <xsl:call-template name="animations"/>
     </skeleton>
   </xsl:template>
 
-  <xsl:template match="bone">
-    <xsl:variable name="p" select="str:tokenize(@position, ' ')"/>
-    <xsl:variable name="r" select="str:tokenize(h:axis-angle(@orientation), ' ')"/>
-    <xsl:variable name="s" select="str:tokenize(@scale, ' ')"/>
-    <bone id="{@id}" name="{@name}">
-      <position x="{$p[1]}" y="{$p[2]}" z="{$p[3]}"/>
-      <rotation angle="{$r[1]}">
-        <axis x="{$r[2]}" y="{$r[3]}" z="{$r[4]}"/>
-      </rotation>
-      <scale x="{$s[1]}" y="{$s[2]}" z="{$s[3]}"/>
-    </bone>
-  </xsl:template>
-
-  <xsl:template match="clip">
-    <animation name="{@name}" length="{@length}">
-      <tracks>
-        <xsl:apply-templates select="track"/>
-      </tracks>
-    </animation>
-  </xsl:template>
-
-  <xsl:template match="track">
-    <track bone="{@bone}">
-      <keyframes>
-        <h:keyframes clip="{../@index}" track="{@index}"/>
-      </keyframes>
-    </track>
+  <!-- One animation per clip of the humanoid. -->
+  <xsl:template name="animations">
+    <xsl:variable name="clip-list">
+      <xsl:for-each select="//h:clip[@humanoid = $hi]">
+        <xsl:sort select="@index" data-type="number"/>
+        <xsl:variable name="base">
+          <xsl:choose>
+            <xsl:when test="parent::HAnimMotion and string(../@name) != ''"><xsl:value-of select="../@name"/></xsl:when>
+            <xsl:when test="string(../@DEF) != ''"><xsl:value-of select="../@DEF"/></xsl:when>
+            <xsl:otherwise><xsl:value-of select="concat('clip', @index + 1)"/></xsl:otherwise>
+          </xsl:choose>
+        </xsl:variable>
+        <c index="{@index}" length="{@length}" ref="{../@h:ref}" base="{$base}"/>
+      </xsl:for-each>
+    </xsl:variable>
+    <xsl:variable name="clips" select="exsl:node-set($clip-list)/c"/>
+    <xsl:if test="$clips">
+      <animations>
+        <xsl:for-each select="$clips">
+          <xsl:variable name="n" select="count(preceding-sibling::c[@base = current()/@base]) + 1"/>
+          <xsl:variable name="final">
+            <xsl:choose>
+              <xsl:when test="$n = 1"><xsl:value-of select="@base"/></xsl:when>
+              <xsl:otherwise><xsl:value-of select="concat(@base, '_', $n)"/></xsl:otherwise>
+            </xsl:choose>
+          </xsl:variable>
+          <xsl:if test="$n != 1">
+            <h:diagnostic severity="warning" rule="clip.duplicate" ref="{@ref}">a second clip is named '<xsl:value-of select="@base"/>'; this one is named '<xsl:value-of select="$final"/>'</h:diagnostic>
+          </xsl:if>
+          <animation name="{$final}" length="{@length}">
+            <tracks>
+              <h:tracks clip="{@index}"/>
+            </tracks>
+          </animation>
+        </xsl:for-each>
+      </animations>
+    </xsl:if>
   </xsl:template>
 </xsl:stylesheet>

@@ -10,8 +10,6 @@ add_library(hanim_validator STATIC
   places.cpp
   pose.cpp
   report.cpp
-  rules.cpp
-  skin.cpp
   validator.cpp
   version.cpp
   x3d_humanoid.cpp

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "converters/validator/validator.h"
-#include "converters/validator/rules.h"
+#include "core/rules.h"
 
 #include <glm/glm.hpp>
 

@@ -4,8 +4,8 @@
 // translations, and hands the figure to the name/hierarchy/LOA/pose checks.
 #include "converters/validator/x3d_humanoid.h"
 #include "converters/validator/places.h"
-#include "converters/validator/skin.h"
 #include "converters/x3d/scene.h"
+#include "converters/x3d/skin_check.h"
 
 #include "core/hanim_tables.h"
 
@@ -96,6 +96,8 @@ class Builder {
     }
   }
 
+  x3d::Place placeOf(Where w) const { return {report_.file, w.line, w.column}; }
+
   Trs trsOf(const Node* n) {
     Trs t;
     read(n->field("translation"), t.translation, x3d::parseSFVec3f);
@@ -130,14 +132,15 @@ class Builder {
       } else if (cf == "skinCoord" && !skin_.hasCoord) {
         std::vector<glm::dvec3> pts;
         skin_.hasCoord = true;
-        skin_.coordWhere = whereOf(c);
+        skin_.coordPlace = placeOf(whereOf(c));
         skin_.coordNode = r->def;
         if (read(r->field("point"), pts, x3d::parseMFVec3f)) skin_.coordCount = pts.size();
       } else if (cf == "skin") {
         hasSkinShapes_ = true;
       }
     }
-    if (!skin_.hasCoord) skin_.coordWhere = fig_.where;
+    skin_.humanoidPlace = placeOf(fig_.where);
+    if (!skin_.hasCoord) skin_.coordPlace = skin_.humanoidPlace;
   }
 
   void walkJoint(const Node* n, int parent, const glm::dmat4& parentMatrix, bool inSegment) {
@@ -161,8 +164,7 @@ class Builder {
     jointIndex_[n] = index;
     (void)inSegment;
 
-    SkinJoint s;
-    s.joint = index;
+    x3d::SkinJoint s{j.name, Figure::nodeOf(j), placeOf(j.where), {}, {}};
     const bool hasIndex = read(n->field("skinCoordIndex"), s.indices, x3d::parseMFInt32);
     const bool hasWeight = read(n->field("skinCoordWeight"), s.weights, x3d::parseMFFloat);
     if ((hasIndex && !s.indices.empty()) || (hasWeight && !s.weights.empty())) skin_.joints.push_back(s);
@@ -282,7 +284,7 @@ class Builder {
   }
 
   double humanoidRotation_ = 0;
-  SkinInput skin_;
+  x3d::SkinInput skin_;
 
  private:
   const x3d::Scene& scene_;
@@ -348,7 +350,7 @@ void validateHumanoid(const x3d::Scene& scene, const x3d::Node* h, bool oneHuman
   const bool hanim1 = h->type != "HAnimHumanoid" || (report.version && *report.version == "1.0");
   if (!hanim1 || report.declaredLoa || options.loa) checkLoa(fig, report.declaredLoa, options.loa);
   checkPose(fig);
-  checkSkin(fig, b.skin_);
+  x3d::checkSkin(b.skin_, x3d::SkinUse::Validate, report.diagnostics);
   b.checkJointsList();
   b.checkRoutes();
   report.completeLoa = completeLoa(fig);

@@ -2,7 +2,9 @@
 add_library(hanim_x3d STATIC
   animation.cpp
   humanoid.cpp
+  normalized_view.cpp
   scene.cpp
   scene_limits.cpp
+  skin_check.cpp
 )
 target_link_libraries(hanim_x3d PUBLIC hanim_core)

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace hanim::x3d {
 
@@ -171,6 +172,7 @@ int jointByName(const Humanoid& h, const std::string& name) {
 
 void readMotion(const Node& m, const Humanoid& h, std::vector<X3dClip>& out, Diagnostics& d) {
   X3dClip clip;
+  clip.node = &m;
   clip.source = "HAnimMotion";
   clip.place = m.place;
   const Field* nameField = m.field("name");
@@ -286,41 +288,28 @@ void readMotion(const Node& m, const Humanoid& h, std::vector<X3dClip>& out, Dia
 
 }  // namespace
 
-glm::dquat sampleRotation(const std::vector<double>& times, const std::vector<glm::dquat>& values, double t) {
-  if (times.empty()) return glm::dquat(1, 0, 0, 0);
-  if (t <= times.front()) return values.front();
-  if (t >= times.back()) return values.back();
-  size_t i = size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());  // times[i-1] <= t < times[i]
-  const double t0 = times[i - 1], t1 = times[i];
-  const double u = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
-  return slerp(values[i - 1], values[i], u);
-}
-
-glm::dvec3 sampleVector(const std::vector<double>& times, const std::vector<glm::dvec3>& values, double t) {
-  if (times.empty()) return glm::dvec3(0.0);
-  if (t <= times.front()) return values.front();
-  if (t >= times.back()) return values.back();
-  size_t i = size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
-  const double t0 = times[i - 1], t1 = times[i];
-  const double u = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
-  return values[i - 1] + (values[i] - values[i - 1]) * u;
-}
-
-std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostics& d) {
-  std::vector<X3dClip> clips;
+std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vector<Humanoid>& humanoids,
+                                            Diagnostics& d) {
+  std::vector<std::vector<X3dClip>> clips(humanoids.size());
   EventGraph graph(scene);
-  std::map<const Node*, int> jointOf;
-  for (size_t i = 0; i < h.joints.size(); ++i) jointOf[h.joints[i].node] = int(i);
-  jointOf[h.node] = -1;
+  struct Target {
+    int humanoid, joint;  // joint -1: the humanoid node itself
+  };
+  std::map<const Node*, Target> targetOf;
+  std::vector<std::set<const Node*>> motions(humanoids.size());
+  for (size_t hi = 0; hi < humanoids.size(); ++hi) {
+    const Humanoid& h = humanoids[hi];
+    for (size_t i = 0; i < h.joints.size(); ++i) targetOf.emplace(h.joints[i].node, Target{int(hi), int(i)});
+    targetOf.emplace(h.node, Target{int(hi), -1});
+    motions[hi].insert(h.motions.begin(), h.motions.end());
+  }
 
-  std::vector<const Node*> nodes = scene.allNodes();
   // Clips in document order of their TimeSensor / HAnimMotion.
-  std::set<const Node*> motions(h.motions.begin(), h.motions.end());
-  int unnamed = 0;
-  for (const Node* n : nodes) {
+  for (const Node* n : scene.allNodes()) {
     if (n->use) continue;
     if (n->type == "HAnimMotion" || n->type == "Motion") {
-      if (motions.count(n) || motions.empty()) readMotion(*n, h, clips, d);
+      for (size_t hi = 0; hi < humanoids.size(); ++hi)
+        if (motions[hi].count(n) || motions[hi].empty()) readMotion(*n, humanoids[hi], clips[hi], d);
       continue;
     }
     if (n->type == "Script") {
@@ -335,7 +324,6 @@ std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostic
                label(*n) + " ignored (interactive sensors are not converted)", "x3d.ignored");
       continue;
     }
-    ++unnamed;
     // Follow fraction_changed through the graph; state = (endpoint, the interpolator on the path).
     struct State {
       Endpoint at;
@@ -343,7 +331,8 @@ std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostic
     };
     std::deque<State> queue{{{n, "fraction"}, nullptr}};
     std::set<std::pair<Endpoint, const Node*>> seen;
-    std::map<std::pair<int, std::string>, const Node*> targets;  // (joint, field) -> interpolator
+    // (humanoid, joint, field) -> interpolator
+    std::map<std::tuple<int, int, std::string>, const Node*> targets;
     while (!queue.empty()) {
       State s = queue.front();
       queue.pop_front();
@@ -353,8 +342,8 @@ std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostic
           queue.push_back({{e.node, "value"}, e.node});
           continue;
         }
-        auto j = jointOf.find(e.node);
-        if (j != jointOf.end() && s.interp &&
+        auto j = targetOf.find(e.node);
+        if (j != targetOf.end() && s.interp &&
             (e.field == "rotation" || e.field == "translation" || e.field == "scale")) {
           const bool isRot = s.interp->type == "OrientationInterpolator";
           if (isRot != (e.field == "rotation")) {
@@ -362,7 +351,7 @@ std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostic
                    "x3d.route.type");
             continue;
           }
-          auto key = std::make_pair(j->second, e.field);
+          const auto key = std::make_tuple(j->second.humanoid, j->second.joint, e.field);
           if (targets.count(key) && targets[key] != s.interp)
             warnAt(d, *s.interp,
                    label(*s.interp) +
@@ -376,36 +365,38 @@ std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& h, Diagnostic
       }
     }
     if (targets.empty()) continue;
-    X3dClip clip;
-    clip.source = "TimeSensor";
-    clip.place = n->place;
-    clip.name = n->def;  // "" = numbered below
-    clip.length = cycleIntervalOf(*n, d);
-    std::map<int, FieldTrack> tracks;
+    const double length = cycleIntervalOf(*n, d);
+    std::map<const Node*, Channel> channels;  // each interpolator read once, whatever it drives
+    std::vector<std::map<int, FieldTrack>> tracks(humanoids.size());
     for (auto& [key, interp] : targets) {
-      FieldTrack& t = tracks[key.first];
-      t.joint = key.first;
-      Channel c = readInterpolator(*interp, clip.length, d);
-      if (c.times.empty()) {
-        warnAt(d, *interp, label(*interp) + " has no keys; ignored", "x3d.interpolator");
-        continue;
+      auto [hi, joint, field] = key;
+      auto ch = channels.find(interp);
+      if (ch == channels.end()) {
+        ch = channels.emplace(interp, readInterpolator(*interp, length, d)).first;
+        if (ch->second.times.empty()) warnAt(d, *interp, label(*interp) + " has no keys; ignored", "x3d.interpolator");
       }
-      if (key.second == "rotation")
+      const Channel& c = ch->second;
+      if (c.times.empty()) continue;
+      FieldTrack& t = tracks[size_t(hi)][joint];
+      t.joint = joint;
+      if (field == "rotation")
         t.rotationTimes = c.times, t.rotations = c.rotations;
-      else if (key.second == "translation")
+      else if (field == "translation")
         t.translationTimes = c.times, t.translations = c.vectors;
       else
         t.scaleTimes = c.times, t.scales = c.vectors;
     }
-    for (auto& [j, t] : tracks)
-      if (!t.rotationTimes.empty() || !t.translationTimes.empty() || !t.scaleTimes.empty()) clip.tracks.push_back(t);
-    if (!clip.tracks.empty()) clips.push_back(std::move(clip));
-  }
-  // Clip numbering counts every clip in document order (architecture.md §4: clip1, clip2...).
-  int k = 0;
-  for (X3dClip& c : clips) {
-    ++k;
-    if (c.name.empty()) c.name = "clip" + std::to_string(k);
+    for (size_t hi = 0; hi < humanoids.size(); ++hi) {
+      X3dClip clip;
+      clip.node = n;
+      clip.source = "TimeSensor";
+      clip.place = n->place;
+      clip.name = n->def;
+      clip.length = length;
+      for (auto& [j, t] : tracks[hi])
+        if (!t.rotationTimes.empty() || !t.translationTimes.empty() || !t.scaleTimes.empty()) clip.tracks.push_back(t);
+      if (!clip.tracks.empty()) clips[hi].push_back(std::move(clip));
+    }
   }
   return clips;
 }

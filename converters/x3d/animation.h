@@ -33,22 +33,22 @@ struct FieldTrack {
 };
 
 struct X3dClip {
-  std::string name;                ///< TimeSensor DEF / HAnimMotion name or DEF / "clipN" (not yet uniquified)
+  const Node* node = nullptr;      ///< the TimeSensor or HAnimMotion
+  std::string name;                ///< TimeSensor DEF / HAnimMotion name, else DEF ("" when it has neither)
   double length = 1.0;             ///< seconds, > 0 (cycleInterval; HAnimMotion: (frames-1) * frameDuration)
   std::vector<FieldTrack> tracks;  ///< at most one per joint
   Place place;                     ///< the TimeSensor / HAnimMotion
   std::string source;              ///< "TimeSensor" or "HAnimMotion"
 };
 
-/// Clips that animate `humanoid` (a clip that reaches none of its joints is left out, with a note).
-/// Bad key data (key/keyValue length mismatch, keys outside [0,1] or decreasing, zero rotation axes)
-/// is repaired with a warning naming the interpolator; Scripts and other sensors are ignored with
-/// one note each. Malformed numbers throw InputError.
-std::vector<X3dClip> findClips(const Scene& scene, const Humanoid& humanoid, Diagnostics& diags);
-
-/// The shortest-arc spherical interpolation X3D's OrientationInterpolator specifies, for a channel
-/// at time t (holds the first/last value outside the keys; steps at equal times take the later).
-glm::dquat sampleRotation(const std::vector<double>& times, const std::vector<glm::dquat>& values, double t);
-glm::dvec3 sampleVector(const std::vector<double>& times, const std::vector<glm::dvec3>& values, double t);
+/// The clips of each humanoid (indexed like `humanoids`), in document order of their TimeSensor or
+/// HAnimMotion. A TimeSensor that drives joints of several humanoids gives each of them a clip; one
+/// that reaches no joint gives none. A humanoid's HAnimMotions are those of its `motions` field,
+/// or every HAnimMotion of the scene when that field is empty. Bad key data (key/keyValue length
+/// mismatch, keys outside [0,1] or decreasing, zero rotation axes) is repaired with one warning per
+/// interpolator; Scripts and other sensors are ignored with one note each. Malformed numbers throw
+/// InputError.
+std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vector<Humanoid>& humanoids,
+                                            Diagnostics& diags);
 
 }  // namespace hanim::x3d

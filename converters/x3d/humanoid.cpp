@@ -59,6 +59,13 @@ int Humanoid::jointIndex(const Node* n) const {
   return -1;
 }
 
+bool Humanoid::skinned() const {
+  if (!skinCoord) return false;
+  for (const HumanoidJoint& j : joints)
+    if (!j.skinCoordIndex.empty()) return true;
+  return false;
+}
+
 namespace {
 
 std::string stringField(const Node& n, const char* name) {
@@ -135,7 +142,8 @@ class HumanoidBuilder {
         out.present = true;
         out.place = nodes.front()->place;
         if (const Field* f = nodes.front()->field(valueField)) out.values = parseMFVec3f(*f);
-        if (nodes.size() > 1) warn(*nodes[1], std::string("more than one ") + name + "; the first is used", "hanim.binding");
+        if (nodes.size() > 1)
+          warn(*nodes[1], std::string("more than one ") + name + "; the first is used", "hanim.binding");
         return;
       }
     }

@@ -81,6 +81,8 @@ struct Humanoid {
 
   /// Index of `node` in joints, or -1.
   int jointIndex(const Node* node) const;
+  /// True when it has a skinCoord and at least one joint with skinCoordIndex (a skinned humanoid).
+  bool skinned() const;
 };
 
 /// True for HAnimHumanoid / Humanoid (and likewise for the others), X3D prefix or 1.1 proto name.

@@ -1,5 +1,7 @@
 # X3D H-Anim -> OGRE: bind pose, bone names, clips, geometry, the stylesheet runner; glTF export.
 add_library(hanim_x3d2ogre STATIC
+  bind_pose.cpp
+  clip_keys.cpp
   conversion.cpp
   ear_clip.cpp
   geometry.cpp
@@ -8,9 +10,9 @@ add_library(hanim_x3d2ogre STATIC
   humanoid_mesh.cpp
   mesh_output.cpp
   primitives.cpp
+  result_tree.cpp
   skeleton_output.cpp
   stylesheet.cpp
-  xslt_bulk.cpp
   xslt_extensions.cpp
 )
 target_link_libraries(hanim_x3d2ogre PUBLIC hanim_x3d PRIVATE LibXslt::LibXslt LibXslt::LibExslt Threads::Threads)

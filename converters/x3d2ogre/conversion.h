@@ -1,16 +1,15 @@
-// The conversion job X3D H-Anim -> OGRE (issue 3). Passes:
-//   1. C++: load the scene (x3d_scene.h), take the H-Anim view (x3d_humanoid.h) and the clips
-//      (x3d_animation.h); name the bones; compute the bind pose from the file's default-pose
-//      transforms; turn clips into absolute bone poses at merged key times; build the mesh
-//      (triangulation, vertex splitting, weights) and the materials.
-//   2. XSLT: the model, written as a small intermediate XML document (docs/x3d2ogre.md §"The
-//      intermediate document"), is mapped to OGRE skeleton XML and mesh XML by the stylesheets
-//      xslt/skeleton.xsl and xslt/mesh.xsl; the maths they need (bind deltas, axis-angle) are C++
-//      extension functions (xslt_extensions.h).
-//   3. C++: the stylesheets' output is checked, so a broken user stylesheet is an error, not a bad
-//      file: the skeleton's result tree gives the SkeletonFile core's OGRE XML reader would read from
-//      the output (x3d_skeleton_output.h; an unusual tree is serialised and read back with the
-//      reader itself), the mesh's result tree is checked likewise (x3d_mesh_output.h).
+// The conversion job X3D H-Anim -> OGRE (docs/x3d2ogre.md). Passes, each in its own file:
+//   1. read the scene (converters/x3d/scene.h), its humanoids (humanoid.h) and clips (animation.h);
+//   2. per humanoid, the maths: the bind pose (bind_pose.h), the clips' keys (clip_keys.h) and
+//      the mesh (humanoid_mesh.h: triangulation, normals, vertex splitting, weights, materials);
+//   3. the normalised H-Anim document (converters/x3d/normalized_view.h) with the submeshes the
+//      mesh pass made;
+//   4. the stylesheets xslt/skeleton.xsl and xslt/mesh.xsl map that document — which humanoid,
+//      bone names, which clips and their names, material names — and their result trees are read
+//      back and checked (skeleton_output.h, mesh_output.h);
+//   5. the OGRE files are written from the model with those decisions by core's one writer per
+//      format (core/ogre_xml.h, core/material.h), so the names the stylesheets chose are the ones
+//      every file uses (mesh -> material -> skeleton link).
 #pragma once
 
 #include "converters/x3d/scene.h"
@@ -29,7 +28,7 @@ struct ConvertOptions {
   std::string name;            ///< output base name ("" = the input file name without .x3d)
   bool clipsOnly = false;      ///< skeleton + animations only (no mesh, no materials)
   bool keepNames = false;      ///< keep H-Anim 1.x joint names instead of mapping them to 2.0 names
-  std::string xsltDir;         ///< folder with skeleton.xsl and mesh.xsl ("" = the installed default)
+  std::string xsltDir;         ///< folder with skeleton.xsl and mesh.xsl ("" = defaultXsltDir())
   LoadOptions load;            ///< scene loading limits; load.confineTo also bounds texture files
   int primitiveSegments = 24;  ///< divisions around Sphere/Cylinder/Cone (>= 3)
   /// Largest rotation between successive keys of a track, radians (> 0). Longer steps get extra
@@ -58,13 +57,10 @@ struct ConversionSummary {
 };
 
 struct Conversion {
-  std::string baseName;   ///< e.g. "JinLOA4"
-  SkeletonFile skeleton;  ///< the skeleton file as core's reader reads the skeleton output (bit for bit)
-  /// True when `skeleton` was built from the stylesheet's result tree and the C++ clips; false when
-  /// the tree was unusual and the serialised output was read back with core's reader.
-  bool skeletonFromTree = false;
-  Mesh mesh;  ///< the mesh (empty when clipsOnly)
-  std::vector<Material> materials;
+  std::string baseName;             ///< e.g. "JinLOA4"
+  SkeletonFile skeleton;            ///< what skeletonXml holds: reading skeletonXml back gives it bit for bit
+  Mesh mesh;                        ///< what meshXml holds (empty when clipsOnly or without geometry)
+  std::vector<Material> materials;  ///< one per submesh of `mesh`, same order (what materialScript holds)
   /// Material::texture -> the image file's path (for the glTF output, x3d_gltf.h).
   std::map<std::string, std::string> textureFiles;
   std::string skeletonXml;     ///< OGRE .skeleton.xml text
@@ -73,18 +69,25 @@ struct Conversion {
   ConversionSummary summary;
 };
 
-/// Converts the first humanoid of an X3D file. Throws InputError for unreadable input, input that
-/// is not X3D, a file without a humanoid (rule "hanim.nohumanoid"), malformed numbers, or a
-/// stylesheet that fails or produces OGRE XML the reader rejects (rule "xslt"). Warnings and notes
-/// go to `diags` (the scene's own diagnostics are appended first). Broken references — a ROUTE
-/// naming a missing node ("x3d.route"), a coordinate index outside its array ("x3d.geometry.index"; texture, normal and
-/// colour index problems stay warnings: a default is used), a skinCoordIndex outside skinCoord ("skin.index") — are
-/// reported as errors: the Conversion is still returned, and the CLI then writes nothing and exits 1.
+/// Converts the humanoid of an X3D file the skeleton stylesheet chooses (the first, by default).
+/// Throws InputError for unreadable input, input that is not X3D, a file without a humanoid (rule
+/// "humanoid.missing"), malformed numbers, or a stylesheet that fails or whose result cannot give
+/// consistent files (rule "xslt", at the stylesheet line). Warnings and notes go to `diags` in
+/// input order (Diagnostics::sortByPlace). Broken references — a ROUTE naming a missing node
+/// ("x3d.route"), a coordinate index outside its array ("x3d.geometry.index"; texture, normal and
+/// colour index problems stay warnings: a default is used), a skinCoordIndex outside skinCoord
+/// ("skin.index-range") — are errors: the Conversion is still returned, and the CLI then writes
+/// nothing and exits 1.
 Conversion convertX3d(const std::string& path, const ConvertOptions& options, Diagnostics& diags);
 
 /// The skeleton and clips of an X3D file exactly as `x3d2ogre --clips-only` writes them (used by
 /// the PHA loader to load `.x3d` clip files on the fly). Throws like convertX3d.
 SkeletonFile convertClipsFromX3d(const std::string& path, Diagnostics& diags);
+
+/// The normalised H-Anim document of an X3D file exactly as the stylesheets read it (with the
+/// submeshes unless options.clipsOnly), as indented XML (`x3d2ogre --normalized`). Throws like
+/// convertX3d.
+std::string normalizedDocument(const std::string& path, const ConvertOptions& options, Diagnostics& diags);
 
 /// The stylesheet folder used when ConvertOptions::xsltDir is empty: $HANIM_XSLT_DIR if set, else
 /// the build's xslt/ folder.

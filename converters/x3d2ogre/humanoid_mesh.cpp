@@ -2,6 +2,7 @@
 // functions (x3d_geometry.h), places the vertices in model space (bind pose) and weights them.
 #include "converters/x3d2ogre/humanoid_mesh.h"
 
+#include "converters/x3d/skin_check.h"
 #include "converters/x3d2ogre/geometry.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,8 +19,9 @@ namespace {
 
 struct ShapeRef {
   const Node* shape;
-  glm::dmat4 frame;  ///< shape coordinates -> model space (bind pose)
-  int bone;          ///< rigid bone, or -1 for skin shapes (weighted per vertex)
+  glm::dmat4 frame;   ///< shape coordinates -> model space (bind pose)
+  int bone;           ///< rigid bone, or -1 for skin shapes (weighted per vertex)
+  const Node* owner;  ///< the Segment, Site or Joint it lies below, or the humanoid (skin)
 };
 
 /// The `children` of a node, including those an expanded ProtoBody node receives through
@@ -34,33 +36,33 @@ std::vector<const Node*> childrenOf(const Node* n) {
 
 /// Collects Shapes below `n` with the accumulated transform; grouping nodes are entered, H-Anim
 /// joints are not (they are their own bones), Switch follows whichChoice, LOD its first level.
-void collectShapes(const Node* n, const glm::dmat4& m, int bone, std::vector<ShapeRef>& out,
+void collectShapes(const Node* n, const glm::dmat4& m, int bone, const Node* owner, std::vector<ShapeRef>& out,
                    std::set<const Node*>& stack, Diagnostics& d) {
   n = n->resolved();
   if (!stack.insert(n).second) return;  // a USE cycle
   if (n->type == "Shape") {
-    out.push_back({n, m, bone});
+    out.push_back({n, m, bone, owner});
   } else if (isJointNode(*n) || isHumanoidNode(*n)) {
     // not geometry of this part
   } else if (n->type == "Transform" || isSiteNode(*n)) {
     const glm::dmat4 local = transformMatrix(readTransformFields(*n), n->place);
-    for (const Node* c : childrenOf(n)) collectShapes(c, m * local, bone, out, stack, d);
+    for (const Node* c : childrenOf(n)) collectShapes(c, m * local, bone, owner, out, stack, d);
   } else if (n->type == "Switch") {
     int which = -1;
     if (const Field* f = n->field("whichChoice")) which = parseSFInt32(*f);
     auto kids = childrenOf(n);
-    if (which >= 0 && size_t(which) < kids.size()) collectShapes(kids[size_t(which)], m, bone, out, stack, d);
+    if (which >= 0 && size_t(which) < kids.size()) collectShapes(kids[size_t(which)], m, bone, owner, out, stack, d);
   } else if (n->type == "LOD") {
     auto kids = n->childrenIn("children");
     if (kids.empty()) kids = n->childrenIn("level");
-    if (!kids.empty()) collectShapes(kids.front(), m, bone, out, stack, d);
+    if (!kids.empty()) collectShapes(kids.front(), m, bone, owner, out, stack, d);
   } else if (n->fromProto && !n->protoName.empty() && n->type == n->protoName) {
     // An expanded ProtoInstance renders as the first node of its body.
     auto body = n->childrenIn(kProtoBodyField);
-    if (!body.empty()) collectShapes(body.front(), m, bone, out, stack, d);
+    if (!body.empty()) collectShapes(body.front(), m, bone, owner, out, stack, d);
   } else {
     // Group, StaticGroup, Collision, Billboard (taken unrotated), Anchor, Inline, Segment...
-    for (const Node* c : childrenOf(n)) collectShapes(c, m, bone, out, stack, d);
+    for (const Node* c : childrenOf(n)) collectShapes(c, m, bone, owner, out, stack, d);
   }
   stack.erase(n);
 }
@@ -106,8 +108,7 @@ std::string baseNameOf(const std::string& path) {
 /// Material properties of a Shape's Appearance (X3D defaults; no Material = unlit white).
 /// `textureFile` receives the image file's path when the texture is usable (for the glTF output).
 Material materialOf(const Node* shape, const std::string& confineTo, Diagnostics& d, bool& textured,
-                    std::set<const Node*>& warnedTextures,
-                    std::string& textureFile) {
+                    std::set<const Node*>& warnedTextures, std::string& textureFile) {
   Material m;
   textured = false;
   const Node* app = firstChild(shape, "appearance");
@@ -192,8 +193,8 @@ struct BindingMesh {
 };
 
 /// Triangulates one geometry node; returns false (with a note) for node types that are not surfaces.
-bool triangulate(const Node& g, bool textured, const ConvertOptions& opt, const BindingMesh& binding,
-                 TriangleMesh& out, Diagnostics& d) {
+bool triangulate(const Node& g, bool textured, const MeshOptions& opt, const BindingMesh& binding, TriangleMesh& out,
+                 Diagnostics& d) {
   const GeometryPlace where{g.place.file, g.place.line, g.place.column};
   const std::string& t = g.type;
   if (t == "Box") {
@@ -291,7 +292,6 @@ BindingMesh bindingMesh(const Humanoid& h, size_t skinPoints, Diagnostics& d) {
 
 struct Part {
   Material material;
-  std::string nameHint;
   Geometry geometry;
   std::vector<uint32_t> indices;
   std::vector<BoneAssignment> assignments;
@@ -299,83 +299,40 @@ struct Part {
 
 }  // namespace
 
-MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const std::string& baseName,
-                            const ConvertOptions& opt, Diagnostics& d) {
+MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const MeshOptions& opt, Diagnostics& d) {
   MeshBuild out;
   std::vector<ShapeRef> shapes;
   std::set<const Node*> stack;
   // Rigid parts: segments, non-H-Anim joint children, sites under joints.
   for (size_t j = 0; j < h.joints.size(); ++j) {
-    for (const Node* s : h.joints[j].segments) collectShapes(s, frames.jointChildFrame[j], int(j), shapes, stack, d);
+    for (const Node* s : h.joints[j].segments) collectShapes(s, frames.jointChildFrame[j], int(j), s, shapes, stack, d);
     for (const Node* s : h.joints[j].otherChildren)
-      collectShapes(s, frames.jointChildFrame[j], int(j), shapes, stack, d);
+      collectShapes(s, frames.jointChildFrame[j], int(j), h.joints[j].node, shapes, stack, d);
   }
   for (const HumanoidSite& s : h.sites)
-    if (s.joint >= 0) collectShapes(s.node, frames.jointChildFrame[size_t(s.joint)], s.joint, shapes, stack, d);
+    if (s.joint >= 0) collectShapes(s.node, frames.jointChildFrame[size_t(s.joint)], s.joint, s.node, shapes, stack, d);
   // Skin: shapes whose coord is the humanoid's skinCoord are weighted per vertex; others are rigid.
-  for (const Node* s : h.skin) collectShapes(s, frames.humanoid, -1, shapes, stack, d);
+  for (const Node* s : h.skin) collectShapes(s, frames.humanoid, -1, h.node, shapes, stack, d);
 
-  // Per skinCoord vertex: the joints' weights (hanim.md §5).
+  // Per skinCoord vertex: the joints' weights (hanim.md §5), checked as the validator checks them.
   const std::vector<glm::dvec3> skinPoints = coordPoints(h.skinCoord);
   const BindingMesh binding = bindingMesh(h, skinPoints.size(), d);
-  std::vector<std::vector<std::pair<uint16_t, float>>> skinWeights(skinPoints.size());
+  SkinInput skin;
+  skin.hasCoord = h.skinCoord != nullptr;
+  skin.coordCount = skinPoints.size();
+  if (h.skinCoord) skin.coordPlace = h.skinCoord->place, skin.coordNode = h.skinCoord->def;
+  skin.humanoidPlace = h.node->place;
+  skin.rootJoint = h.joints.empty() ? std::string() : h.joints[size_t(frames.rootBone)].name;
+  std::vector<uint16_t> jointOf;  // SkinInput::joints index -> joint
   for (size_t j = 0; j < h.joints.size(); ++j) {
     const HumanoidJoint& jt = h.joints[j];
-    const Place& p = jt.node->place;
     if (jt.skinCoordIndex.empty() && jt.skinCoordWeight.empty()) continue;
-    if (!h.skinCoord) {
-      d.warning(p.file, p.line, p.column,
-                "joint '" + jt.name + "' has skinCoordIndex but the humanoid has no skinCoord; ignored",
-                "skin.nocoord");
-      continue;
-    }
-    if (jt.skinCoordIndex.size() != jt.skinCoordWeight.size())
-      d.warning(p.file, p.line, p.column,
-                "joint '" + jt.name + "': " + std::to_string(jt.skinCoordIndex.size()) + " skinCoordIndex but " +
-                    std::to_string(jt.skinCoordWeight.size()) + " skinCoordWeight; " +
-                    (jt.skinCoordIndex.size() > jt.skinCoordWeight.size() ? "indices without a weight get weight 1"
-                                                                          : "the extra weights are ignored"),
-                "skin.count")
-          .node = jt.node->def;
-    size_t bad = 0;
-    for (size_t k = 0; k < jt.skinCoordIndex.size(); ++k) {
-      const int32_t v = jt.skinCoordIndex[k];
-      if (v < 0 || size_t(v) >= skinPoints.size()) {
-        ++bad;
-        continue;
-      }
-      const double w = k < jt.skinCoordWeight.size() ? jt.skinCoordWeight[k] : 1.0;
-      if (w > 0) skinWeights[size_t(v)].push_back({uint16_t(j), float(w)});
-    }
-    if (bad)
-      d.warning(p.file, p.line, p.column,
-                "joint '" + jt.name + "': " + std::to_string(bad) +
-                    " skinCoordIndex values are negative or beyond the " + std::to_string(skinPoints.size()) +
-                    " skin coordinates; ignored",
-                "skin.index")
-          .node = jt.node->def;
+    skin.joints.push_back({jt.name, jt.node->def, jt.node->place, jt.skinCoordIndex, jt.skinCoordWeight});
+    jointOf.push_back(uint16_t(j));
   }
-  if (h.skinCoord) {
-    size_t unreferenced = 0, offSum = 0;
-    for (auto& w : skinWeights) {
-      if (w.empty()) ++unreferenced;
-      float sum = 0;
-      for (auto& x : w) sum += x.second;
-      if (!w.empty() && std::abs(sum - 1.0f) > 1e-3f) ++offSum;
-    }
-    const Place& p = h.skinCoord->place;
-    if (unreferenced)
-      d.warning(p.file, p.line, p.column,
-                std::to_string(unreferenced) + " skin vertices are weighted by no joint; they follow the root bone '" +
-                    (h.joints.empty() ? std::string() : h.joints[size_t(frames.rootBone)].name) + "'",
-                "skin.unweighted");
-    if (offSum)
-      d.warning(p.file, p.line, p.column,
-                std::to_string(offSum) +
-                    " skin vertices have weights that do not sum to 1; they are renormalised (OGRE blends normalised "
-                    "weights)",
-                "skin.sum");
-  }
+  SkinWeights skinWeights = checkSkin(skin, SkinUse::Convert, d);
+  for (auto& w : skinWeights)
+    for (auto& x : w) x.first = jointOf[x.first];
 
   std::map<std::string, size_t> partOf;  // material key -> part
   std::vector<Part> parts;
@@ -386,7 +343,7 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const s
     if (!geom) continue;
     bool textured = false;
     std::string textureFile;
-    Material mat = materialOf(s.shape, opt.load.confineTo, d, textured, warnedTextures, textureFile);
+    Material mat = materialOf(s.shape, opt.confineTo, d, textured, warnedTextures, textureFile);
     if (!textureFile.empty()) out.textureFiles.emplace(mat.texture, textureFile);
     TriangleMesh tm;
     if (!triangulate(*geom, textured, opt, binding, tm, d)) {
@@ -407,10 +364,8 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const s
       it = partOf.emplace(key, parts.size()).first;
       parts.push_back({});
       parts.back().material = mat;
-      const Node* app = firstChild(s.shape, "appearance");
-      const Node* m = app ? firstChild(app, "material") : nullptr;
-      parts.back().nameHint = m && !m->def.empty() ? m->def : app && !app->def.empty() ? app->def : "";
     }
+    out.shapes.push_back({s.owner, s.shape, it->second});
     Part& part = parts[it->second];
     const uint32_t base = uint32_t(part.geometry.positions.size());
     const glm::dmat3 nm = glm::transpose(glm::inverse(glm::dmat3(s.frame)));
@@ -450,31 +405,12 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const s
     }
     out.triangles += tm.indices.size() / 3;
   }
-  std::set<std::string> names;
-  for (size_t i = 0; i < parts.size(); ++i) {
-    Part& p = parts[i];
-    std::string hint;
-    for (char c : p.nameHint)
-      hint += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
-    std::string name = baseName + "/" + (hint.empty() ? "material" + std::to_string(i + 1) : hint);
-    for (int k = 2; names.count(name); ++k)
-      name = baseName + "/" + (hint.empty() ? "material" : hint) + "_" + std::to_string(k);
-    for (char& c : name)
-      if (std::isspace(static_cast<unsigned char>(c)) || c == '"' || c == '\'' || c == '{' || c == '}') c = '_';
-    names.insert(name);
-    p.material.name = name;
+  for (Part& p : parts) {
     SubMesh sm;
-    sm.material = name;
     sm.geometry = std::move(p.geometry);
     sm.indices = std::move(p.indices);
     sm.assignments = std::move(p.assignments);
-    WeightReport r = limitWeights(sm.assignments, sm.geometry.vertexCount(), 4);
-    if (r.verticesOverLimit)
-      d.warning("", 0, 0,
-                "submesh '" + name + "': " + std::to_string(r.verticesOverLimit) +
-                    " vertices had more than 4 joint weights; the " + std::to_string(r.influencesDropped) +
-                    " lowest were dropped (largest " + formatFloat(r.maxDroppedWeight) + ") and the rest renormalised",
-                "skin.limit");
+    out.weightLimits.push_back(limitWeights(sm.assignments, sm.geometry.vertexCount(), 4));
     out.mesh.submeshes.push_back(std::move(sm));
     out.materials.push_back(p.material);
   }

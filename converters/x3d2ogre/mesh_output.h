@@ -1,25 +1,45 @@
-// Reading back the mesh stylesheet's output without re-parsing megabytes of vertices (issue 3,
-// speed). The stylesheet maps the structure and places the placeholders of the vertex, face and
-// bone assignment lists C++ writes (h:vertices, h:faces, h:bone-assignments; xslt_bulk.h). This
-// reads the structure from the result tree, before the lists are spliced in — what core's readMeshXml would read:
-// submesh materials, triangle_list, the skeleton link — and checks that each list sits where OGRE expects it and agrees
-// with the attributes the stylesheet wrote (faces count, vertexcount, attribute flags), so an edited stylesheet that
-// misplaces, drops or duplicates them is still an error, not a bad file.
+// What the mesh stylesheet decided, read from its result tree (result_tree.h). The tree has the
+// shape of an OGRE .mesh.xml:
+//
+//   <mesh>
+//     <submeshes>
+//       <submesh material="NAME" usesharedvertices="false" use32bitindexes="false|true"
+//                operationtype="triangle_list" h:submesh="S">
+//         <faces count="T"><h:faces submesh="S"/></faces>
+//         <geometry vertexcount="V">
+//           <vertexbuffer positions="true" normals="..." colours_diffuse="..." texture_coords="0|1"
+//                         [texture_coord_dimensions_0="float2"]><h:vertices submesh="S"/></vertexbuffer>
+//         </geometry>
+//         <boneassignments><h:bone-assignments submesh="S"/></boneassignments>
+//       </submesh>
+//     </submeshes>
+//     <skeletonlink name="BASE.skeleton"/>
+//   </mesh>
+//
+// The stylesheet decides the material names and the submesh order. The lists and every number are
+// the converter's: the attributes must match the model (S is the h:submesh of the normalised
+// document), each list placeholder sits once where OGRE reads the list, and the skeleton link
+// names the skeleton file written with the mesh. Material names must be usable in an OGRE
+// .material script (non-empty, unique, no white space, quotes or braces, not one of OGRE's own
+// BaseWhite, BaseWhiteNoLighting, DefaultSettings). Anything else is an error [xslt] at the
+// stylesheet line.
 #pragma once
 
-#include "converters/x3d2ogre/xslt_bulk.h"
+#include "converters/x3d2ogre/result_tree.h"
 #include "core/mesh.h"
 
-#include <libxml/tree.h>
-
 #include <string>
+#include <vector>
 
 namespace hanim::x3d {
 
-/// The mesh the result tree `result` describes: submesh i's geometry, indices and assignments are
-/// `model`'s (the tree holds their placeholders); materials and the skeleton link are the tree's. Throws
-/// InputError(`name`, 0, 0, why, "xslt") when the tree is not an OGRE mesh that holds each submesh's list placeholders
-/// once, in submesh order, inside <faces>, <vertexbuffer> and <boneassignments>.
-Mesh readMeshOutput(const xmlDoc* result, const Mesh& model, const std::string& name);
+struct MeshMapping {
+  std::vector<size_t> order;           ///< model submesh indices in the order the tree holds them
+  std::vector<std::string> materials;  ///< per model submesh: the material name
+};
+
+/// Reads and checks the tree (its h:diagnostic elements already taken out) against `model`, whose
+/// skeleton is written as `skeletonLink`. Throws InputError [xslt] at the stylesheet line.
+MeshMapping readMeshOutput(const ResultTree& tree, const Mesh& model, const std::string& skeletonLink);
 
 }  // namespace hanim::x3d

@@ -1,30 +1,61 @@
-// The skeleton stylesheet's output without re-parsing it (issue 3, speed). Reading the serialised
-// skeleton XML back with core's reader (the check that a user's stylesheet wrote a skeleton OGRE
-// loads as meant) cost a third of a JinLOA4 conversion: a DOM of every keyframe, built and freed.
-// Instead the result tree — before the keyframe lists are spliced in — gives the structure (bones,
-// bind poses, hierarchy, animations, tracks), and the keys are computed from the C++ clips exactly
-// as core's readSkeletonXml computes them back from the deltas the splice writes (same doubles,
-// same rounding to float, same sort and hemisphere continuity), so the SkeletonFile is the one the
-// reader would return. Tested for equality, to the bit, on every corpus humanoid.
+// What the skeleton stylesheet decided, read from its result tree (result_tree.h). The tree has
+// the shape of an OGRE .skeleton.xml:
+//
+//   <skeleton blendmode="average|cumulative" h:humanoid="I">      the humanoid converted
+//     <bones>
+//       <bone id="0" name="NAME" h:joint="J">                     one per joint of that humanoid
+//         <position x y z/> <rotation angle><axis x y z/></rotation> <scale x y z/>
+//       </bone>                                                    (h:bind-position/-rotation/-scale)
+//     </bones>
+//     <bonehierarchy><boneparent bone="B" parent="P"/>...</bonehierarchy>
+//     <animations>
+//       <animation name="NAME" length="L"><tracks><h:tracks clip="C"/></tracks></animation>
+//     </animations>
+//   </skeleton>
+//
+// The stylesheet decides the humanoid, the bone names and ids, the blend mode, which clips become
+// animations and their names. The numbers are the converter's and are checked, not taken: each
+// bone's bind pose must be its joint's (bind_pose.h), each length its clip's, and the hierarchy the
+// joint tree; every joint must have exactly one bone. The tracks of an animation are written by
+// the converter for every bone its clip moves, under the bones' names. Anything else is refused
+// with an error [xslt] at the stylesheet line (nothing is written).
 #pragma once
 
-#include "converters/x3d2ogre/xslt_bulk.h"
-#include "core/ogre_xml.h"
+#include "converters/x3d/normalized_view.h"
+#include "converters/x3d2ogre/result_tree.h"
+#include "core/transform.h"
 
-#include <libxml/tree.h>
-
-#include <optional>
 #include <string>
+#include <vector>
 
 namespace hanim::x3d {
 
-/// The SkeletonFile that readSkeletonXml would read from `result` once serialised and spliced
-/// with `bulk` (whose skeleton and clips must be set). Returns nullopt — the caller then reads the
-/// serialised output back the slow, authoritative way, which also gives the reader's error
-/// message — whenever the tree is not plainly the expected shape: a value the reader would reject
-/// or round differently, a track whose first <keyframes> does not hold exactly one
-/// <h:keyframes/> placeholder and nothing else, a placeholder anywhere else, literal <keyframe>
-/// elements. Throws InputError as readPlaceholder does for a placeholder with bad indices.
-std::optional<SkeletonFile> readSkeletonOutput(const xmlDoc* result, const BulkData& bulk, const std::string& name);
+/// What the check compares the tree with: per humanoid (h:index) its joints and clips.
+struct SkeletonFacts {
+  struct Humanoid {
+    std::vector<int> parents;        ///< per joint: the parent joint, -1 at the top
+    std::vector<Transform> bind;     ///< per joint: the bone's bind transform
+    std::vector<std::string> names;  ///< per joint: its name (or DEF), for messages
+    std::vector<float> clipLengths;  ///< per clip (h:clip index): seconds
+  };
+  std::vector<Humanoid> humanoids;
+};
+
+struct SkeletonMapping {
+  size_t humanoid = 0;             ///< h:index of the humanoid converted
+  bool cumulative = false;         ///< blendmode="cumulative"
+  std::vector<std::string> bones;  ///< per bone id: its name
+  std::vector<int> jointOfBone;    ///< per bone id: the joint (h:index)
+  std::vector<int> boneOfJoint;    ///< per joint: the bone id
+  struct Animation {
+    size_t clip = 0;   ///< h:clip index of the humanoid
+    std::string name;  ///< non-empty, unique
+  };
+  std::vector<Animation> animations;  ///< in the order the tree holds them
+};
+
+/// Reads and checks the tree (whose h:diagnostic elements are already taken out). Throws
+/// InputError [xslt] at the stylesheet line of the first problem.
+SkeletonMapping readSkeletonOutput(const ResultTree& tree, const SkeletonFacts& facts);
 
 }  // namespace hanim::x3d

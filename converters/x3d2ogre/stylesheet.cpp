@@ -15,7 +15,10 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <mutex>
+
+#include <sys/stat.h>
 
 namespace hanim::x3d {
 
@@ -142,14 +145,30 @@ Stylesheet Stylesheet::load(const std::string& path) {
   return s;
 }
 
-void Stylesheet::DocFree::operator()(xmlDoc* d) const {
-  if (d) xmlFreeDoc(d);
+std::shared_ptr<const Stylesheet> Stylesheet::cached(const std::string& path) {
+  struct Entry {
+    off_t size = -1;
+    time_t mtime = 0;
+    long mtimeNs = 0;
+    std::shared_ptr<const Stylesheet> style;
+  };
+  static std::mutex mutex;
+  static std::map<std::string, Entry> cache;
+  struct stat st {};
+  const bool known = stat(path.c_str(), &st) == 0;
+  std::lock_guard<std::mutex> lock(mutex);
+  Entry& e = cache[path];
+  if (!e.style || !known || e.size != st.st_size || e.mtime != st.st_mtim.tv_sec || e.mtimeNs != st.st_mtim.tv_nsec) {
+    e.style = std::make_shared<const Stylesheet>(load(path));
+    e.size = known ? st.st_size : -1;
+    e.mtime = known ? st.st_mtim.tv_sec : 0;
+    e.mtimeNs = known ? st.st_mtim.tv_nsec : 0;
+  }
+  return e.style;
 }
 
-std::string Stylesheet::apply(const xmlDoc* input,
-                              const std::vector<std::pair<std::string, std::string>>& params) const {
-  Result out = transform(input, params);
-  return serialise(out.get());
+void Stylesheet::DocFree::operator()(xmlDoc* d) const {
+  if (d) xmlFreeDoc(d);
 }
 
 Stylesheet::Result Stylesheet::transform(const xmlDoc* input,
@@ -178,15 +197,6 @@ Stylesheet::Result Stylesheet::transform(const xmlDoc* input,
                      "xslt");
   }
   return Result(out);
-}
-
-std::string Stylesheet::serialise(const xmlDoc* result) const {
-  xmlChar* buf = nullptr;
-  int len = 0;
-  xsltSaveResultToString(&buf, &len, const_cast<xmlDocPtr>(result), impl_->style);
-  std::string s(buf ? reinterpret_cast<const char*>(buf) : "", size_t(len > 0 ? len : 0));
-  xmlFree(buf);
-  return s;
 }
 
 }  // namespace hanim::x3d

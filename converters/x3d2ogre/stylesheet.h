@@ -19,23 +19,22 @@ class Stylesheet {
  public:
   /// Parses and compiles `path`. Throws InputError (rule "xslt") when it cannot be read or compiled.
   static Stylesheet load(const std::string& path);
+  /// The stylesheet at `path`, compiled once per process and shared (compiled again when the file's
+  /// size or modification time changes). Thread-safe; transforming with it is too. Throws as load().
+  static std::shared_ptr<const Stylesheet> cached(const std::string& path);
   Stylesheet(Stylesheet&&) noexcept;
   Stylesheet& operator=(Stylesheet&&) noexcept;
   ~Stylesheet();
 
-  /// Applies the stylesheet to `input` with string parameters (passed as XPath string literals, so
-  /// no quoting is needed). Returns the serialised result. Throws InputError (rule "xslt") with the
-  /// stylesheet's messages when the transformation fails or a security preference refuses an action.
-  std::string apply(const xmlDoc* input, const std::vector<std::pair<std::string, std::string>>& params = {}) const;
-
-  /// The same in two steps, for callers that inspect the result tree before serialising it.
   struct DocFree {
     void operator()(xmlDoc* d) const;
   };
   using Result = std::unique_ptr<xmlDoc, DocFree>;
+  /// Applies the stylesheet to `input` with string parameters (passed as XPath string literals, so
+  /// no quoting is needed) and returns the result tree (which keeps the stylesheet line of every
+  /// literal result element, result_tree.h). Throws InputError (rule "xslt") with the stylesheet's
+  /// messages when the transformation fails or a security preference refuses an action.
   Result transform(const xmlDoc* input, const std::vector<std::pair<std::string, std::string>>& params = {}) const;
-  /// Serialises a transform() result with the stylesheet's xsl:output settings.
-  std::string serialise(const xmlDoc* result) const;
 
   const std::string& path() const { return path_; }
 

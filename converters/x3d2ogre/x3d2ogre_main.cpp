@@ -1,6 +1,6 @@
 // x3d2ogre: X3D H-Anim humanoids and their animations -> OGRE XML (architecture.md §4, issue 3).
-#include "converters/x3d2ogre/gltf_export.h"
 #include "converters/x3d2ogre/conversion.h"
+#include "converters/x3d2ogre/gltf_export.h"
 #include "core/atomic_file.h"
 
 #include <nlohmann/json.hpp>
@@ -52,6 +52,7 @@ Options:
   -j N              convert N files in parallel (default 1)
   --force           replace existing outputs
   --xslt-dir DIR    use the stylesheets skeleton.xsl and mesh.xsl from DIR
+  --normalized      print the normalised H-Anim document the stylesheets read (one input), write nothing
   --help            this text
   --version         the version
 
@@ -64,6 +65,7 @@ struct Options {
   std::string outDir = ".";
   std::string name;
   bool clipsOnly = false, binary = false, gltf = false, keepNames = false, json = false, force = false;
+  bool normalized = false;
   int jobs = 1;
   std::string xsltDir;
 };
@@ -127,6 +129,8 @@ Options parse(int argc, char** argv) {
       if (!isDir(o.xsltDir)) usage("--xslt-dir '" + o.xsltDir + "' is not a folder");
     } else if (a == "--gltf") {
       o.gltf = true;
+    } else if (a == "--normalized") {
+      o.normalized = true;
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       usage("unknown option '" + a + "'");
     } else {
@@ -344,8 +348,29 @@ nlohmann::json toJson(const Result& r) {
 
 }  // namespace
 
+/// `--normalized`: the document the stylesheets read, on stdout.
+int printNormalized(const std::string& input, const Options& o) {
+  ConvertOptions co;
+  co.clipsOnly = o.clipsOnly;
+  Diagnostics diags;
+  int status = 0;
+  try {
+    std::fputs(normalizedDocument(input, co, diags).c_str(), stdout);
+  } catch (const InputError& e) {
+    diags.items.push_back(e.diagnostic);
+    status = e.diagnostic.rule == "io" ? 2 : 1;
+  }
+  diags.sortByPlace(input);
+  for (const Diagnostic& d : diags.items) std::fprintf(stderr, "%s\n", d.format().c_str());
+  return status;
+}
+
 int main(int argc, char** argv) {
   Options o = parse(argc, argv);
+  if (o.normalized) {
+    if (o.inputs.size() != 1 || isDir(o.inputs[0])) usage("--normalized takes exactly one input file");
+    return printNormalized(o.inputs[0], o);
+  }
   const std::vector<std::string> inputs = expandInputs(o.inputs);
   if (!o.name.empty() && inputs.size() > 1) usage("--name needs exactly one input");
   {

@@ -1,6 +1,6 @@
 #include "converters/x3d2ogre/xslt_extensions.h"
 
-
+#include "converters/x3d/normalized_view.h"
 #include "core/quaternion.h"
 #include "core/xml_document.h"
 
@@ -8,132 +8,76 @@
 #include <libxslt/extensions.h>
 #include <libxslt/xsltutils.h>
 
-#include <charconv>
 #include <cmath>
-#include <cstring>
 #include <mutex>
 #include <string>
-#include <vector>
 
 namespace hanim::x3d {
 
 namespace {
 
-bool parseNumbers(const xmlChar* s, std::vector<double>& out, size_t n) {
-  out.clear();
-  const char* p = reinterpret_cast<const char*>(s);
-  const char* end = p + std::strlen(p);
-  while (p < end) {
-    while (p < end && (*p == ' ' || *p == '\t' || *p == '\n')) ++p;
-    if (p >= end) break;
-    double v = 0;
-    auto r = std::from_chars(p, end, v);
-    if (r.ec != std::errc() || !std::isfinite(v)) return false;
-    out.push_back(v);
-    p = r.ptr;
-  }
-  return out.size() == n;
-}
+thread_local const std::vector<std::vector<Transform>>* tBindPoses = nullptr;
 
-/// Pops `count` string arguments of `sizes` numbers each; raises an XPath error on mismatch.
-bool popArgs(xmlXPathParserContextPtr ctxt, int nargs, std::vector<std::vector<double>>& args,
-             const std::vector<size_t>& sizes, const char* fn) {
-  if (nargs != int(sizes.size())) {
-    xsltTransformError(xsltXPathGetTransformContext(ctxt), nullptr, nullptr, "h:%s takes %d arguments\n", fn,
-                       int(sizes.size()));
+/// The bind transform the two index arguments name, or nullptr after raising an XPath error.
+const Transform* popJoint(xmlXPathParserContextPtr ctxt, int nargs, const char* fn) {
+  xsltTransformContextPtr tc = xsltXPathGetTransformContext(ctxt);
+  if (nargs != 2) {
+    xsltTransformError(tc, nullptr, nullptr, "h:%s takes 2 arguments (humanoid, joint)\n", fn);
     xmlXPathSetArityError(ctxt);
-    return false;
+    return nullptr;
   }
-  args.assign(sizes.size(), {});
-  for (int i = nargs - 1; i >= 0; --i) {
-    xmlChar* s = xmlXPathPopString(ctxt);
-    const bool ok = s && parseNumbers(s, args[size_t(i)], sizes[size_t(i)]);
-    if (!ok) {
-      xsltTransformError(xsltXPathGetTransformContext(ctxt), nullptr, nullptr,
-                         "h:%s: argument %d '%s' is not %d finite numbers\n", fn, i + 1,
-                         s ? reinterpret_cast<const char*>(s) : "", int(sizes[size_t(i)]));
-      xmlFree(s);
-      xmlXPathSetTypeError(ctxt);
-      return false;
-    }
-    xmlFree(s);
+  const double joint = xmlXPathPopNumber(ctxt), humanoid = xmlXPathPopNumber(ctxt);
+  const auto whole = [](double v, size_t limit) { return v >= 0 && v < double(limit) && v == std::floor(v); };
+  if (!tBindPoses) {
+    xsltTransformError(tc, nullptr, nullptr, "h:%s is only available while x3d2ogre converts\n", fn);
+  } else if (!whole(humanoid, tBindPoses->size())) {
+    xsltTransformError(tc, nullptr, nullptr, "h:%s: %g is not the h:index of a humanoid\n", fn, humanoid);
+  } else if (!whole(joint, (*tBindPoses)[size_t(humanoid)].size())) {
+    xsltTransformError(tc, nullptr, nullptr, "h:%s: %g is not the h:index of a joint of humanoid %g\n", fn, joint,
+                       humanoid);
+  } else {
+    return &(*tBindPoses)[size_t(humanoid)][size_t(joint)];
   }
-  return true;
+  xmlXPathSetTypeError(ctxt);
+  return nullptr;
 }
 
-void pushNumbers(xmlXPathParserContextPtr ctxt, const std::vector<double>& v) {
-  std::string s;
-  char buf[32];
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (i) s += ' ';
-    s.append(buf, formatDoubleTo(buf, v[i]));
-  }
+void push(xmlXPathParserContextPtr ctxt, const std::string& s) {
   valuePush(ctxt, xmlXPathNewString(reinterpret_cast<const xmlChar*>(s.c_str())));
 }
 
-std::vector<double> axisAngle(const glm::dquat& q) {
-  const AxisAngle aa = toAxisAngle(q);
-  return {aa.angle, aa.axis.x, aa.axis.y, aa.axis.z};
+std::string floats(const glm::vec3& v) { return formatFloat(v.x) + " " + formatFloat(v.y) + " " + formatFloat(v.z); }
+
+void fnBindPosition(xmlXPathParserContextPtr ctxt, int nargs) {
+  if (const Transform* t = popJoint(ctxt, nargs, "bind-position")) push(ctxt, floats(t->translation));
 }
 
-glm::dquat quat(const std::vector<double>& v) { return glm::dquat(v[0], v[1], v[2], v[3]); }
-
-void fnAxisAngle(xmlXPathParserContextPtr ctxt, int nargs) {
-  std::vector<std::vector<double>> a;
-  if (!popArgs(ctxt, nargs, a, {4}, "axis-angle")) return;
-  pushNumbers(ctxt, axisAngle(quat(a[0])));
-}
-
-void fnDeltaTranslate(xmlXPathParserContextPtr ctxt, int nargs) {
-  std::vector<std::vector<double>> a;
-  if (!popArgs(ctxt, nargs, a, {3, 3}, "delta-translate")) return;
-  // Through float, as the model holds floats: the delta of the float values, computed in double.
-  pushNumbers(ctxt, {double(float(a[0][0])) - double(float(a[1][0])), double(float(a[0][1])) - double(float(a[1][1])),
-                     double(float(a[0][2])) - double(float(a[1][2]))});
-}
-
-void fnDeltaRotate(xmlXPathParserContextPtr ctxt, int nargs) {
-  std::vector<std::vector<double>> a;
-  if (!popArgs(ctxt, nargs, a, {4, 4}, "delta-rotate")) return;
-  glm::dquat key = quat(a[0]), bind = quat(a[1]);
-  if (glm::length(key) < 1e-12 || glm::length(bind) < 1e-12) {
-    xsltTransformError(xsltXPathGetTransformContext(ctxt), nullptr, nullptr, "h:delta-rotate: zero quaternion\n");
-    xmlXPathSetTypeError(ctxt);
-    return;
+void fnBindRotation(xmlXPathParserContextPtr ctxt, int nargs) {
+  if (const Transform* t = popJoint(ctxt, nargs, "bind-rotation")) {
+    const AxisAngle aa = toAxisAngle(glm::dquat(t->rotation));
+    push(ctxt, formatDouble(aa.angle) + " " + formatDouble(aa.axis.x) + " " + formatDouble(aa.axis.y) + " " +
+                   formatDouble(aa.axis.z));
   }
-  pushNumbers(ctxt, axisAngle(glm::normalize(glm::inverse(glm::normalize(bind)) * glm::normalize(key))));
 }
 
-void fnDeltaScale(xmlXPathParserContextPtr ctxt, int nargs) {
-  std::vector<std::vector<double>> a;
-  if (!popArgs(ctxt, nargs, a, {3, 3}, "delta-scale")) return;
-  for (double b : a[1])
-    if (b == 0.0) {
-      xsltTransformError(xsltXPathGetTransformContext(ctxt), nullptr, nullptr, "h:delta-scale: zero bind scale\n");
-      xmlXPathSetTypeError(ctxt);
-      return;
-    }
-  pushNumbers(ctxt, {a[0][0] / a[1][0], a[0][1] / a[1][1], a[0][2] / a[1][2]});
-}
-
-void fnFloat(xmlXPathParserContextPtr ctxt, int nargs) {
-  std::vector<std::vector<double>> a;
-  if (!popArgs(ctxt, nargs, a, {1}, "float")) return;
-  const std::string s = formatFloat(float(a[0][0]));
-  valuePush(ctxt, xmlXPathNewString(reinterpret_cast<const xmlChar*>(s.c_str())));
+void fnBindScale(xmlXPathParserContextPtr ctxt, int nargs) {
+  if (const Transform* t = popJoint(ctxt, nargs, "bind-scale")) push(ctxt, floats(t->scale));
 }
 
 }  // namespace
 
+BindPoseScope::BindPoseScope(const std::vector<std::vector<Transform>>& bindPoses) : previous_(tBindPoses) {
+  tBindPoses = &bindPoses;
+}
+BindPoseScope::~BindPoseScope() { tBindPoses = previous_; }
+
 void registerXsltExtensions() {
   static std::once_flag once;
   std::call_once(once, [] {
-    const auto* ns = reinterpret_cast<const xmlChar*>(kExtensionNamespace);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("axis-angle"), ns, fnAxisAngle);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("delta-translate"), ns, fnDeltaTranslate);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("delta-rotate"), ns, fnDeltaRotate);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("delta-scale"), ns, fnDeltaScale);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("float"), ns, fnFloat);
+    const auto* ns = reinterpret_cast<const xmlChar*>(kHanimNamespace);
+    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bind-position"), ns, fnBindPosition);
+    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bind-rotation"), ns, fnBindRotation);
+    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bind-scale"), ns, fnBindScale);
   });
 }
 

@@ -1,23 +1,37 @@
-// C++ extension functions the stylesheets call (namespace URI "urn:hanim:x3d2ogre", usually bound
-// to the prefix `h`). Arguments and results are strings of space-separated numbers, so the
-// stylesheet splits results with EXSLT str:tokenize. Numbers are written in the shortest form that
-// reads back to the same double (core formatDouble).
+// The C++ maths the skeleton stylesheet calls (namespace kHanimNamespace, urn:hanim:x3d2ogre,
+// usually bound to the prefix h): the bind pose the converter computed for a joint (bind_pose.h), as the OGRE bone
+// writes it. Results are strings of space-separated numbers (split them with EXSLT str:tokenize):
 //
-//   h:axis-angle('w x y z')                 -> 'angle ax ay az'  (radians, unit axis; identity: 0 1 0 0)
-//   h:delta-translate('x y z', 'bx by bz')  -> 'x-bx y-by z-bz'
-//   h:delta-rotate('w x y z', 'bw bx by bz')-> axis-angle of bind^-1 * key
-//   h:delta-scale('x y z', 'bx by bz')      -> 'x/bx y/by z/bz'
-//   h:float('v')                            -> v rounded to float and written as %.9g
+//   h:bind-position(HUMANOID, JOINT) -> 'x y z'         metres, each a float written %.9g
+//   h:bind-rotation(HUMANOID, JOINT) -> 'angle ax ay az' radians in [0, pi], unit axis (identity:
+//                                                        '0 1 0 0'), shortest round-trip doubles
+//   h:bind-scale(HUMANOID, JOINT)    -> 'x y z'         each a float written %.9g
 //
-// Malformed arguments raise an XPath error, which fails the transformation.
+// HUMANOID is the humanoid's h:index, JOINT the joint's h:index in the normalised document. An
+// index that is not a whole number naming a joint, or a call outside a conversion, raises an XPath
+// error, which fails the transformation.
 #pragma once
+
+#include "core/transform.h"
+
+#include <vector>
 
 namespace hanim::x3d {
 
-/// The namespace URI of the extension functions.
-inline constexpr const char* kExtensionNamespace = "urn:hanim:x3d2ogre";
-
 /// Registers the functions with libxslt (global, idempotent, thread-safe; call before transforming).
 void registerXsltExtensions();
+
+/// While it lives, the functions on this thread answer from `bindPoses` (per humanoid, per joint,
+/// the bone's bind transform).
+class BindPoseScope {
+ public:
+  explicit BindPoseScope(const std::vector<std::vector<Transform>>& bindPoses);
+  ~BindPoseScope();
+  BindPoseScope(const BindPoseScope&) = delete;
+  BindPoseScope& operator=(const BindPoseScope&) = delete;
+
+ private:
+  const std::vector<std::vector<Transform>>* previous_;
+};
 
 }  // namespace hanim::x3d

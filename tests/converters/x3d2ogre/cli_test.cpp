@@ -184,12 +184,12 @@ TEST(X3d2OgreCli, StylesheetsCannotWriteFilesOrReadOutside) {
   writeText(dir.file("secret.txt"), "<secret>s3cret</secret>");
   copyDir(kXslt, dir.file("xsl"));
   std::string sk = readText(dir.file("xsl/skeleton.xsl"));
-  const std::string writer =
-      R"(<xsl:template match="/hanim-model"><exsl:document xmlns:exsl="http://exslt.org/common" href=")" +
-      dir.file("made/evil.xml") + R"("><x/></exsl:document><skeleton/></xsl:template>)";
+  const std::string writer = R"(<xsl:template match="/"><exsl:document xmlns:exsl="http://exslt.org/common" href=")" +
+                             dir.file("made/evil.xml") + R"("><x/></exsl:document><skeleton/></xsl:template>)";
   std::string w = sk;
-  w.replace(w.find("<xsl:template match=\"/hanim-model\">"),
-            std::string("<xsl:template match=\"/hanim-model\">").size(), writer + "<xsl:template match=\"/unused\">");
+  const std::string root = "<xsl:template match=\"/\">";
+  ASSERT_NE(w.find(root), std::string::npos);
+  w.replace(w.find(root), root.size(), writer + "<xsl:template match=\"/unused\">");
   writeText(dir.file("xsl/skeleton.xsl"), w);
   RunResult r = run({kTool, dir.file("fig.x3d"), "-o", dir.file("o"), "--xslt-dir", dir.file("xsl")});
   EXPECT_EQ(r.exitCode, 1) << r.err;
@@ -197,9 +197,11 @@ TEST(X3d2OgreCli, StylesheetsCannotWriteFilesOrReadOutside) {
   EXPECT_FALSE(fileExists(dir.file("made")));
 
   std::string rd = sk;
-  rd.replace(rd.find("<skeleton blendmode=\"average\">"), 30,
-             "<skeleton blendmode=\"average\"><xsl:attribute name=\"leak\"><xsl:value-of select=\"document('" +
-                 dir.file("secret.txt") + "')\"/></xsl:attribute>");
+  const std::string top = "<skeleton blendmode=\"average\" h:humanoid=\"{$hi}\">";
+  ASSERT_NE(rd.find(top), std::string::npos);
+  rd.replace(rd.find(top), top.size(),
+             top + "<xsl:attribute name=\"leak\"><xsl:value-of select=\"document('" + dir.file("secret.txt") +
+                 "')\"/></xsl:attribute>");
   writeText(dir.file("xsl/skeleton.xsl"), rd);
   RunResult r2 = run({kTool, dir.file("fig.x3d"), "-o", dir.file("o2"), "--xslt-dir", dir.file("xsl")});
   EXPECT_EQ(r2.exitCode, 1) << r2.err;
@@ -259,7 +261,7 @@ TEST(X3d2OgreCli, BadInputNeverCrashesAndWritesNothing) {
            "<Coordinate DEF='C' containerField='skinCoord' point='0 0 0 1 0 0 0 1 0'/><Shape "
            "containerField='skin'><IndexedFaceSet coordIndex='0 1 2'>"
            "<Coordinate USE='C'/></IndexedFaceSet></Shape></HAnimHumanoid>"),
-       "[skin.index]", 1},
+       "[skin.index-range]", 1},
   };
   // A 20 MB attribute (libxml2's attribute limit is 10 MB without XML_PARSE_HUGE).
   cases.push_back({"hugeattr", doc("<WorldInfo title='" + std::string(20u << 20, 'x') + "'/>"), "[xml]", 1});

@@ -161,7 +161,7 @@ TEST(CorpusNoHumanoid, AnimationOnlyFileIsAnErrorSayingSo) {
   RunResult r = run({kTool, input, "-o", dir.path()});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("no humanoid"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("[hanim.nohumanoid]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[humanoid.missing]"), std::string::npos) << r.err;
   EXPECT_TRUE(listDir(dir.path()).empty());
 }
 

@@ -384,7 +384,7 @@ TEST(X3d2OgreFeatures, NamesAndClipNames) {
   const Skeleton& s = r->c.skeleton.skeleton;
   EXPECT_GE(s.find("Joe_x"), 0);
   EXPECT_GE(s.find("l_hip_2"), 0);
-  EXPECT_TRUE(hasRule(r->d, "name.empty", Severity::Warning));
+  EXPECT_TRUE(hasRule(r->d, "name.missing", Severity::Warning));
   EXPECT_TRUE(hasRule(r->d, "name.duplicate", Severity::Warning));
   // The unnamed TimeSensor drives nothing (no ROUTE from it): no clip at all.
   EXPECT_TRUE(r->c.skeleton.clips.empty());
@@ -446,7 +446,7 @@ TEST(X3d2OgreFeatures, NoJointsAndNoHumanoid) {
     convertX3d(dir.file("a.x3d"), {}, d);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.diagnostic.rule, "hanim.nohumanoid");
+    EXPECT_EQ(e.diagnostic.rule, "humanoid.missing");
   }
   writeText(dir.file("b.x3d"), doc("<HAnimHumanoid name='empty'/>"));
   EXPECT_THROW(convertX3d(dir.file("b.x3d"), {}, d), InputError);
@@ -587,8 +587,8 @@ TEST(X3d2OgreFeatures, SkinBindingCoordsAreTheRestMesh) {
       skin(sm.geometry, sm.assignments, f.skeleton.bindModel(), f.skeleton.toModel(samplePose(*c, f.skeleton, 0.0f)));
   // {rest (H v_binding), skinned at t = 0, binding normal}: vertex k is skin coordinate k
   const std::vector<std::array<glm::dvec3, 3>> expect{{{{1.6, 1.4, 0}, {1.2, 1.0, 0}, {0, 1, 0}}},
-                                                     {{{1.6, 1.5, 0}, {1.3, 1.0, 0}, {1, 0, 0}}},
-                                                     {{{1.5, 1.4, 0}, {1.2, 1.1, 0}, {0, 0, -1}}}};
+                                                      {{{1.6, 1.5, 0}, {1.3, 1.0, 0}, {1, 0, 0}}},
+                                                      {{{1.5, 1.4, 0}, {1.2, 1.1, 0}, {0, 0, -1}}}};
   ASSERT_EQ(sm.geometry.positions.size(), 3u);
   for (size_t k = 0; k < 3; ++k) {
     expectNear(glm::dvec3(sm.geometry.positions[k]), expect[k][0]);
@@ -606,5 +606,5 @@ TEST(X3d2OgreFeatures, SkinBindingCoordsOfTheWrongSizeAreIgnored) {
   EXPECT_TRUE(warned);
   ASSERT_EQ(r->c.mesh.submeshes.size(), 1u);
   expectNear(glm::dvec3(r->c.mesh.submeshes[0].geometry.positions[1]), {1.3, 1, 0});  // H (0.3, 1, 0)
-  expectNear(glm::dvec3(r->c.mesh.submeshes[0].geometry.normals[1]), {1, 0, 0});  // the normals still apply
+  expectNear(glm::dvec3(r->c.mesh.submeshes[0].geometry.normals[1]), {1, 0, 0});      // the normals still apply
 }

@@ -1,15 +1,13 @@
-// The converter's SkeletonFile is built from the skeleton stylesheet's result tree plus the C++
-// clips instead of re-parsing the output (converters/x3d_skeleton_output.h, issue 3 speed). It must
-// be exactly — bit for bit — what core's readSkeletonXml reads from the written .skeleton.xml:
-// checked on every corpus humanoid and the samples. An edited stylesheet that writes an unusual
-// tree makes the converter read the output back instead, with the same result.
+// The conversion's SkeletonFile (what pha loads from .x3d clip files, and what the .glb is made
+// from) is the model the one OGRE writer writes: core's readSkeletonXml reads exactly — bit for
+// bit — the same skeleton and keys back from the written .skeleton.xml. Checked on every corpus
+// humanoid and the samples.
 #include "converters/x3d2ogre/conversion.h"
 #include "core/ogre_xml.h"
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
 #include <cstring>
 
 using namespace hanim;
@@ -69,7 +67,7 @@ const char* const kCorpus[] = {"BoxMan",
 
 }  // namespace
 
-TEST(SkeletonOutput, EqualsTheReadersSkeletonFileOnTheCorpus) {
+TEST(SkeletonOutput, ReadingTheFileBackGivesTheConversionsSkeletonOnTheCorpus) {
   if (corpusFile("x3d/JinLOA4.x3d").empty()) GTEST_SKIP() << "corpus not available";
   for (const char* f : kCorpus) {
     const std::string input = corpusFile(std::string("x3d/") + f + ".x3d");
@@ -77,46 +75,16 @@ TEST(SkeletonOutput, EqualsTheReadersSkeletonFileOnTheCorpus) {
     ConvertOptions opt;
     opt.clipsOnly = true;  // the skeleton is the same with or without the mesh
     const Conversion c = convertX3d(input, opt, d);
-    EXPECT_TRUE(c.skeletonFromTree) << f;
     expectIdentical(c.skeleton, readSkeletonXml(XmlDocument::parseMemory(c.skeletonXml, f)), f);
   }
 }
 
-TEST(SkeletonOutput, EqualsTheReadersSkeletonFileOnTheSamples) {
+TEST(SkeletonOutput, ReadingTheFileBackGivesTheConversionsSkeletonOnTheSamples) {
   for (const char* f : {"Mira", "Tomas"}) {
     const std::string input = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/" + f + ".x3d";
     if (!fileExists(input)) continue;
     Diagnostics d;
     const Conversion c = convertX3d(input, {}, d);
-    EXPECT_TRUE(c.skeletonFromTree) << f;
     expectIdentical(c.skeleton, readSkeletonXml(XmlDocument::parseMemory(c.skeletonXml, f)), f);
   }
-}
-
-// A user's stylesheet that writes an unusual tree (here: an extra element beside
-// the placeholder in <keyframes>) is not trusted: the output is read back with the reader.
-TEST(SkeletonOutput, UnusualTreeIsReadBack) {
-  const std::string input = corpusFile("x3d/JoeKick.x3d");
-  if (input.empty()) GTEST_SKIP() << "corpus not available";
-  TempDir dir;
-  const std::string xslt = std::string(HANIM_SOURCE_DIR) + "/xslt";
-  for (const char* f : {"skeleton.xsl", "mesh.xsl"}) writeText(dir.file(f), readText(xslt + "/" + f));
-  std::string sk = readText(dir.file("skeleton.xsl"));
-  const size_t at = sk.find("<h:keyframes clip=\"{");
-  ASSERT_NE(at, std::string::npos) << "the skeleton stylesheet has no keyframes placeholder";
-  sk.insert(at, "<note-for-tools/>");
-  writeText(dir.file("skeleton.xsl"), sk);
-  Diagnostics d;
-  ConvertOptions opt;
-  opt.clipsOnly = true;
-  opt.xsltDir = dir.path();
-  const Conversion c = convertX3d(input, opt, d);
-  EXPECT_FALSE(c.skeletonFromTree);
-  EXPECT_NE(c.skeletonXml.find("<note-for-tools/>"), std::string::npos);
-  expectIdentical(c.skeleton, readSkeletonXml(XmlDocument::parseMemory(c.skeletonXml, "edited")), "edited");
-  ConvertOptions plain;
-  plain.clipsOnly = true;
-  Diagnostics d2;
-  const Conversion p = convertX3d(input, plain, d2);
-  expectIdentical(c.skeleton, p.skeleton, "edited vs default stylesheet");
 }
