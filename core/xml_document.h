@@ -43,6 +43,14 @@ class XmlDocument {
   static XmlDocument parseMemory(std::string_view text, const std::string& name, const XmlLimits& limits = {});
 
   xmlDoc* get() const { return doc_; }
+  /// Gives the parsed tree to the caller, who frees it (xmlFreeDoc, or a libxslt stylesheet that
+  /// takes it over); get() is null afterwards and the element-keyed queries no longer apply.
+  xmlDoc* release() {
+    xmlDoc* d = doc_;
+    doc_ = nullptr;
+    tagStarts_.clear();
+    return d;
+  }
   xmlNode* root() const;
   const std::string& name() const { return name_; }
   /// The source text (kept for column numbers and for byte-preserving edits).

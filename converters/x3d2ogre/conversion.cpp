@@ -224,7 +224,10 @@ Decisions runStylesheets(NormalizedView& view, const std::string& baseName, cons
     for (const SkeletonFacts::Humanoid& x : facts.humanoids) binds.push_back(x.bind);
     Stylesheet::Result result = [&] {
       BindPoseScope scope(binds);
-      return style->transform(view.document(), {{"name", baseName}, {"keep-names", opt.keepNames ? "true" : "false"}});
+      // keep-names only when asked for: otherwise the stylesheet's own default decides
+      std::vector<std::pair<std::string, std::string>> params{{"name", baseName}};
+      if (opt.keepNames) params.push_back({"keep-names", "true"});
+      return style->transform(view.document(), params);
     }();
     ResultTree tree(result.get(), path);
     diags.append(tree.takeDiagnostics(view));

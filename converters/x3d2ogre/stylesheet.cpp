@@ -1,6 +1,7 @@
 #include "converters/x3d2ogre/stylesheet.h"
 
 #include "converters/x3d2ogre/xslt_extensions.h"
+#include "core/xml_document.h"
 
 #include <libexslt/exslt.h>
 #include <libxml/parser.h>
@@ -136,7 +137,19 @@ Stylesheet Stylesheet::load(const std::string& path) {
   if (s.impl_->dir.empty()) throw InputError(path, 0, 0, "stylesheet folder does not exist", "xslt");
   tMessages.clear();
   tAllowedDir = s.impl_->dir;
-  s.impl_->style = xsltParseStylesheetFile(reinterpret_cast<const xmlChar*>(path.c_str()));
+  // Parsed with core's safe reader, which puts each element at the line of its '<' even when its
+  // start tag runs over several lines: the result tree's elements carry those lines
+  // (result_tree.h), and diagnostics about them point at the start of the instruction.
+  xmlDoc* doc = nullptr;
+  try {
+    doc = XmlDocument::parseFile(path).release();
+  } catch (const InputError& e) {
+    tAllowedDir.clear();
+    throw InputError(path, e.diagnostic.line, e.diagnostic.column, "cannot read stylesheet: " + e.diagnostic.message,
+                     "xslt");
+  }
+  s.impl_->style = xsltParseStylesheetDoc(doc);
+  if (!s.impl_->style) xmlFreeDoc(doc);
   tAllowedDir.clear();
   if (!s.impl_->style)
     throw InputError(path, 0, 0,

@@ -80,7 +80,8 @@ OgreOracle::~OgreOracle() {
 
 std::vector<std::string> OgreOracle::animations(const std::string& skeletonFile) {
   std::lock_guard<std::mutex> g(lock());
-  Ogre::SkeletonPtr skel = Ogre::static_pointer_cast<Ogre::Skeleton>(Ogre::SkeletonManager::getSingleton().load(skeletonFile, group_));
+  Ogre::SkeletonPtr skel =
+      Ogre::static_pointer_cast<Ogre::Skeleton>(Ogre::SkeletonManager::getSingleton().load(skeletonFile, group_));
   std::vector<std::string> r;
   for (unsigned short i = 0; i < skel->getNumAnimations(); ++i) r.push_back(skel->getAnimation(i)->getName());
   return r;
@@ -88,7 +89,8 @@ std::vector<std::string> OgreOracle::animations(const std::string& skeletonFile)
 
 std::vector<OgreBone> OgreOracle::pose(const std::string& skeletonFile, const std::vector<OgreState>& states) {
   std::lock_guard<std::mutex> g(lock());
-  Ogre::SkeletonPtr skel = Ogre::static_pointer_cast<Ogre::Skeleton>(Ogre::SkeletonManager::getSingleton().load(skeletonFile, group_));
+  Ogre::SkeletonPtr skel =
+      Ogre::static_pointer_cast<Ogre::Skeleton>(Ogre::SkeletonManager::getSingleton().load(skeletonFile, group_));
   applyStates(skel, states);
   std::vector<OgreBone> r;
   for (unsigned short i = 0; i < skel->getNumBones(); ++i) {
@@ -102,7 +104,8 @@ std::vector<OgreBone> OgreOracle::pose(const std::string& skeletonFile, const st
   return r;
 }
 
-std::vector<std::vector<glm::vec3>> OgreOracle::skinnedPositions(const std::string& meshFile, const std::vector<OgreState>& states) {
+std::vector<std::vector<glm::vec3>> OgreOracle::skinnedPositions(const std::string& meshFile,
+                                                                 const std::vector<OgreState>& states) {
   std::lock_guard<std::mutex> g(lock());
   Ogre::MeshPtr mesh = Ogre::MeshManager::getSingleton().load(meshFile, group_);
   if (!mesh->hasSkeleton()) throw std::runtime_error("OGRE: mesh '" + meshFile + "' has no skeleton");
@@ -115,7 +118,8 @@ std::vector<std::vector<glm::vec3>> OgreOracle::skinnedPositions(const std::stri
   for (unsigned short si = 0; si < mesh->getNumSubMeshes(); ++si) {
     Ogre::SubMesh* sub = mesh->getSubMesh(si);
     const Ogre::VertexData* src = sub->useSharedVertices ? mesh->sharedVertexData : sub->vertexData;
-    const Ogre::Mesh::IndexMap& map = sub->useSharedVertices ? mesh->sharedBlendIndexToBoneIndexMap : sub->blendIndexToBoneIndexMap;
+    const Ogre::Mesh::IndexMap& map =
+        sub->useSharedVertices ? mesh->sharedBlendIndexToBoneIndexMap : sub->blendIndexToBoneIndexMap;
     std::vector<const Ogre::Affine3*> blend(map.size());
     for (size_t i = 0; i < map.size(); ++i) blend[i] = &matrices[map[i]];
     std::unique_ptr<Ogre::VertexData> dst(src->clone(true));
@@ -133,6 +137,19 @@ std::vector<std::vector<glm::vec3>> OgreOracle::skinnedPositions(const std::stri
     out.push_back(std::move(pos));
   }
   skel->reset(true);
+  return out;
+}
+
+std::vector<OgreOracle::SubmeshMaterial> OgreOracle::meshMaterials(const std::string& meshFile) {
+  std::lock_guard<std::mutex> g(lock());
+  Ogre::MeshPtr mesh = Ogre::MeshManager::getSingleton().load(meshFile, group_);
+  if (!mesh->hasSkeleton()) throw std::runtime_error("OGRE: mesh '" + meshFile + "' has no skeleton");
+  if (!mesh->getSkeleton()) throw std::runtime_error("OGRE: mesh '" + meshFile + "': its skeleton did not load");
+  std::vector<SubmeshMaterial> out;
+  for (unsigned short si = 0; si < mesh->getNumSubMeshes(); ++si) {
+    const std::string name = mesh->getSubMesh(si)->getMaterialName();
+    out.push_back({name, Ogre::MaterialManager::getSingleton().resourceExists(name, group_)});
+  }
   return out;
 }
 

@@ -31,7 +31,7 @@ struct OgreState {
 
 /// Loads binary .skeleton / .mesh files from a folder with OGRE and evaluates them.
 class OgreOracle {
-public:
+ public:
   /// `dir` holds the binary files; each OgreOracle gets its own resource group.
   explicit OgreOracle(const std::string& dir);
   ~OgreOracle();
@@ -43,9 +43,20 @@ public:
   /// The mesh's software-skinned vertex positions, per submesh, with the mesh's own skeleton
   /// (the `skeletonlink`) posed by `states`. Uses OGRE's rationalised bone assignments
   /// (<= 4 weights, renormalised) and Mesh::softwareVertexBlend.
-  std::vector<std::vector<glm::vec3>> skinnedPositions(const std::string& meshFile, const std::vector<OgreState>& states);
+  std::vector<std::vector<glm::vec3>> skinnedPositions(const std::string& meshFile,
+                                                       const std::vector<OgreState>& states);
 
-private:
+  /// One submesh as OGRE loads it: its material name and whether a .material script of the folder
+  /// (parsed by OGRE when the folder's resource group is initialised) defines it.
+  struct SubmeshMaterial {
+    std::string material;
+    bool defined = false;
+  };
+  /// Loads the mesh with its skeleton (the `skeletonlink` must name a skeleton file of the folder:
+  /// throws otherwise) and lists its submeshes' materials.
+  std::vector<SubmeshMaterial> meshMaterials(const std::string& meshFile);
+
+ private:
   std::string group_;
 };
 
