@@ -1,4 +1,4 @@
-// x3d2ogre speed (issue 3): converting JinLOA4.x3d and HAnim1SpecificationLOA3Animation.x3d
+// x3d2ogre speed: converting JinLOA4.x3d and HAnim1SpecificationLOA3Animation.x3d
 // (skeleton, clips, mesh, materials, through the stylesheets and the output checks), against a
 // libxml2 baseline measured in the same run on the same bytes: parsing the input and serialising
 // documents holding exactly the converter's output. Target: conversion <= 3x the baseline.

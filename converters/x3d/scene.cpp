@@ -75,7 +75,7 @@ std::vector<double> numbers(const Field& f) {
       badNumber(f, "not a number near '" + std::string(start, std::min<size_t>(20, size_t(end - start))) + "'");
     if (!std::isfinite(v)) badNumber(f, "NaN or infinite value");
     // Every output format (OGRE XML, glTF) holds 32-bit floats: a value beyond their range would
-    // become infinite there (found by the hostile-input table, issue 9).
+    // become infinite there (hostile-input table, docs/reliability.md).
     if (std::abs(v) > double(std::numeric_limits<float>::max()))
       badNumber(f, "number too large for a 32-bit float near '" +
                        std::string(start, std::min<size_t>(20, size_t(end - start))) + "' (|x| <= 3.4e38)");

@@ -98,7 +98,7 @@ struct LoadOptions {
   /// Refuse scenes whose DEF/USE expansion is too large (x3d_scene_limits.h), before anything walks it.
   ExpansionLimits expansion;
   /// Inline and ExternProto files must lie inside this folder once symlinks are resolved
-  /// (issue 9); others are a warning "x3d.path" and are not read. "" = the main file's folder.
+  /// (docs/reliability.md); others are a warning "x3d.path" and are not read. "" = the main file's folder.
   std::string confineTo;
 };
 

@@ -1,4 +1,4 @@
-// Count-before-expand for X3D scenes (issue 9): DEF/USE makes a scene a DAG whose tree expansion
+// Count-before-expand for X3D scenes (docs/reliability.md): DEF/USE makes a scene a DAG whose tree expansion
 // can be exponential (`<Group DEF="g1"><Group USE="g0"/><Group USE="g0"/></Group>`, 40 levels =
 // 2^40 boxes). Every consumer walks the expanded tree, so the loader measures it first, in time
 // linear in the DAG, and refuses a scene over the limits with a clear error instead of hanging.

@@ -139,7 +139,7 @@ Material materialOf(const Node* shape, const std::string& confineTo, Diagnostics
         if (u.find("://") != std::string::npos) continue;
         const std::string p = u[0] == '/' ? u : dirOf(tex->place.file) + "/" + u;
         if (fileExists(p)) {
-          // nothing outside the input's folder is read (issue 9), symlinks included
+          // nothing outside the input's folder is read, symlinks included
           const std::string root = confineTo.empty() ? dirOf(tex->place.file) : confineTo;
           if (!insideFolder(p, root)) {
             if (warnedTextures.insert(tex).second)
@@ -297,13 +297,11 @@ struct Part {
   std::vector<BoneAssignment> assignments;
 };
 
-}  // namespace
-
-MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const MeshOptions& opt, Diagnostics& d) {
-  MeshBuild out;
+/// Pass 1: every Shape of the humanoid with its model-space frame and the bone that moves it.
+/// Rigid parts: segments, non-H-Anim joint children, sites under joints; skin shapes last.
+std::vector<ShapeRef> collectHumanoidShapes(const Humanoid& h, const BindFrames& frames, Diagnostics& d) {
   std::vector<ShapeRef> shapes;
   std::set<const Node*> stack;
-  // Rigid parts: segments, non-H-Anim joint children, sites under joints.
   for (size_t j = 0; j < h.joints.size(); ++j) {
     for (const Node* s : h.joints[j].segments) collectShapes(s, frames.jointChildFrame[j], int(j), s, shapes, stack, d);
     for (const Node* s : h.joints[j].otherChildren)
@@ -311,15 +309,17 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const M
   }
   for (const HumanoidSite& s : h.sites)
     if (s.joint >= 0) collectShapes(s.node, frames.jointChildFrame[size_t(s.joint)], s.joint, s.node, shapes, stack, d);
-  // Skin: shapes whose coord is the humanoid's skinCoord are weighted per vertex; others are rigid.
+  // shapes whose coord is the humanoid's skinCoord are weighted per vertex; others are rigid
   for (const Node* s : h.skin) collectShapes(s, frames.humanoid, -1, h.node, shapes, stack, d);
+  return shapes;
+}
 
-  // Per skinCoord vertex: the joints' weights (hanim.md §5), checked as the validator checks them.
-  const std::vector<glm::dvec3> skinPoints = coordPoints(h.skinCoord);
-  const BindingMesh binding = bindingMesh(h, skinPoints.size(), d);
+/// Pass 2: per skinCoord vertex the (joint, weight) pairs (hanim.md §5), checked as the validator
+/// checks them (converters/x3d/skin_check.h).
+SkinWeights skinWeightsOf(const Humanoid& h, const BindFrames& frames, size_t skinPoints, Diagnostics& d) {
   SkinInput skin;
   skin.hasCoord = h.skinCoord != nullptr;
-  skin.coordCount = skinPoints.size();
+  skin.coordCount = skinPoints;
   if (h.skinCoord) skin.coordPlace = h.skinCoord->place, skin.coordNode = h.skinCoord->def;
   skin.humanoidPlace = h.node->place;
   skin.rootJoint = h.joints.empty() ? std::string() : h.joints[size_t(frames.rootBone)].name;
@@ -330,10 +330,64 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const M
     skin.joints.push_back({jt.name, jt.node->def, jt.node->place, jt.skinCoordIndex, jt.skinCoordWeight});
     jointOf.push_back(uint16_t(j));
   }
-  SkinWeights skinWeights = checkSkin(skin, SkinUse::Convert, d);
-  for (auto& w : skinWeights)
+  SkinWeights weights = checkSkin(skin, SkinUse::Convert, d);
+  for (auto& w : weights)
     for (auto& x : w) x.first = jointOf[x.first];
+  return weights;
+}
 
+/// Pass 3, per shape: its triangles appended to `part` in model space (mirroring frames keep the
+/// winding front-facing), uvs with v flipped, each vertex weighted rigidly to the shape's bone or,
+/// for skin shapes, by its skinCoord vertex's weights (unweighted vertices follow the root bone).
+void appendShape(const ShapeRef& s, const TriangleMesh& tm, bool skinned, const SkinWeights& skinWeights, int rootBone,
+                 Part& part) {
+  const uint32_t base = uint32_t(part.geometry.positions.size());
+  const glm::dmat3 nm = glm::transpose(glm::inverse(glm::dmat3(s.frame)));
+  const bool flip = glm::determinant(glm::dmat3(s.frame)) < 0;
+  const bool hasUv = !tm.uvs.empty();
+  if (!part.geometry.positions.empty() && part.geometry.uvs.empty() != !hasUv) {
+    // Mixed: give the part uvs everywhere (zeros where a shape has none).
+    if (part.geometry.uvs.empty())
+      part.geometry.uvs.assign(1, std::vector<glm::vec2>(part.geometry.positions.size(), glm::vec2(0.0f)));
+  } else if (part.geometry.positions.empty() && hasUv) {
+    part.geometry.uvs.assign(1, {});
+  }
+  for (size_t v = 0; v < tm.positions.size(); ++v) {
+    part.geometry.positions.push_back(glm::vec3(s.frame * glm::dvec4(tm.positions[v], 1.0)));
+    const glm::dvec3 n = nm * tm.normals[v];
+    const double len = glm::length(n);
+    part.geometry.normals.push_back(len > 0 ? glm::vec3(n / len) : glm::vec3(0, 1, 0));
+    if (!part.geometry.uvs.empty())
+      part.geometry.uvs[0].push_back(hasUv ? glm::vec2(float(tm.uvs[v].x), float(1.0 - tm.uvs[v].y)) : glm::vec2(0.0f));
+    const uint32_t vi = base + uint32_t(v);
+    if (!skinned) {
+      part.assignments.push_back({vi, uint16_t(s.bone < 0 ? rootBone : s.bone), 1.0f});
+    } else {
+      const int32_t src = v < tm.sourceCoord.size() ? tm.sourceCoord[v] : -1;
+      if (src >= 0 && size_t(src) < skinWeights.size() && !skinWeights[size_t(src)].empty()) {
+        for (auto& [bone, w] : skinWeights[size_t(src)]) part.assignments.push_back({vi, bone, w});
+      } else {
+        part.assignments.push_back({vi, uint16_t(rootBone), 1.0f});
+      }
+    }
+  }
+  for (size_t k = 0; k + 2 < tm.indices.size(); k += 3) {
+    part.indices.push_back(base + tm.indices[k]);
+    part.indices.push_back(base + (flip ? tm.indices[k + 2] : tm.indices[k + 1]));
+    part.indices.push_back(base + (flip ? tm.indices[k + 1] : tm.indices[k + 2]));
+  }
+}
+
+}  // namespace
+
+MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const MeshOptions& opt, Diagnostics& d) {
+  MeshBuild out;
+  const std::vector<ShapeRef> shapes = collectHumanoidShapes(h, frames, d);
+  const std::vector<glm::dvec3> skinPoints = coordPoints(h.skinCoord);
+  const BindingMesh binding = bindingMesh(h, skinPoints.size(), d);
+  const SkinWeights skinWeights = skinWeightsOf(h, frames, skinPoints.size(), d);
+
+  // Pass 3: triangulate each shape into the part of its material.
   std::map<std::string, size_t> partOf;  // material key -> part
   std::vector<Part> parts;
   std::set<std::string> ignoredTypes;
@@ -343,7 +397,7 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const M
     if (!geom) continue;
     bool textured = false;
     std::string textureFile;
-    Material mat = materialOf(s.shape, opt.confineTo, d, textured, warnedTextures, textureFile);
+    const Material mat = materialOf(s.shape, opt.confineTo, d, textured, warnedTextures, textureFile);
     if (!textureFile.empty()) out.textureFiles.emplace(mat.texture, textureFile);
     TriangleMesh tm;
     if (!triangulate(*geom, textured, opt, binding, tm, d)) {
@@ -358,53 +412,18 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const M
       d.warning(s.shape->place.file, s.shape->place.line, s.shape->place.column,
                 "skin Shape that does not use the humanoid's skinCoord; it is attached rigidly to the root bone",
                 "skin.rigid");
-    const std::string key = materialKey(mat);
-    auto it = partOf.find(key);
+    auto it = partOf.find(materialKey(mat));
     if (it == partOf.end()) {
-      it = partOf.emplace(key, parts.size()).first;
+      it = partOf.emplace(materialKey(mat), parts.size()).first;
       parts.push_back({});
       parts.back().material = mat;
     }
     out.shapes.push_back({s.owner, s.shape, it->second});
-    Part& part = parts[it->second];
-    const uint32_t base = uint32_t(part.geometry.positions.size());
-    const glm::dmat3 nm = glm::transpose(glm::inverse(glm::dmat3(s.frame)));
-    const bool flip = glm::determinant(glm::dmat3(s.frame)) < 0;  // mirrored: keep the winding front-facing
-    const bool hasUv = !tm.uvs.empty();
-    if (!part.geometry.positions.empty() && part.geometry.uvs.empty() != !hasUv) {
-      // Mixed: give the part uvs everywhere (zeros where a shape has none).
-      if (part.geometry.uvs.empty())
-        part.geometry.uvs.assign(1, std::vector<glm::vec2>(part.geometry.positions.size(), glm::vec2(0.0f)));
-    } else if (part.geometry.positions.empty() && hasUv) {
-      part.geometry.uvs.assign(1, {});
-    }
-    for (size_t v = 0; v < tm.positions.size(); ++v) {
-      part.geometry.positions.push_back(glm::vec3(s.frame * glm::dvec4(tm.positions[v], 1.0)));
-      const glm::dvec3 n = nm * tm.normals[v];
-      const double len = glm::length(n);
-      part.geometry.normals.push_back(len > 0 ? glm::vec3(n / len) : glm::vec3(0, 1, 0));
-      if (!part.geometry.uvs.empty())
-        part.geometry.uvs[0].push_back(hasUv ? glm::vec2(float(tm.uvs[v].x), float(1.0 - tm.uvs[v].y))
-                                             : glm::vec2(0.0f));
-      const uint32_t vi = base + uint32_t(v);
-      if (!skinned) {
-        part.assignments.push_back({vi, uint16_t(s.bone < 0 ? frames.rootBone : s.bone), 1.0f});
-      } else {
-        const int32_t src = v < tm.sourceCoord.size() ? tm.sourceCoord[v] : -1;
-        if (src >= 0 && size_t(src) < skinWeights.size() && !skinWeights[size_t(src)].empty()) {
-          for (auto& [bone, w] : skinWeights[size_t(src)]) part.assignments.push_back({vi, bone, w});
-        } else {
-          part.assignments.push_back({vi, uint16_t(frames.rootBone), 1.0f});
-        }
-      }
-    }
-    for (size_t k = 0; k + 2 < tm.indices.size(); k += 3) {
-      part.indices.push_back(base + tm.indices[k]);
-      part.indices.push_back(base + (flip ? tm.indices[k + 2] : tm.indices[k + 1]));
-      part.indices.push_back(base + (flip ? tm.indices[k + 1] : tm.indices[k + 2]));
-    }
+    appendShape(s, tm, skinned, skinWeights, frames.rootBone, parts[it->second]);
     out.triangles += tm.indices.size() / 3;
   }
+
+  // Pass 4: one submesh per part, at most 4 weights per vertex.
   for (Part& p : parts) {
     SubMesh sm;
     sm.geometry = std::move(p.geometry);

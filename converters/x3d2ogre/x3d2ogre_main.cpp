@@ -1,4 +1,4 @@
-// x3d2ogre: X3D H-Anim humanoids and their animations -> OGRE XML (architecture.md §4, issue 3).
+// x3d2ogre: X3D H-Anim humanoids and their animations -> OGRE XML (architecture.md §4).
 #include "converters/x3d2ogre/conversion.h"
 #include "converters/x3d2ogre/gltf_export.h"
 #include "core/atomic_file.h"

@@ -1,4 +1,4 @@
-// OGRE itself is the judge (issue: foundation; ogre-xml.md §7): every file the writer produces here
+// OGRE itself is the judge (ogre-xml.md §7): every file the writer produces here
 // is converted with `OgreXMLConverter -q -o` and loaded with libOgreMain; OGRE's derived bones and
 // software-skinned vertices must equal core's forward kinematics and skinning.
 #include "core/ogre_xml.h"

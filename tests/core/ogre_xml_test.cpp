@@ -152,7 +152,7 @@ TEST(OgreXmlRoundTrip, MeshIsExactAndWeightsLimitedToFour) {
   EXPECT_NEAR(v6[0].weight, 0.30f / 0.87f, 1e-7f);
   EXPECT_EQ(v6[3].bone, 5);
   EXPECT_NEAR(v6[3].weight, 0.12f / 0.87f, 1e-7f);
-  // and a second write of what was read is identical (weights now sum to 1 already)
+  // and a second write of what was read is identical (the weights sum to 1 already)
   EXPECT_EQ(writeMeshXml(r, 6), xml);
 }
 

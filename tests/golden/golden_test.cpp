@@ -115,7 +115,7 @@ TEST(Golden, OutputsOfTheCorpusAndTheSamplesAreUnchanged) {
     if (name.rfind("corpus/", 0) == 0 && !corpus) continue;
     auto it = now.find(name);
     if (it == now.end())
-      ADD_FAILURE() << name << " is no longer written";
+      ADD_FAILURE() << name << " is not written any more";
     else
       EXPECT_EQ(it->second, digest) << name << " changed (see the comment at the top of " << __FILE__ << ")";
   }

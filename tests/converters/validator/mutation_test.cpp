@@ -75,7 +75,7 @@ TEST_F(ValidatorMutation, TypoInAJointName) {
   ASSERT_EQ(d.size(), 1u) << dump(r);
   EXPECT_EQ(d[0].line, line);
   EXPECT_EQ(d[0].suggestion, "l_elbow");  // one deleted letter from the (now unused) standard name
-  // it now also sits between l_shoulder and l_radiocarpal (R3.5), and its DEF names l_elbow
+  // it also sits between l_shoulder and l_radiocarpal (R3.5), and its DEF names l_elbow
   EXPECT_TRUE(hasAt(r, "hierarchy.inserted", line));
   EXPECT_TRUE(hasAt(r, "def.other-joint", line));
 }

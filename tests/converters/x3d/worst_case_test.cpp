@@ -1,4 +1,4 @@
-// Generated worst cases for the X3D reader, the converter and the validator (issue 9): a DEF/USE
+// Generated worst cases for the X3D reader, the converter and the validator (docs/reliability.md): a DEF/USE
 // bomb is refused before anything is expanded, and long attribute lists, many siblings, many
 // joints and many routes cost time linear in their size (growth ratio from n to 8n, see
 // tests/support/growth.h), not quadratic.

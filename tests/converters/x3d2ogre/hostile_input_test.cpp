@@ -1,4 +1,4 @@
-// The hostile-input table of issue 9 that the CLI tests do not already cover: a real corpus file
+// The hostile-input table (docs/reliability.md) that the CLI tests do not already cover: a real corpus file
 // truncated at every 1 KiB boundary, invalid UTF-8, ten million indices, and NaN / inf / 1e308 in
 // every kind of numeric field. Each must end with a clear error (FILE:LINE:COL ... [rule]),
 // exit status 1, no crash, and no output file.
