@@ -10,6 +10,7 @@ add_library(hanim_core STATIC
   ogre_xml_writer.cpp
   quaternion.cpp
   skeleton.cpp
+  tool_process.cpp
   transform.cpp
   xml_document.cpp
 )

@@ -1,20 +1,14 @@
 #include "tests/support/test_util.h"
 
-#include <algorithm>
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
-#include <dirent.h>
-#include <fcntl.h>
-#include <fstream>
-#include <poll.h>
-#include <spawn.h>
-#include <stdexcept>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "core/tool_process.h"
 
-extern char** environ;
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
 
 namespace hanim::test {
 
@@ -51,52 +45,15 @@ TempDir::~TempDir() {
 }
 
 RunResult run(const std::vector<std::string>& argv, const std::string& cwd) {
+  if (argv.empty()) throw std::invalid_argument("run: no program");
+  ProcessOptions o;
+  o.workingDirectory = cwd;
+  o.maxOutputBytes = size_t(1) << 30;  // tests compare whole outputs
+  ProcessResult p = runProcess(argv[0], std::vector<std::string>(argv.begin() + 1, argv.end()), o);
   RunResult r;
-  int outp[2], errp[2];
-  if (pipe(outp) || pipe(errp)) throw std::runtime_error("pipe failed");
-  pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    dup2(outp[1], 1);
-    dup2(errp[1], 2);
-    close(outp[0]);
-    close(errp[0]);
-    close(outp[1]);
-    close(errp[1]);
-    int devnull = open("/dev/null", O_RDONLY);
-    if (devnull >= 0) dup2(devnull, 0);
-    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execvp(args[0], args.data());
-    _exit(127);
-  }
-  close(outp[1]);
-  close(errp[1]);
-  pollfd fds[2] = {{outp[0], POLLIN, 0}, {errp[0], POLLIN, 0}};
-  int open = 2;
-  char buf[65536];
-  while (open > 0) {
-    if (poll(fds, 2, -1) < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (int i = 0; i < 2; ++i) {
-      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      ssize_t n = read(fds[i].fd, buf, sizeof buf);
-      if (n > 0) {
-        (i == 0 ? r.out : r.err).append(buf, size_t(n));
-      } else {
-        close(fds[i].fd);
-        fds[i].fd = -1;
-        --open;
-      }
-    }
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.exitCode = !p.started ? 127 : p.exitStatus >= 0 ? p.exitStatus : 128 + p.signal;
+  r.out = std::move(p.out);
+  r.err = std::move(p.err);
   return r;
 }
 
