@@ -1,4 +1,4 @@
-// Per-frame cost of blending during a transition (issue 6): our Player (clip + transition segment,
+// Per-frame cost of blending during a transition (issue 6): our Blender (clip + transition segment,
 // mode 2, then local-to-model) and a raw cross-fade kernel (two clips + transition segment + two
 // blends + local-to-model), against OGRE 1.12's own AnimationState blending of two animations on
 // the same skeleton (libOgreMain, headless) as the baseline. Skeletons: H-Anim LOA 2 (71 joints)
@@ -6,7 +6,7 @@
 // Counters: ns_per_joint. Results: bench/README.md.
 #include "core/hanim_tables.h"
 #include "core/quaternion.h"
-#include "pha/player.h"
+#include "pha/blender.h"
 
 #include <OGRE/Ogre.h>
 #include <benchmark/benchmark.h>
@@ -101,9 +101,9 @@ struct Fixture {
 // Times inside the mode-2 window [0.75, 1.25], stepping at 60 fps and wrapping.
 double windowTime(int64_t frame) { return 0.75 + 0.5 * double(frame % 30) / 30.0; }
 
-void BM_PlayerTransitionFrame(benchmark::State& state) {
+void BM_BlenderTransitionFrame(benchmark::State& state) {
   Fixture f(int(state.range(0)));
-  Player p(f.timeline, f.skeleton);
+  Blender p(f.timeline, f.skeleton);
   std::vector<Transform> model(p.boneCount());
   int64_t frame = 0;
   for (auto _ : state) {
@@ -218,7 +218,7 @@ void BM_OgreTwoAnimationBlend(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_PlayerTransitionFrame)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BlenderTransitionFrame)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossFadeKernel)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OgreTwoAnimationBlend)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -24,7 +24,7 @@ glm::dvec3 turnVector(const glm::quat& a, const glm::quat& b) {
 }
 
 // Largest |w(k+1) - w(k)| (deg/s) per bone over frames t0, t0 + dt, ..., t1 (inclusive).
-std::vector<double> velocityJumps(Player& p, double t0, double t1, double dt, const std::vector<int>& bones) {
+std::vector<double> velocityJumps(Blender& p, double t0, double t1, double dt, const std::vector<int>& bones) {
   const int frames = std::max(3, int(std::ceil((t1 - t0) / dt - 1e-9)) + 1);
   std::vector<double> jump(bones.size(), 0.0);
   std::vector<glm::dvec3> prevW(bones.size());
@@ -48,14 +48,14 @@ std::string clipName(const Timeline& tl, uint32_t instance) {
 }
 }  // namespace
 
-ProgramAnalysis analyzeProgram(const Timeline& tl, const Skeleton& skeleton, const PlayerSettings& settings,
+ProgramAnalysis analyzeProgram(const Timeline& tl, const Skeleton& skeleton, const BlendSettings& settings,
                                double fps) {
   if (!(fps > 0.0)) fps = 120.0;
   const double dt = 1.0 / fps;
-  Player blended(tl, skeleton, settings);
-  PlayerSettings off = settings;
+  Blender blended(tl, skeleton, settings);
+  BlendSettings off = settings;
   off.transitions = false;
-  Player hard(tl, skeleton, off);
+  Blender hard(tl, skeleton, off);
   ProgramAnalysis r;
   r.seconds = blended.duration();
   r.fps = fps;
@@ -72,7 +72,7 @@ ProgramAnalysis analyzeProgram(const Timeline& tl, const Skeleton& skeleton, con
     const double t1 = std::min(r.seconds, (info.seconds > 0.0 ? info.end : info.joint) + 2.0 * dt);
     const std::vector<double> with = velocityJumps(blended, t0, t1, dt, info.bones);
     const std::vector<double> without = velocityJumps(hard, t0, t1, dt, info.bones);
-    // Per-bone gaps, recomputed from the clips' end poses the player used.
+    // Per-bone gaps, recomputed from the clips' end poses the blender used.
     for (size_t i = 0; i < info.bones.size(); ++i) {
       JointTransitionFigures j;
       j.bone = info.bones[i];
@@ -89,7 +89,7 @@ ProgramAnalysis analyzeProgram(const Timeline& tl, const Skeleton& skeleton, con
     r.transitions.push_back(std::move(ta));
   }
   // Per-joint pose gaps, measured independently of R7.3's bookkeeping: the turn the unblended
-  // player makes at the joint (just before it vs at it; the clips hold their end poses, D7.4).
+  // blender makes at the joint (just before it vs at it; the clips hold their end poses, D7.4).
   for (TransitionAnalysis& ta : r.transitions) {
     Pose a, b;
     hard.pose(std::max(0.0, ta.info.joint - 1e-7), a);

@@ -7,11 +7,11 @@
 // start. A joint's angular velocity between frames k and k+1 is the rotation vector of
 // q(k+1) * q(k)^-1 (local rotation) divided by the frame time, in deg/s; a "jump" is the length of
 // the difference of two consecutive velocities (deg/s). Without blending, the same window is
-// sampled from a player with transitions off, where the pose gap shows as one frame of
+// sampled from a blender with transitions off, where the pose gap shows as one frame of
 // (gap / frame time) velocity: that is the jerk a viewer sees.
 #pragma once
 
-#include "pha/player.h"
+#include "pha/blender.h"
 
 #include <string>
 #include <vector>
@@ -27,7 +27,7 @@ struct JointTransitionFigures {
 };
 
 struct TransitionAnalysis {
-  TransitionInfo info;                         ///< where, how long, origin (pha/player.h)
+  TransitionInfo info;                         ///< where, how long, origin (pha/blender.h)
   std::string fromClip, toClip;                ///< qualified clip names ("" for a parallel's hold)
   double gapMeanDeg = 0.0;                     ///< mean pose gap over the paired bones (R7.3's delta), degrees
   double gapMaxDeg = 0.0;                      ///< largest pose gap, degrees
@@ -49,8 +49,8 @@ struct ProgramAnalysis {
   std::vector<TransitionAnalysis> transitions;
 };
 
-/// Analyses a program on `skeleton` (the model). `fps` > 0 (default 120). Throws as Player does.
-ProgramAnalysis analyzeProgram(const Timeline& timeline, const Skeleton& skeleton, const PlayerSettings& settings,
+/// Analyses a program on `skeleton` (the model). `fps` > 0 (default 120). Throws as Blender does.
+ProgramAnalysis analyzeProgram(const Timeline& timeline, const Skeleton& skeleton, const BlendSettings& settings,
                                double fps = 120.0);
 
 /// The JSON text of an analysis (docs/blending.md describes the fields), with a trailing newline.

@@ -117,18 +117,18 @@ std::string encodePng(int width, int height, const std::vector<unsigned char>& r
   return out;
 }
 
-Plot plotProgram(const Timeline& tl, const Skeleton& skeleton, const PlayerSettings& settings, const PlotOptions& o) {
+Plot plotProgram(const Timeline& tl, const Skeleton& skeleton, const BlendSettings& settings, const PlotOptions& o) {
   const int W = std::max(200, o.width), H = std::max(200, o.height);
-  Player blended(tl, skeleton, settings);
-  PlayerSettings off = settings;
+  Blender blended(tl, skeleton, settings);
+  BlendSettings off = settings;
   off.transitions = false;
-  Player hard(tl, skeleton, off);
+  Blender hard(tl, skeleton, off);
   const double t0 = o.to > o.from ? std::max(0.0, o.from) : 0.0;
   const double t1 = o.to > o.from ? std::min(blended.duration(), o.to) : blended.duration();
   const double fps = o.fps > 0.0 ? o.fps : 120.0;
   const int n = std::max(2, int(std::ceil((t1 - t0) * fps)) + 1);
   const Pose bind = skeleton.bindLocal();
-  // Angles of every bone, both players.
+  // Angles of every bone, both blenders.
   std::vector<std::vector<double>> with(skeleton.bones.size(), std::vector<double>(size_t(n))), without = with;
   Pose p;
   for (int k = 0; k < n; ++k) {

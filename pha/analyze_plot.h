@@ -27,7 +27,7 @@ struct Plot {
 
 /// Draws the angle of each chosen joint's local rotation from its bind pose (degrees, 0..180)
 /// against program time. Transition windows are shaded, joints marked by a vertical line.
-Plot plotProgram(const Timeline& timeline, const Skeleton& skeleton, const PlayerSettings& settings,
+Plot plotProgram(const Timeline& timeline, const Skeleton& skeleton, const BlendSettings& settings,
                  const PlotOptions& options);
 
 /// PNG encoding of an RGB image (row-major, 3 bytes per pixel), exposed for tests.

@@ -7,8 +7,8 @@
 
 namespace hanim::pha {
 
-std::vector<double> bakeKeyTimes(const Player& player, const Timeline& tl, const BakeOptions& o) {
-  const double end = player.duration();
+std::vector<double> bakeKeyTimes(const Blender& blender, const Timeline& tl, const BakeOptions& o) {
+  const double end = blender.duration();
   std::vector<double> t{0.0, end};
   if (o.fps > 0.0) {
     const long n = long(std::floor(end * o.fps + 1e-9));
@@ -16,7 +16,7 @@ std::vector<double> bakeKeyTimes(const Player& player, const Timeline& tl, const
   } else {
     for (uint32_t i = 0; i < tl.instances.size(); ++i) {
       const ClipInstance& in = tl.instances[i];
-      const double start = player.instanceStart(i), len = player.instanceSeconds(i);
+      const double start = blender.instanceStart(i), len = blender.instanceSeconds(i);
       const double rate = len > 0.0 ? tl.clips[in.clip].length / len : 0.0;
       t.push_back(start);
       t.push_back(start + len);
@@ -29,7 +29,7 @@ std::vector<double> bakeKeyTimes(const Player& player, const Timeline& tl, const
           }
     }
     const double step = 1.0 / (o.windowFps > 0.0 ? o.windowFps : 60.0);
-    for (const TransitionInfo& w : player.transitions()) {
+    for (const TransitionInfo& w : blender.transitions()) {
       if (!(w.seconds > 0.0)) continue;
       t.push_back(w.begin);
       t.push_back(w.end);
@@ -47,19 +47,19 @@ std::vector<double> bakeKeyTimes(const Player& player, const Timeline& tl, const
   return out;
 }
 
-Clip bakeClip(Player& player, const Timeline& tl, const BakeOptions& o) {
-  const Skeleton& s = player.skeleton();
+Clip bakeClip(Blender& blender, const Timeline& tl, const BakeOptions& o) {
+  const Skeleton& s = blender.skeleton();
   std::vector<uint8_t> animated(s.bones.size(), 0);
   for (const ClipRef& r : tl.clips)
     for (const Track& tr : r.clip->tracks) {
       const int b = s.find(tr.bone);
       if (b >= 0 && !tr.keys.empty()) animated[size_t(b)] = 1;
     }
-  if (player.rootBone() >= 0 && player.settings().rootMotion == RootMotion::Accumulate)
-    animated[size_t(player.rootBone())] = 1;
+  if (blender.rootBone() >= 0 && blender.settings().rootMotion == RootMotion::Accumulate)
+    animated[size_t(blender.rootBone())] = 1;
   Clip c;
   c.name = o.name.empty() ? tl.procedure : o.name;
-  c.length = float(player.duration());
+  c.length = float(blender.duration());
   for (size_t b = 0; b < s.bones.size(); ++b)
     if (animated[b]) {
       Track t;
@@ -67,8 +67,8 @@ Clip bakeClip(Player& player, const Timeline& tl, const BakeOptions& o) {
       c.tracks.push_back(t);
     }
   Pose pose;
-  for (double t : bakeKeyTimes(player, tl, o)) {
-    player.pose(t, pose);
+  for (double t : bakeKeyTimes(blender, tl, o)) {
+    blender.pose(t, pose);
     size_t k = 0;
     for (size_t b = 0; b < s.bones.size(); ++b)
       if (animated[b]) {

@@ -1,9 +1,9 @@
 // Baking (pha-spec §2 step 4, "the compiled animation"): the whole blended program as one long
-// clip for one model skeleton, with keys where the live player has them.
+// clip for one model skeleton, with keys where the live blender has them.
 #pragma once
 
 #include "core/clip.h"
-#include "pha/player.h"
+#include "pha/blender.h"
 
 #include <vector>
 
@@ -23,11 +23,11 @@ struct BakeOptions {
 
 /// The program times (seconds, sorted, unique within 1e-6 s, from 0 to duration()) at which the
 /// baked clip has keys.
-std::vector<double> bakeKeyTimes(const Player& player, const Timeline& timeline, const BakeOptions& options);
+std::vector<double> bakeKeyTimes(const Blender& blender, const Timeline& timeline, const BakeOptions& options);
 
 /// The baked clip: one track for every bone some clip of the program animates (plus the root when
-/// root motion moves it), keys at bakeKeyTimes(), values = player.pose(t) (absolute local poses,
-/// core/clip.h), made hemisphere-continuous (R7.8). Length = player.duration().
-Clip bakeClip(Player& player, const Timeline& timeline, const BakeOptions& options);
+/// root motion moves it), keys at bakeKeyTimes(), values = blender.pose(t) (absolute local poses,
+/// core/clip.h), made hemisphere-continuous (R7.8). Length = blender.duration().
+Clip bakeClip(Blender& blender, const Timeline& timeline, const BakeOptions& options);
 
 }  // namespace hanim::pha

@@ -24,7 +24,7 @@ double number(const std::string& option, const std::string& v, double lo, double
 
 int runAnalyze(const std::vector<std::string>& args) {
   ProgramOptions o;
-  PlayerSettings settings;
+  BlendSettings settings;
   PlotOptions plot;
   std::string model, png;
   bool json = false, force = false;

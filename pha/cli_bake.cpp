@@ -22,7 +22,7 @@ bool endsWith(const std::string& s, const std::string& e) {
 
 int runBake(const std::vector<std::string>& args) {
   ProgramOptions o;
-  PlayerSettings settings;
+  BlendSettings settings;
   BakeOptions bake;
   std::string model, out, format;
   bool force = false;
@@ -80,9 +80,9 @@ int runBake(const std::vector<std::string>& args) {
   if (l.status != 0 || !l.timeline) return l.status ? l.status : 1;
   if (o.mode) settings.mode = BlendMode(o.mode);
   try {
-    Player player(*l.timeline, m.skeleton, settings);
-    std::cerr << player.diagnostics().format();
-    const Clip baked = bakeClip(player, *l.timeline, bake);
+    Blender blender(*l.timeline, m.skeleton, settings);
+    std::cerr << blender.diagnostics().format();
+    const Clip baked = bakeClip(blender, *l.timeline, bake);
     std::string bytes;
     if (format == "ogre")
       bytes = bakeOgreSkeletonXml(m.skeleton, baked);

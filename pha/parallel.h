@@ -1,5 +1,5 @@
 // Parallel composition (pha-spec §9, Extension): joint masks of branches and the overlap rule.
-// The chains the branches play are built by pha/player.cpp; this file holds the per-joint rules.
+// The chains the branches play are built by pha/blender.cpp; this file holds the per-joint rules.
 #pragma once
 
 #include "core/skeleton.h"

@@ -20,7 +20,7 @@ bool endsWith(const std::string& s, const std::string& e) {
 }
 }  // namespace
 
-bool parsePlayerOption(const std::vector<std::string>& args, size_t& i, PlayerSettings& s) {
+bool parsePlayerOption(const std::vector<std::string>& args, size_t& i, BlendSettings& s) {
   const std::string& a = args[i];
   if (a == "--weight") {
     const std::string v = value(args, i);
@@ -94,7 +94,7 @@ Model loadModel(const std::string& path) {
   return m;
 }
 
-Diagnostics fillTransitionLengths(Timeline& tl, const Skeleton* model, PlayerSettings settings) {
+Diagnostics fillTransitionLengths(Timeline& tl, const Skeleton* model, BlendSettings settings) {
   if (tl.instances.empty()) return {};
   const Skeleton* s = model;
   if (!s) {
@@ -105,7 +105,7 @@ Diagnostics fillTransitionLengths(Timeline& tl, const Skeleton* model, PlayerSet
       }
   }
   if (!s) return {};
-  const Player p(tl, *s, std::move(settings));
+  const Blender p(tl, *s, std::move(settings));
   p.annotate(tl);
   return p.diagnostics();
 }

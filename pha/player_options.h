@@ -4,7 +4,7 @@
 
 #include "core/mesh.h"
 #include "core/skeleton.h"
-#include "pha/player.h"
+#include "pha/blender.h"
 
 #include <optional>
 #include <ostream>
@@ -17,7 +17,7 @@ namespace hanim::pha {
 /// --speed-floor DEG_PER_S, --root-motion accumulate|absolute, --no-transitions.
 /// If args[i] is one of them, consumes it (and its value) and returns true. Throws
 /// std::invalid_argument with a message on a bad value (callers turn it into a usage error).
-bool parsePlayerOption(const std::vector<std::string>& args, size_t& i, PlayerSettings& settings);
+bool parsePlayerOption(const std::vector<std::string>& args, size_t& i, BlendSettings& settings);
 /// Their help lines.
 std::string playerOptionsHelp();
 
@@ -35,9 +35,9 @@ Model loadModel(const std::string& path);
 int loadModelForCli(const std::string& path, Model& model, std::ostream& err);
 
 /// Fills the automatic transition lengths, clamping and mode-3 starts into `timeline` (what
-/// `pha timeline --json` shows as "seconds"): builds a Player on `model`, or, when null, on the
+/// `pha timeline --json` shows as "seconds"): builds a Blender on `model`, or, when null, on the
 /// skeleton of the timeline's first clip file (clips attach by bone name, R11.1). Returns the
-/// Player's diagnostics (R7.5 warnings). A timeline without clips is left as is.
-Diagnostics fillTransitionLengths(Timeline& timeline, const Skeleton* model = nullptr, PlayerSettings settings = {});
+/// Blender's diagnostics (R7.5 warnings). A timeline without clips is left as is.
+Diagnostics fillTransitionLengths(Timeline& timeline, const Skeleton* model = nullptr, BlendSettings settings = {});
 
 }  // namespace hanim::pha

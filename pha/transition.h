@@ -35,7 +35,7 @@ struct TransitionSegment {
   std::vector<Transform> from;  ///< per paired bone: the first clip's last pose (after root motion)
   std::vector<Transform> to;    ///< per paired bone: the second clip's first pose (after root motion)
 
-  /// Builds the segment from two whole poses (the player fills the unpaired side with the bind
+  /// Builds the segment from two whole poses (the blender fills the unpaired side with the bind
   /// pose, R7.2). Rotations of `to` are flipped onto `from`'s hemisphere (R7.8).
   static TransitionSegment between(const Pose& lastOfFirst, const Pose& firstOfSecond, std::vector<int> bones);
 

@@ -1,6 +1,6 @@
 // What the viewer plays: anything that gives a local pose of one model's skeleton at a time t.
 // The viewer knows nothing of PHA or clips beyond this interface; ClipSource plays one low-level
-// clip (--clip), PhaSource plays a linked PHA program through the pha library's player.
+// clip (--clip), PhaSource plays a linked PHA program through the pha library's blender.
 #pragma once
 
 #include "core/transform.h"

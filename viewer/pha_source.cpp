@@ -5,10 +5,10 @@
 #include <stdexcept>
 
 #ifdef HANIM_VIEWER_HAS_PHA
+#include "pha/blender.h"
 #include "pha/cli.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
-#include "pha/player.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -20,8 +20,8 @@ namespace hanim::viewer {
 #ifdef HANIM_VIEWER_HAS_PHA
 namespace {
 
-pha::PlayerSettings playerSettings(const PlaySettings& s) {
-  pha::PlayerSettings p;
+pha::BlendSettings blendSettings(const PlaySettings& s) {
+  pha::BlendSettings p;
   p.mode = pha::BlendMode(std::clamp(s.blendMode, 1, 3));
   p.interpolation.rotation =
       s.interpolation.slerp ? pha::RotationInterpolation::Slerp : pha::RotationInterpolation::Nlerp;
@@ -41,7 +41,7 @@ class PhaSource : public AnimationSource {
     // (a clip made on a shorter figure must not shrink the model), and the root's trajectory is
     // moved by the difference of the two skeletons' root bind positions (pelvis height). Scales
     // stay the model's.
-    root_ = player_->rootBone();
+    root_ = blender_->rootBone();
     if (root_ >= 0) {
       const std::string& name = skeleton_.bones[size_t(root_)].name;
       for (const pha::ClipFile& f : timeline_.files) {
@@ -54,11 +54,11 @@ class PhaSource : public AnimationSource {
     }
   }
 
-  double length() const override { return player_->duration(); }
+  double length() const override { return blender_->duration(); }
 
   void pose(double t, std::vector<Transform>& local) override {
-    local.resize(player_->boneCount());
-    player_->pose(t, local.data());
+    local.resize(blender_->boneCount());
+    blender_->pose(t, local.data());
     for (size_t i = 0; i < local.size() && i < bind_.size(); ++i) {
       if (int(i) != root_) local[i].translation = bind_[i].translation;
       local[i].scale = bind_[i].scale;  // clips do not scale; a model may (JinLOA4's root: 0.0225)
@@ -72,7 +72,7 @@ class PhaSource : public AnimationSource {
     for (uint32_t i = 0; i < timeline_.instances.size(); ++i) {
       if (timeline_.instances[i].lane != 0) continue;  // lane 0 instances are in time order
       if (first == pha::kNone) first = i;
-      if (player_->instanceStart(i) > t + 1e-9) break;
+      if (blender_->instanceStart(i) > t + 1e-9) break;
       best = i;
     }
     return best == pha::kNone ? first : best;
@@ -89,7 +89,7 @@ class PhaSource : public AnimationSource {
       h.clip = timeline_.refOf(timeline_.instances[i]).name;
       h.path = timeline_.pathOf(timeline_.instances[i]);
     }
-    for (const pha::TransitionInfo& tr : player_->transitions()) {
+    for (const pha::TransitionInfo& tr : blender_->transitions()) {
       if (tr.seconds <= 0.0 || t < tr.begin || t > tr.end) continue;
       auto nameOf = [&](uint32_t inst) {
         if (inst == pha::kNone) return std::string("(hold)");
@@ -110,16 +110,16 @@ class PhaSource : public AnimationSource {
     TimelineView v;
     for (uint32_t i = 0; i < timeline_.instances.size(); ++i) {
       if (timeline_.instances[i].lane != 0) continue;  // branches of a parallel: the main lane only
-      const double s = player_->instanceStart(i);
-      v.clips.push_back({s, s + player_->instanceSeconds(i), timeline_.refOf(timeline_.instances[i]).name});
+      const double s = blender_->instanceStart(i);
+      v.clips.push_back({s, s + blender_->instanceSeconds(i), timeline_.refOf(timeline_.instances[i]).name});
     }
-    for (const pha::TransitionInfo& tr : player_->transitions())
+    for (const pha::TransitionInfo& tr : blender_->transitions())
       if (tr.lane == 0 && tr.seconds > 0.0) v.transitions.push_back({tr.begin, tr.end});
     return v;
   }
 
   void configure(const PlaySettings& settings) override {
-    player_ = std::make_unique<pha::Player>(timeline_, skeleton_, playerSettings(settings));
+    blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, blendSettings(settings));
   }
 
   std::vector<std::string> watchedFiles() const override {
@@ -136,7 +136,7 @@ class PhaSource : public AnimationSource {
   std::vector<Transform> bind_;  // the model's bind pose, local
   int root_ = -1;
   glm::vec3 rootOffset_{0.0f};
-  std::unique_ptr<pha::Player> player_;
+  std::unique_ptr<pha::Blender> blender_;
 };
 
 }  // namespace

@@ -1,9 +1,9 @@
 // AnimationSource for a PHA program: the pha library's loader and linker make the Timeline, its
-// Player blends it on the figure's skeleton (R11.1: clips attached by bone name).
+// Blender blends it on the figure's skeleton (R11.1: clips attached by bone name).
 // Available when the pha library is part of the build (HANIM_VIEWER_HAS_PHA).
 #pragma once
 
-#if __has_include("pha/player.h") && __has_include("pha/linker.h")
+#if __has_include("pha/blender.h") && __has_include("pha/linker.h")
 #define HANIM_VIEWER_HAS_PHA 1
 #endif
 

@@ -1,4 +1,4 @@
-// `pha bake`: the baked clip reproduces the live player (within 0.01 deg and 1e-5 m at key times),
+// `pha bake`: the baked clip reproduces the live blender (within 0.01 deg and 1e-5 m at key times),
 // judged by independent readers: core's OGRE XML reader + sampler, OGRE 1.12 itself, tinygltf +
 // the Khronos validator, and an X3D re-reading that composes the HAnimJoint fields.
 #include "pha/bake_clip.h"
@@ -67,7 +67,7 @@ Timeline program() {
   return b.build();
 }
 
-void expectClipMatchesPlayer(const Clip& read, Player& p, const std::vector<double>& times, const Skeleton& s) {
+void expectClipMatchesBlender(const Clip& read, Blender& p, const std::vector<double>& times, const Skeleton& s) {
   Pose live;
   for (double t : times) {
     p.pose(t, live);
@@ -80,10 +80,10 @@ void expectClipMatchesPlayer(const Clip& read, Player& p, const std::vector<doub
   }
 }
 
-TEST(Bake, OgreXmlReproducesThePlayerAtKeyTimes) {
+TEST(Bake, OgreXmlReproducesTheBlenderAtKeyTimes) {
   const Timeline tl = program();
   const Skeleton s = smallSkeleton();
-  Player p(tl, s);
+  Blender p(tl, s);
   const BakeOptions o;
   const Clip baked = bakeClip(p, tl, o);
   EXPECT_EQ(baked.name, "main");  // named after the entry procedure
@@ -97,7 +97,7 @@ TEST(Bake, OgreXmlReproducesThePlayerAtKeyTimes) {
   test::writeText(dir.file("baked.skeleton.xml"), bakeOgreSkeletonXml(s, baked));
   const SkeletonFile back = readSkeletonXmlFile(dir.file("baked.skeleton.xml"));
   ASSERT_EQ(back.clips.size(), 1u);
-  expectClipMatchesPlayer(back.clips[0], p, times, s);
+  expectClipMatchesBlender(back.clips[0], p, times, s);
   // Root motion is baked in: the end of the second stride is 1.4 m ahead.
   const Transform root = sampleTrack(*back.clips[0].track("humanoid_root"), 2.0f);
   EXPECT_NEAR(root.translation.z, 1.4, 1e-5);
@@ -106,12 +106,12 @@ TEST(Bake, OgreXmlReproducesThePlayerAtKeyTimes) {
 TEST(Bake, ResampledAtFpsStaysClose) {
   const Timeline tl = program();
   const Skeleton s = smallSkeleton();
-  Player p(tl, s);
+  Blender p(tl, s);
   BakeOptions o;
   o.fps = 30.0;
   const Clip baked = bakeClip(p, tl, o);
   EXPECT_EQ(baked.tracks[0].keys.size(), 121u);  // 4 s at 30 fps: 0, 1/30, ..., 4
-  expectClipMatchesPlayer(baked, p, bakeKeyTimes(p, tl, o), s);
+  expectClipMatchesBlender(baked, p, bakeKeyTimes(p, tl, o), s);
   // Between keys (half a frame off) the error is bounded by the motion in 1/60 s: well under 2 deg.
   Pose live;
   double worst = 0.0;
@@ -129,7 +129,7 @@ TEST(Bake, ResampledAtFpsStaysClose) {
 TEST(Bake, OgreItselfPlaysTheBakedAnimation) {
   const Timeline tl = program();
   const Skeleton s = smallSkeleton();
-  Player p(tl, s);
+  Blender p(tl, s);
   const Clip baked = bakeClip(p, tl, {});
   test::TempDir dir;
   test::writeText(dir.file("baked.skeleton.xml"), bakeOgreSkeletonXml(s, baked));
@@ -162,10 +162,10 @@ std::vector<float> floats(const std::string& s) {
 // X3D: re-read the document, compose every HAnimJoint as X3D does (T(translation) T(center)
 // R(rotation) T(-center), parent first) from the interpolators' key values, and compare each
 // joint's moved centre with our model pose.
-TEST(Bake, X3dHumanoidReproducesThePlayer) {
+TEST(Bake, X3dHumanoidReproducesTheBlender) {
   const Timeline tl = program();
   const Skeleton s = smallSkeleton();
-  Player p(tl, s);
+  Blender p(tl, s);
   const Clip baked = bakeClip(p, tl, {});
   const std::string x3d = bakeX3d(s, baked, "Test");
   XmlDocument doc = XmlDocument::parseMemory(x3d, "baked.x3d");
@@ -231,7 +231,7 @@ TEST(Bake, X3dHumanoidReproducesThePlayer) {
 }
 
 // glTF: the .glb (with the test mesh: a vertex with 6 weights, bones listed child-first) passes the
-// Khronos validator with no errors, and its animation re-read with tinygltf matches the player.
+// Khronos validator with no errors, and its animation re-read with tinygltf matches the blender.
 TEST(Bake, GlbPassesTheKhronosValidatorAndMatches) {
   const Skeleton s = test::testSkeleton();
   const std::vector<Clip> clips = test::testClips();
@@ -240,7 +240,7 @@ TEST(Bake, GlbPassesTheKhronosValidatorAndMatches) {
   b.play(c0, 1.0);
   b.play(c0, 1.5);
   const Timeline tl = b.build();
-  Player p(tl, s);
+  Blender p(tl, s);
   const Clip baked = bakeClip(p, tl, {});
   const Mesh mesh = test::testMesh();
   const std::string glb = bakeGlb(s, baked, &mesh);
@@ -289,7 +289,7 @@ TEST(Bake, X3dPlaysInView3dscene) {
     GTEST_SKIP() << "view3dscene or xvfb-run not installed (scripts/install-deps.sh)";
   const Timeline tl = program();
   const Skeleton s = smallSkeleton();
-  Player p(tl, s);
+  Blender p(tl, s);
   test::TempDir dir;
   test::writeText(dir.file("baked.x3d"), bakeX3d(s, bakeClip(p, tl, {}), "Test"));
   std::vector<std::string> shots;
@@ -346,8 +346,8 @@ TEST(Bake, Cli) {
   EXPECT_NE(first.find("<animation name=\"main\""), std::string::npos);
   const SkeletonFile back = readSkeletonXmlFile(root.dir.file("walk.skeleton.xml"));
   ASSERT_EQ(back.clips.size(), 1u);
-  Player p(program(), smallSkeleton());
-  expectClipMatchesPlayer(back.clips[0], p, {0.25, 1.5, 2.9, 3.0, 3.6}, smallSkeleton());
+  Blender p(program(), smallSkeleton());
+  expectClipMatchesBlender(back.clips[0], p, {0.25, 1.5, 2.9, 3.0, 3.6}, smallSkeleton());
   test::RunResult r = root.bake({"-o", root.dir.file("walk.skeleton.xml")});
   EXPECT_EQ(r.exitCode, 2);  // exists, no --force
   r = root.bake({"-o", root.dir.file("walk.skeleton.xml"), "--force"});

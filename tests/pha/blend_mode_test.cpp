@@ -1,7 +1,7 @@
 // R7.4 blend modes 1, 2, 3 (D7.5) with hand-computed weights at chosen times, and R7.5 limits.
 #include "pha/blend_mode.h"
 
-#include "pha/player.h"
+#include "pha/blender.h"
 #include "tests/pha/blend_support/blend_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -67,15 +67,15 @@ struct TwoPoses {
     b.setMode(mode);
     tl = b.build();
   }
-  double at(Player& p, double t) {
+  double at(Blender& p, double t) {
     Pose pose;
     p.pose(t, pose);
     return angleDeg(pose[shoulder].rotation);
   }
 };
 
-PlayerSettings slerpSettings(WeightFunction f = WeightFunction::Cosine) {
-  PlayerSettings st;
+BlendSettings slerpSettings(WeightFunction f = WeightFunction::Cosine) {
+  BlendSettings st;
   st.interpolation.rotation = RotationInterpolation::Slerp;
   st.weight = f;
   return st;
@@ -89,7 +89,7 @@ PlayerSettings slerpSettings(WeightFunction f = WeightFunction::Cosine) {
 //  t = 1.1:  x = 0.75: transition 67.5, weight 0.5 against the second segment (90): 78.75 deg.
 TEST(BlendMode, Mode2AcrossTheJointD7_5) {
   TwoPoses f(2);
-  Player p(f.tl, f.s, slerpSettings());
+  Blender p(f.tl, f.s, slerpSettings());
   ASSERT_EQ(p.transitions().size(), 1u);
   EXPECT_NEAR(p.transitions()[0].begin, 0.8, 1e-9);
   EXPECT_NEAR(p.transitions()[0].end, 1.2, 1e-9);
@@ -100,13 +100,13 @@ TEST(BlendMode, Mode2AcrossTheJointD7_5) {
   EXPECT_NEAR(f.at(p, 1.1), 78.75, 2e-3);
   EXPECT_NEAR(f.at(p, 1.21), 90.0, 1e-3);
   // Linear weights at t = 0.85: peak 0.25 -> 11.25 * 0.25 = 2.8125 deg.
-  Player lin(f.tl, f.s, slerpSettings(WeightFunction::Linear));
+  Blender lin(f.tl, f.s, slerpSettings(WeightFunction::Linear));
   EXPECT_NEAR(f.at(lin, 0.85), 2.8125, 2e-3);
   // Per call (weight="cubic" on the call, R7.6 extension): cubic(0.25) = 0.15625 ->
   // 11.25 * 0.15625 = 1.7578 deg, whatever the program default.
   Timeline perCall = f.tl;
   perCall.instances[0].transition.weightFunction = int8_t(WeightFunction::Cubic);
-  Player cubic(perCall, f.s, slerpSettings(WeightFunction::Linear));
+  Blender cubic(perCall, f.s, slerpSettings(WeightFunction::Linear));
   EXPECT_EQ(cubic.transitions()[0].weight, WeightFunction::Cubic);
   EXPECT_NEAR(f.at(cubic, 0.85), 1.7578, 2e-3);
 }
@@ -116,7 +116,7 @@ TEST(BlendMode, Mode2AcrossTheJointD7_5) {
 // untouched (90).
 TEST(BlendMode, Mode1AtTheEndOfTheFirstR7_4) {
   TwoPoses f(1);
-  Player p(f.tl, f.s, slerpSettings());
+  Blender p(f.tl, f.s, slerpSettings());
   EXPECT_NEAR(p.transitions()[0].begin, 0.6, 1e-9);
   EXPECT_NEAR(p.transitions()[0].end, 1.0, 1e-9);
   EXPECT_NEAR(f.at(p, 0.59), 0.0, 1e-3);
@@ -131,7 +131,7 @@ TEST(BlendMode, Mode1AtTheEndOfTheFirstR7_4) {
 // At t = 0.9 (x = 0.25) the pose is 90 * cosine(0.25) = 13.1802 deg; at 1.0, 45 deg.
 TEST(BlendMode, Mode3InsertionR7_4) {
   TwoPoses f(3);
-  Player p(f.tl, f.s, slerpSettings());
+  Blender p(f.tl, f.s, slerpSettings());
   EXPECT_NEAR(p.instanceSeconds(0), 0.8, 1e-9);
   EXPECT_NEAR(p.instanceStart(1), 1.2, 1e-9);
   EXPECT_NEAR(p.instanceSeconds(1), 0.8, 1e-9);
@@ -149,7 +149,7 @@ TEST(BlendMode, Mode3InsertionR7_4) {
 // warning naming the call; annotate() marks it clamped. In mode 1 the limit is the first's 1 s.
 TEST(BlendMode, GivenLengthClampedWithWarningR7_5) {
   TwoPoses f(2, 2.0);
-  Player p(f.tl, f.s);
+  Blender p(f.tl, f.s);
   ASSERT_EQ(p.transitions().size(), 1u);
   EXPECT_NEAR(p.transitions()[0].seconds, 1.0, 1e-12);
   EXPECT_NEAR(p.transitions()[0].requested, 2.0, 1e-12);
@@ -179,7 +179,7 @@ TEST(BlendMode, ComputedLengthClampedSilentlyD7_5) {
   b.play(b.clip(a), 1.0);
   b.play(b.clip(c), 1.0);
   const Timeline tl = b.build();
-  Player p(tl, smallSkeleton());
+  Blender p(tl, smallSkeleton());
   EXPECT_NEAR(p.transitions()[0].requested, 4.0, 1e-4);
   EXPECT_NEAR(p.transitions()[0].seconds, 1.0, 1e-12);
   EXPECT_EQ(p.transitions()[0].origin, TransitionOrigin::Auto);
@@ -200,7 +200,7 @@ TEST(BlendMode, ShortClipBetweenTwoTransitionsR7_5) {
   b.play(c, 0.4, 0.6);
   b.play(c, 1.0);
   const Timeline tl = b.build();
-  Player p(tl, smallSkeleton());
+  Blender p(tl, smallSkeleton());
   ASSERT_EQ(p.transitions().size(), 2u);
   EXPECT_NEAR(p.transitions()[0].seconds, 0.4, 1e-12);
   EXPECT_NEAR(p.transitions()[1].seconds, 0.4, 1e-12);

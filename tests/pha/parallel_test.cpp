@@ -2,7 +2,7 @@
 // the last pose in a shorter branch, per-branch transitions.
 #include "pha/parallel.h"
 
-#include "pha/player.h"
+#include "pha/blender.h"
 #include "tests/pha/blend_support/blend_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ TEST(Parallel, LegsAndArmsWithMasks) {
   b.endParallel();
   const Timeline tl = b.build();
   const Skeleton s = smallSkeleton();
-  Player p(tl, s);
+  Blender p(tl, s);
   Pose pose;
   auto at = [&](const char* bone) { return angleDeg(pose[size_t(s.find(bone))].rotation); };
   for (double t : {0.25, 0.75}) {
@@ -80,7 +80,7 @@ TEST(Parallel, LaterBranchWinsUnlessWeighted) {
     b.endParallel();
     const Timeline tl = b.build();
     const Skeleton s = smallSkeleton();
-    Player p(tl, s);
+    Blender p(tl, s);
     Pose pose;
     p.pose(0.5, pose);
     EXPECT_NEAR(angleDeg(pose[size_t(s.find("l_elbow"))].rotation), weight < 0 ? 80.0 : 50.0, 1e-3);
@@ -106,9 +106,9 @@ TEST(Parallel, PerBranchTransitions) {
   b.endParallel();
   const Timeline tl = b.build();
   const Skeleton s = smallSkeleton();
-  PlayerSettings st;
+  BlendSettings st;
   st.interpolation.rotation = RotationInterpolation::Slerp;
-  Player p(tl, s, st);
+  Blender p(tl, s, st);
   int branchEdges = 0;
   for (const TransitionInfo& t : p.transitions())
     if (t.lane > 0 && t.from == 0) {

@@ -1,7 +1,7 @@
 // §8 root motion: five repeats walk five strides; a 90 deg turn turns every later step; D7.1.
 #include "pha/root_motion.h"
 
-#include "pha/player.h"
+#include "pha/blender.h"
 #include "tests/pha/blend_support/blend_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -49,7 +49,7 @@ Clip turnLeft() {
   return c;
 }
 
-glm::vec3 rootAt(Player& p, double t) {
+glm::vec3 rootAt(Blender& p, double t) {
   Pose pose;
   p.pose(t, pose);
   return pose[size_t(p.rootBone())].translation;
@@ -63,7 +63,7 @@ TEST(RootMotion, FiveRepeatsWalkFiveStrides) {
   const uint32_t w = b.clip(walk());
   for (int i = 0; i < 5; ++i) b.play(w, 1.0);
   const Timeline tl = b.build();
-  Player p(tl, smallSkeleton());
+  Blender p(tl, smallSkeleton());
   for (int k = 0; k < 5; ++k) {
     const glm::vec3 r = rootAt(p, k + 0.5);
     EXPECT_NEAR(r.z, 0.35 + 0.7 * k, 1e-5) << k;
@@ -73,9 +73,9 @@ TEST(RootMotion, FiveRepeatsWalkFiveStrides) {
   EXPECT_NEAR(rootAt(p, 5.0).z, 3.5, 1e-5);
   // Root motion leaves no pose gap at the repeats: the automatic transitions are 0 (D7.1).
   for (const TransitionInfo& t : p.transitions()) EXPECT_EQ(t.seconds, 0.0);
-  PlayerSettings abs;
+  BlendSettings abs;
   abs.rootMotion = RootMotion::Absolute;
-  Player a(tl, smallSkeleton(), abs);
+  Blender a(tl, smallSkeleton(), abs);
   EXPECT_NEAR(rootAt(a, 3.5).z, 0.35, 1e-5);
 }
 
@@ -89,7 +89,7 @@ TEST(RootMotion, TurnChangesEveryLaterStep) {
   b.play(w, 1.0);
   b.play(w, 1.0);
   const Timeline tl = b.build();
-  Player p(tl, smallSkeleton());
+  Blender p(tl, smallSkeleton());
   glm::vec3 r = rootAt(p, 1.5);
   EXPECT_NEAR(r.x, 0.35, 1e-5);
   EXPECT_NEAR(r.z, 0.0, 1e-5);
@@ -102,9 +102,9 @@ TEST(RootMotion, TurnChangesEveryLaterStep) {
   // D7.1: measured after root motion, the turn -> walk joint has no gap at the root (length 0);
   // without root motion the root would jump back 90 deg, a 90 deg gap.
   EXPECT_NEAR(deg(p.transitions()[0].autoLength.meanGap), 0.0, 1e-3);
-  PlayerSettings abs;
+  BlendSettings abs;
   abs.rootMotion = RootMotion::Absolute;
-  Player a(tl, smallSkeleton(), abs);
+  Blender a(tl, smallSkeleton(), abs);
   EXPECT_NEAR(deg(a.transitions()[0].autoLength.meanGap), 90.0, 1e-3);
 }
 

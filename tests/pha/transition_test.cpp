@@ -1,7 +1,7 @@
 // R7.2 transition segments and R7.3 automatic length (D7.1-D7.4), R7.5 clamping.
 #include "pha/transition.h"
 
-#include "pha/player.h"
+#include "pha/blender.h"
 #include "tests/pha/blend_support/blend_fixtures.h"
 
 #include <gtest/gtest.h>

@@ -17,7 +17,7 @@ namespace hanim::fuzz {
 void ogreXml(std::string_view bytes);
 /// The PHA parser (pha-spec §4) and the D4.8 number grammars.
 void phaParser(std::string_view bytes);
-/// Loader + linker + player on an in-memory ROOT (see phaBundle below).
+/// Loader + linker + blender on an in-memory ROOT (see phaBundle below).
 void phaLink(std::string_view bytes);
 /// x3d2ogre's whole conversion, stylesheets included, into memory.
 void x3dConvert(std::string_view bytes);

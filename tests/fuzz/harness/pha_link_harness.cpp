@@ -1,6 +1,6 @@
+#include "pha/blender.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
-#include "pha/player.h"
 #include "pha/root_files.h"
 #include "pha/timeline_format.h"
 #include "tests/fuzz/harness/harness.h"
@@ -52,12 +52,12 @@ void phaLink(std::string_view bytes) {
   for (const pha::LoadedClipFile& f : program.clipFiles) {
     if (!f.data) continue;
     try {
-      pha::Player player(*timeline, f.data->skeleton);
-      std::vector<Transform> pose(player.boneCount());
-      const double d = player.duration();
-      for (double u : {0.0, 0.13, 0.5, 0.77, 1.0, 0.3}) player.modelPose(u * d, pose.data());
+      pha::Blender blender(*timeline, f.data->skeleton);
+      std::vector<Transform> pose(blender.boneCount());
+      const double d = blender.duration();
+      for (double u : {0.0, 0.13, 0.5, 0.77, 1.0, 0.3}) blender.modelPose(u * d, pose.data());
     } catch (const std::invalid_argument&) {
-      // an invalid skeleton (e.g. a cycle) or a clip the player refuses: documented
+      // an invalid skeleton (e.g. a cycle) or a clip the blender refuses: documented
     }
     break;
   }

@@ -1,4 +1,4 @@
-#include "pha/player.h"
+#include "pha/blender.h"
 
 #include "pha/parallel.h"
 
@@ -24,7 +24,7 @@ std::string fmt(double v) {
 }
 }  // namespace
 
-struct Player::Segment {
+struct Blender::Segment {
   const BoundClip* clip = &holdClip();
   uint32_t instance = kNone;  // kNone: the hold of parallel `parallel`
   uint32_t parallel = kNone;
@@ -35,14 +35,14 @@ struct Player::Segment {
   SampleCursor cursor;
 };
 
-struct Player::Boundary {
+struct Blender::Boundary {
   double begin = 0.0, end = 0.0, joint = 0.0, seconds = 0.0;
   BlendMode mode = BlendMode::AcrossJoint;
   WeightFunction weight = WeightFunction::Cosine;
   TransitionSegment segment;
 };
 
-struct Player::Chain {
+struct Blender::Chain {
   uint32_t lane = 0;
   std::vector<uint8_t> mask;  // bones it drives (all for lane 0)
   double weight = -1.0;       // R9 branch weight, < 0 = later branch wins
@@ -53,11 +53,11 @@ struct Player::Chain {
   size_t cursor = 0;
 };
 
-Player::~Player() = default;
-Player::Player(Player&&) noexcept = default;
-Player& Player::operator=(Player&&) noexcept = default;
+Blender::~Blender() = default;
+Blender::Blender(Blender&&) noexcept = default;
+Blender& Blender::operator=(Blender&&) noexcept = default;
 
-Player::Player(const Timeline& timeline, const Skeleton& skeleton, PlayerSettings settings)
+Blender::Blender(const Timeline& timeline, const Skeleton& skeleton, BlendSettings settings)
     : timeline_(timeline), skeleton_(skeleton), layout_(skeleton), settings_(std::move(settings)) {
   const int m = settings_.mode ? int(*settings_.mode) : timeline_.mode;
   if (m < 1 || m > 3) throw std::invalid_argument("blend mode must be 1, 2 or 3, not " + std::to_string(m));
@@ -108,7 +108,7 @@ Player::Player(const Timeline& timeline, const Skeleton& skeleton, PlayerSetting
 // (bind pose) spanning it, so joints no branch drives ease to and from the bind pose (R7.2
 // decision) instead of snapping. Each branch lane is played with the clip before the parallel and
 // the clip after it as its first and last segments, so its edges get their own transitions (R9).
-void Player::buildChains() {
+void Blender::buildChains() {
   const auto& inst = timeline_.instances;
   const size_t laneCount = std::max<size_t>(1, timeline_.lanes.size());
   std::vector<uint32_t> pred(inst.size(), kNone);
@@ -173,7 +173,7 @@ void Player::buildChains() {
 
 // §8 along lane 0; a parallel's branches start from the state reached before it, and the state
 // after it is the one of the last branch that drives the root (else the root stays where it was).
-void Player::layRootMotion() {
+void Blender::layRootMotion() {
   const RootMotion rm = settings_.rootMotion;
   auto endsOf = [&](const BoundClip& clip) {
     RootEnds e;
@@ -216,7 +216,7 @@ void Player::layRootMotion() {
     for (Segment& s : c.segs) s.root = s.instance != kNone ? frames_[s.instance] : holdFrames[s.parallel];
 }
 
-void Player::buildBoundaries() {
+void Blender::buildBoundaries() {
   const auto& inst = timeline_.instances;
   infos_.clear();
   for (Chain& c : chains_) {
@@ -326,19 +326,19 @@ void Player::buildBoundaries() {
   }
 }
 
-const TransitionInfo* Player::transitionOf(uint32_t instance) const {
+const TransitionInfo* Blender::transitionOf(uint32_t instance) const {
   if (instance >= infoOfInstance_.size() || infoOfInstance_[instance] < 0) return nullptr;
   return &infos_[size_t(infoOfInstance_[instance])];
 }
 
-void Player::sampleSegment(Segment& s, double t, Transform* out) {
+void Blender::sampleSegment(Segment& s, double t, Transform* out) {
   double ct = (t - s.start) * s.rate;
   ct = std::clamp(ct, 0.0, double(s.clip->length()));
   s.clip->sample(float(ct), settings_.interpolation, s.cursor, out);
   if (rootBone_ >= 0) out[rootBone_] = s.root.apply(out[rootBone_]);
 }
 
-void Player::evalChain(Chain& c, double t, Transform* out) {
+void Blender::evalChain(Chain& c, double t, Transform* out) {
   const size_t n = c.segs.size();
   if (n == 0) return;
   // The segment whose span [start(i), start(i+1)) holds t: the cached one, its neighbours, else search.
@@ -377,7 +377,7 @@ void Player::evalChain(Chain& c, double t, Transform* out) {
   for (int b : w->segment.bones) blendInto(out[b], tr[b], bw.transition, settings_.interpolation.rotation);
 }
 
-void Player::pose(double t, Transform* out) {
+void Blender::pose(double t, Transform* out) {
   t = std::clamp(t, 0.0, duration_);
   std::copy(bind_.begin(), bind_.end(), out);
   if (chains_.empty()) return;
@@ -391,12 +391,12 @@ void Player::pose(double t, Transform* out) {
   }
 }
 
-void Player::modelPose(double t, Transform* out) {
+void Blender::modelPose(double t, Transform* out) {
   pose(t, scratchModelLocal_.data());
   layout_.localToModel(scratchModelLocal_.data(), out);
 }
 
-void Player::clipPose(uint32_t clipRef, double clipTime, Transform* out) {
+void Blender::clipPose(uint32_t clipRef, double clipTime, Transform* out) {
   std::copy(bind_.begin(), bind_.end(), out);
   if (clipRef >= clips_.size()) return;
   const BoundClip& c = clips_[clipRef];
@@ -404,7 +404,7 @@ void Player::clipPose(uint32_t clipRef, double clipTime, Transform* out) {
   c.sample(float(std::clamp(clipTime, 0.0, double(c.length()))), settings_.interpolation, cursor, out);
 }
 
-void Player::annotate(Timeline& tl) const {
+void Blender::annotate(Timeline& tl) const {
   for (size_t i = 0; i < tl.instances.size() && i < infoOfInstance_.size(); ++i) {
     ClipInstance& in = tl.instances[i];
     if (mode_ == BlendMode::Insertion) {

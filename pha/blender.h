@@ -1,14 +1,14 @@
 // The blender/sampler: the pose of a linked program (pha/timeline.h) at any time (pha-spec §7-§9).
 //
-// Build a Player once per (timeline, skeleton, settings); then pose(t) gives the local pose and
+// Build a Blender once per (timeline, skeleton, settings); then pose(t) gives the local pose and
 // modelPose(t) the model-space pose at any program time, forwards, backwards or at random, with
 // no allocation. It binds every clip to the skeleton by bone name (R11.1), fixes quaternion signs
 // (R7.8), lays out root motion (§8), builds every transition segment (R7.2), computes automatic
 // lengths (R7.3), clamps (R7.5) and, in mode 3, moves the segments to make room (R7.4).
 //
-// Viewer controls: "play without transitions" = a second Player with settings.transitions =
+// Viewer controls: "play without transitions" = a second Blender with settings.transitions =
 // false; "play a fragment [t0, t1]" = evaluate times in [t0, t1] (pose() clamps to the program);
-// "play one low-level clip" = clipPose(). A Player is not thread-safe (it keeps playback cursors);
+// "play one low-level clip" = clipPose(). A Blender is not thread-safe (it keeps playback cursors);
 // use one per thread.
 #pragma once
 
@@ -28,7 +28,7 @@
 namespace hanim::pha {
 
 /// How a program is blended. Every field has the spec's default.
-struct PlayerSettings {
+struct BlendSettings {
   /// R7.4; nullopt = the Timeline's `mode` (the linker's --mode / configuration value).
   std::optional<BlendMode> mode;
   /// R7.6 default weight function of the program (configuration / --weight).
@@ -67,22 +67,22 @@ struct TransitionInfo {
   std::vector<int> bones;  ///< the paired bones (D7.2)
 };
 
-class Player {
+class Blender {
  public:
   /// Builds the blender. Throws std::invalid_argument for an invalid skeleton or a timeline that
   /// is not linked (clip pointers null, instances out of order). Clips whose tracks name bones the
   /// skeleton lacks are bound partially and noted in diagnostics() (R11.1).
-  Player(const Timeline& timeline, const Skeleton& skeleton, PlayerSettings settings = {});
-  ~Player();
-  Player(Player&&) noexcept;
-  Player& operator=(Player&&) noexcept;
+  Blender(const Timeline& timeline, const Skeleton& skeleton, BlendSettings settings = {});
+  ~Blender();
+  Blender(Blender&&) noexcept;
+  Blender& operator=(Blender&&) noexcept;
 
   /// Program length in seconds (Timeline::seconds).
   double duration() const { return duration_; }
   size_t boneCount() const { return bind_.size(); }
   const Skeleton& skeleton() const { return skeleton_; }
   const SkeletonLayout& layout() const { return layout_; }
-  const PlayerSettings& settings() const { return settings_; }
+  const BlendSettings& settings() const { return settings_; }
   BlendMode mode() const { return mode_; }
   /// Index of the root-motion bone (humanoid_root, else the first root bone), or -1.
   int rootBone() const { return rootBone_; }
@@ -134,7 +134,7 @@ class Player {
   Timeline timeline_;  // a copy (cheap: clip files are shared), so the caller need not keep it
   Skeleton skeleton_;
   SkeletonLayout layout_;
-  PlayerSettings settings_;
+  BlendSettings settings_;
   BlendMode mode_ = BlendMode::AcrossJoint;
   double duration_ = 0.0;
   int rootBone_ = -1;

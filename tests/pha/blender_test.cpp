@@ -1,6 +1,6 @@
 // The blender over a whole timeline: a 120 deg pose gap, playing backwards, without transitions,
 // one low-level clip, and the lengths it writes back into the timeline.
-#include "pha/player.h"
+#include "pha/blender.h"
 #include "pha/player_options.h"
 
 #include "tests/pha/blend_support/blend_fixtures.h"
@@ -36,9 +36,9 @@ struct Gap120 {
   }
 };
 
-TEST(Player, PoseGapOf120DegreesIsBridgedSmoothly) {
+TEST(Blender, PoseGapOf120DegreesIsBridgedSmoothly) {
   Gap120 f;
-  Player p(f.tl, f.s);
+  Blender p(f.tl, f.s);
   ASSERT_EQ(p.transitions().size(), 1u);
   const TransitionInfo& t = p.transitions()[0];
   EXPECT_NEAR(deg(t.autoLength.meanGap), 120.0, 1e-3);
@@ -63,18 +63,18 @@ TEST(Player, PoseGapOf120DegreesIsBridgedSmoothly) {
   EXPECT_LT(maxStep, 3.0);
   EXPECT_GT(maxStep, 0.5);  // it does move
   // Without transitions the joint jumps by the whole 120 deg in one frame.
-  PlayerSettings off;
+  BlendSettings off;
   off.transitions = false;
-  Player hard(f.tl, f.s, off);
+  Blender hard(f.tl, f.s, off);
   Pose a, b;
   hard.pose(1.999, a);
   hard.pose(2.0, b);
   EXPECT_NEAR(gapDeg(a[f.sh].rotation, b[f.sh].rotation), 120.0, 0.1);
 }
 
-TEST(Player, BackwardsAndRandomAccessMatchForwards) {
+TEST(Blender, BackwardsAndRandomAccessMatchForwards) {
   Gap120 f;
-  Player fwd(f.tl, f.s), other(f.tl, f.s);
+  Blender fwd(f.tl, f.s), other(f.tl, f.s);
   std::vector<Pose> forward;
   for (int i = 0; i <= 400; ++i) {
     Pose p;
@@ -94,9 +94,9 @@ TEST(Player, BackwardsAndRandomAccessMatchForwards) {
   EXPECT_NEAR(angleDeg(late[f.sh].rotation), 180.0, 1e-3);
 }
 
-TEST(Player, SingleClipAndModelPose) {
+TEST(Blender, SingleClipAndModelPose) {
   Gap120 f;
-  Player p(f.tl, f.s);
+  Blender p(f.tl, f.s);
   Pose pose(p.boneCount());
   p.clipPose(1, 1.0, pose.data());
   EXPECT_NEAR(angleDeg(pose[f.sh].rotation), 165.0, 1e-3);
@@ -111,10 +111,10 @@ TEST(Player, SingleClipAndModelPose) {
   EXPECT_NEAR(e.z, -0.3, 1e-4);
 }
 
-TEST(Player, AnnotateFillsAutomaticSeconds) {
+TEST(Blender, AnnotateFillsAutomaticSeconds) {
   Gap120 f;
   f.tl.tickLength = 0.5;  // seconds per tick: ticks = seconds / 0.5
-  Player p(f.tl, f.s);
+  Blender p(f.tl, f.s);
   Timeline copy = f.tl;
   EXPECT_FALSE(copy.instances[0].transition.known);
   p.annotate(copy);
@@ -131,7 +131,7 @@ namespace {
 
 // What `pha timeline --json` needs: the automatic lengths written into the timeline, on a given
 // model or on the first clip file's own skeleton.
-TEST(Player, FillTransitionLengthsForTimelineJson) {
+TEST(Blender, FillTransitionLengthsForTimelineJson) {
   Gap120 f;
   Timeline tl = f.tl;
   const Diagnostics d = fillTransitionLengths(tl, &f.s);
