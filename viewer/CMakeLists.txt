@@ -18,6 +18,9 @@ if(HANIM_VIEWER_SOURCES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pha_view_main.cpp)
     add_executable(pha-view pha_view_main.cpp)
     target_link_libraries(pha-view PRIVATE hanim_viewer)
+    # `.x3d` clip files are converted by running the x3d2ogre program (x3d_clip_tool.h). No
+    # add_dependencies on it: `cmake --graphviz` draws build-order edges like links, and the
+    # viewer's graph is to show that it reaches neither the converters nor libxslt.
     vtk_module_autoinit(TARGETS pha-view MODULES ${VTK_LIBRARIES})
   endif()
   vtk_module_autoinit(TARGETS hanim_viewer MODULES ${VTK_LIBRARIES})

@@ -6,13 +6,14 @@
 
 #ifdef HANIM_VIEWER_HAS_PHA
 #include "pha/blender.h"
-#include "pha/cli.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
+#include "viewer/x3d_clip_tool.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #endif
 
 namespace hanim::viewer {
@@ -146,7 +147,7 @@ std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const
   Diagnostics diags;
   pha::LoadOptions lo;
   lo.root = spec.root;
-  lo.x3dClips = pha::cli::x3dClipLoader();
+  lo.x3dClips = x3dClipTool(std::cerr);
   pha::Program program;
   try {
     program = pha::loadProgram(spec.file, lo, diags);

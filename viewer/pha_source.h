@@ -21,9 +21,10 @@ struct PhaProgramSpec {
   std::string procedure = "main";  ///< entry procedure (R4.7)
 };
 
-/// Loads and links `spec` and binds it to `skeleton` with `settings`. Throws SourceError (every
-/// diagnostic) when loading or linking fails, or std::runtime_error when the viewer was built
-/// without the pha library.
+/// Loads and links `spec` and binds it to `skeleton` with `settings`. `.x3d` clip files are
+/// converted by running x3d2ogre (viewer/x3d_clip_tool.h; its diagnostics go to stderr). Throws
+/// SourceError (every diagnostic) when loading or linking fails, or std::runtime_error when the
+/// viewer was built without the pha library.
 std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton& skeleton,
                                                const PlaySettings& settings);
 

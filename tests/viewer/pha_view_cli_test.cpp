@@ -184,7 +184,7 @@ TEST(PhaViewCorpus, ConvertedJinPlaysTheSampleWalk) {
   auto v = smallViewer({dir.file("JinLOA4.mesh.xml")});
   const std::string root = std::string(HANIM_SOURCE_DIR) + "/samples/programs";
   v->setSourceFactory([&](const Figure& f, const PlaySettings& s) {
-    return makePhaSource({kWalks, root, "main"}, f.skeleton(), s);
+    return programSource({kWalks, root, "main"}, f, s);
   });
   EXPECT_NEAR(v->clock().length(), 25.68, 1e-6);  // pha-spec §12: 32.1 ticks * 0.8 s
   v->setOverlaysVisible(false);

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -80,10 +81,19 @@ inline WalkingMira convertMira(const std::string& dir) {
   return m;
 }
 
+/// makePhaSource with this build's x3d2ogre: the viewer converts `.x3d` clip files (the samples'
+/// clips) by running x3d2ogre (viewer/x3d_clip_tool.h), and this test program, in
+/// build/tests/viewer, has no build/converters beside it. HANIM_X3D2OGRE, when already set, wins.
+inline std::unique_ptr<AnimationSource> programSource(const PhaProgramSpec& spec, const Figure& f,
+                                                      const PlaySettings& s) {
+  ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
+  return makePhaSource(spec, f.skeleton(), s);
+}
+
 /// Every figure of `v` plays `program`'s main procedure (its folder is the PHA root).
 inline void playProgram(Viewer& v, const std::string& program) {
   v.setSourceFactory([program](const Figure& f, const PlaySettings& s) {
-    return makePhaSource({program, std::filesystem::path(program).parent_path().string(), "main"}, f.skeleton(), s);
+    return programSource({program, std::filesystem::path(program).parent_path().string(), "main"}, f, s);
   });
 }
 
