@@ -1,6 +1,7 @@
 // pha-view: plays PHA programs (or one clip) on converted humanoids; see docs/viewer.md.
 #include "core/atomic_file.h"
 #include "core/ogre_xml.h"
+#include "core/tool_process.h"
 #include "viewer/clip_resolver.h"
 #include "viewer/frame_bench.h"
 #include "viewer/headless_display.h"
@@ -17,8 +18,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include <unistd.h>
-
 namespace fs = std::filesystem;
 using namespace hanim;
 using namespace hanim::viewer;
@@ -31,20 +30,35 @@ void printDiagnostics(const Diagnostics& d) {
   for (const Diagnostic& x : d.items) std::cerr << x.format() << "\n";
 }
 
-bool onPath(const char* program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::string p = path;
-  size_t b = 0;
-  while (b <= p.size()) {
-    size_t e = p.find(':', b);
-    if (e == std::string::npos) e = p.size();
-    const fs::path f = fs::path(p.substr(b, e - b)) / program;
-    std::error_code ec;
-    if (fs::is_regular_file(f, ec) && ::access(f.c_str(), X_OK) == 0) return true;
-    b = e + 1;
+/// DIR/animation.mp4 from the frames DIR/frame_%05d.png, by ffmpeg when it is on PATH (a note
+/// otherwise). Written to a temporary name first, then renamed.
+int encodeVideo(const CommandLine& cli) {
+  const std::string mp4 = (fs::path(cli.framesDir) / "animation.mp4").string();
+  if (findOnPath("ffmpeg").empty()) {
+    std::cout << "note: ffmpeg is not installed, so no " << mp4
+              << " was made (install ffmpeg, or encode the PNG frames with any tool)\n";
+    return 0;
   }
-  return false;
+  std::error_code ec;
+  if (fs::exists(mp4, ec) && !cli.force) {
+    std::cerr << mp4 << ": error: exists (use --force to replace it)\n";
+    return 1;
+  }
+  const std::string tmp = (fs::path(cli.framesDir) / ".animation.tmp.mp4").string();
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%g", cli.fps);
+  const ProcessResult r =
+      runProcess("ffmpeg", {"-loglevel", "error", "-y", "-framerate", fps, "-i", cli.framesDir + "/frame_%05d.png",
+                            "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", tmp});
+  std::cerr << r.err;
+  if (!r.succeeded()) {
+    fs::remove(tmp, ec);
+    std::cerr << mp4 << ": error: ffmpeg failed" << (r.started ? "" : ": " + r.error) << "\n";
+    return 1;
+  }
+  fs::rename(tmp, mp4, ec);
+  std::cout << "wrote " << mp4 << "\n";
+  return 0;
 }
 
 int writeFrames(Viewer& v, const CommandLine& cli) {
@@ -66,29 +80,7 @@ int writeFrames(Viewer& v, const CommandLine& cli) {
   out.commit();
   std::cout << "wrote " << n << " frames (" << from << " s to " << to << " s at " << cli.fps << " fps) to "
             << cli.framesDir << "\n";
-  const std::string mp4 = (fs::path(cli.framesDir) / "animation.mp4").string();
-  if (!onPath("ffmpeg")) {
-    std::cout << "note: ffmpeg is not installed, so no " << mp4
-              << " was made (install ffmpeg, or encode the PNG frames with any tool)\n";
-    return 0;
-  }
-  if (fs::exists(mp4, ec) && !cli.force) {
-    std::cerr << mp4 << ": error: exists (use --force to replace it)\n";
-    return 1;
-  }
-  const std::string tmp = (fs::path(cli.framesDir) / ".animation.tmp.mp4").string();
-  char fps[32];
-  std::snprintf(fps, sizeof fps, "%g", cli.fps);
-  const std::string cmd = std::string("ffmpeg -loglevel error -y -framerate ") + fps + " -i '" + cli.framesDir +
-                          "/frame_%05d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + tmp + "'";
-  if (std::system(cmd.c_str()) != 0) {
-    fs::remove(tmp, ec);
-    std::cerr << mp4 << ": error: ffmpeg failed\n";
-    return 1;
-  }
-  fs::rename(tmp, mp4, ec);
-  std::cout << "wrote " << mp4 << "\n";
-  return 0;
+  return encodeVideo(cli);
 }
 
 int run(int argc, char** argv) {

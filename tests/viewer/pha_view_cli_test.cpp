@@ -102,6 +102,36 @@ TEST(PhaViewCli, FramesOfAFragment) {
   EXPECT_NE(readText(frames + "/frame_00000.png"), readText(frames + "/frame_00002.png"));
 }
 
+// The video is made by running ffmpeg with an argument vector: a stand-in ffmpeg on PATH records
+// the arguments it gets (a folder with a space and a quote reaches it as one argument) and writes
+// the temporary output, which pha-view renames to animation.mp4.
+TEST(PhaViewCli, FramesAreEncodedByFfmpegRunWithoutAShell) {
+  requireDisplay();
+  TempDir dir;
+  const std::string mesh = writeMannequin(dir.path());
+  const std::string bin = dir.file("bin");
+  std::filesystem::create_directories(bin);
+  writeText(bin + "/ffmpeg",
+            "#!/bin/sh\nfor a in \"$@\"; do printf '%s\\n' \"$a\" >> \"$FAKE_FFMPEG_LOG\"; done\n"
+            "for a in \"$@\"; do last=\"$a\"; done\necho video > \"$last\"\n");
+  std::filesystem::permissions(bin + "/ffmpeg", std::filesystem::perms::owner_all);
+  const std::string log = dir.file("ffmpeg.log"), frames = dir.file("my 'frames'");
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+  ::setenv("PATH", (bin + ":" + path).c_str(), 1);
+  ::setenv("FAKE_FFMPEG_LOG", log.c_str(), 1);
+  const auto r = run({kPhaView, "--model", mesh, "--frames", frames, "--fps", "10", "--from", "0.2", "--to", "0.4",
+                      "--size", "160x120"});
+  ::setenv("PATH", path.c_str(), 1);
+  ::unsetenv("FAKE_FFMPEG_LOG");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(readText(frames + "/animation.mp4"), "video\n");
+  EXPECT_NE(r.out.find("wrote " + frames + "/animation.mp4"), std::string::npos) << r.out;
+  EXPECT_EQ(readText(log), "-loglevel\nerror\n-y\n-framerate\n10\n-i\n" + frames +
+                               "/frame_%05d.png\n-pix_fmt\nyuv420p\n-vf\npad=ceil(iw/2)*2:ceil(ih/2)*2\n" + frames +
+                               "/.animation.tmp.mp4\n");
+  EXPECT_FALSE(fileExists(frames + "/.animation.tmp.mp4"));
+}
+
 TEST(PhaViewCli, ExitStatuses) {
   TempDir dir;
   EXPECT_EQ(run({kPhaView, "--bogus"}).exitCode, 2);
