@@ -430,4 +430,20 @@ void Blender::annotate(Timeline& tl) const {
   }
 }
 
+Diagnostics fillTransitionLengths(Timeline& tl, const Skeleton* model, BlendSettings settings) {
+  if (tl.instances.empty()) return {};
+  const Skeleton* s = model;
+  if (!s) {
+    for (const ClipFile& f : tl.files)
+      if (f.data && !f.data->skeleton.bones.empty()) {
+        s = &f.data->skeleton;
+        break;
+      }
+  }
+  if (!s) return {};
+  const Blender b(tl, *s, std::move(settings));
+  b.annotate(tl);
+  return b.diagnostics();
+}
+
 }  // namespace hanim::pha

@@ -149,4 +149,12 @@ class Blender {
   Pose scratchBranch_, scratchTransition_, scratchModelLocal_;
 };
 
+/// Fills the automatic transition lengths, clamping and mode-3 starts into `timeline` (what
+/// `pha timeline --json` shows as "seconds"): builds a Blender on `model`, or, when null, on the
+/// skeleton of the timeline's first clip file that has bones (clips attach by bone name, R11.1),
+/// and calls annotate(). Returns the Blender's diagnostics (R7.5 warnings). A timeline without
+/// clip instances, or without any clip file with bones when `model` is null, is left as is (and
+/// the result is empty). Throws as the Blender constructor does.
+Diagnostics fillTransitionLengths(Timeline& timeline, const Skeleton* model = nullptr, BlendSettings settings = {});
+
 }  // namespace hanim::pha

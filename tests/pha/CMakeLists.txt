@@ -1,7 +1,11 @@
-file(GLOB PHA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+# The tests of pha/ (hanim_pha) and pha/cli/ (the `pha` command line, run as a program by
+# cli/cli_test.cpp); sources mirror the library tree.
+file(GLOB PHA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 if(PHA_TESTS AND TARGET hanim_pha)
   hanim_test(pha_tests ${PHA_TESTS})
-  target_link_libraries(pha_tests PRIVATE hanim_pha)
+  # hanim_pha_cli: the in-process `.x3d` clip converter (cli::x3dClipLoader) the sample tests use
+  target_link_libraries(pha_tests PRIVATE hanim_pha hanim_pha_cli nlohmann_json::nlohmann_json)
   if(TARGET pha)
     add_dependencies(pha_tests pha)
   endif()

@@ -1,7 +1,6 @@
 // The blender over a whole timeline: a 120 deg pose gap, playing backwards, without transitions,
 // one low-level clip, and the lengths it writes back into the timeline.
 #include "pha/blender.h"
-#include "pha/player_options.h"
 
 #include "tests/pha/blend_support/blend_fixtures.h"
 

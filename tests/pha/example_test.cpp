@@ -1,6 +1,6 @@
 // The original's example (pha-spec.md §12) linked from the committed sample programs, on clip files
 // of known lengths (Steps 0.9 s, turn halves 1.0 s), so every number below is hand arithmetic.
-#include "pha/cli.h"
+#include "pha/cli/program.h"
 #include "pha/timeline_format.h"
 #include "tests/pha/support/pha_fixture.h"
 

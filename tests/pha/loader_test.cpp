@@ -2,7 +2,7 @@
 // dotted names to files, the order of clip-file kinds, nothing outside ROOT, read once, no deep
 // recursion.
 #include "pha/loader.h"
-#include "pha/cli.h"
+#include "pha/cli/program.h"
 #include "tests/pha/support/pha_fixture.h"
 
 #include <gtest/gtest.h>

@@ -6,8 +6,8 @@
 #include "pha/bake_gltf.h"
 #include "pha/bake_ogre.h"
 #include "pha/bake_x3d.h"
-#include "pha/cli.h"
-#include "pha/player_options.h"
+#include "pha/cli/blend_options.h"
+#include "pha/cli/program.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -53,7 +53,7 @@ int runBake(const std::vector<std::string>& args) {
       } else if (a == "--force") {
         force = true;
         ++i;
-      } else if (!parsePlayerOption(args, i, settings) && !parseProgramOption(args, i, o)) {
+      } else if (!parseBlendOption(args, i, settings) && !parseProgramOption(args, i, o)) {
         throw UsageError("unknown option '" + a + "'");
       }
     } catch (const std::invalid_argument& e) {
@@ -101,16 +101,19 @@ int runBake(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool registered = registerSubcommand(
-    {"bake", "FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml -o OUT [--format ogre|x3d|gltf] [--fps N]",
-     "bake the blended program into one clip (OGRE skeleton XML, X3D or glTF .glb)", runBake,
-     "  --model FILE       the model: OGRE .skeleton.xml, or a .mesh.xml (its skeleton; glTF gets the skinned mesh)\n"
-     "  -o OUT             output file (.skeleton.xml, .x3d or .glb picks the format)\n"
-     "  --format F         ogre | x3d | gltf\n"
-     "  --fps N            resample at N keys per second (default: the clips' own key times)\n"
-     "  --name NAME        animation name (default: the entry procedure)\n"
-     "  --force            replace an existing output\n" +
-         playerOptionsHelp() + programOptionsHelp()});
-
 }  // namespace
+
+Subcommand bakeSubcommand() {
+  return {
+      "bake", "FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml -o OUT [--format ogre|x3d|gltf] [--fps N]",
+      "bake the blended program into one clip (OGRE skeleton XML, X3D or glTF .glb)", runBake,
+      "  --model FILE       the model: OGRE .skeleton.xml, or a .mesh.xml (its skeleton; glTF gets the skinned mesh)\n"
+      "  -o OUT             output file (.skeleton.xml, .x3d or .glb picks the format)\n"
+      "  --format F         ogre | x3d | gltf\n"
+      "  --fps N            resample at N keys per second (default: the clips' own key times)\n"
+      "  --name NAME        animation name (default: the entry procedure)\n"
+      "  --force            replace an existing output\n" +
+          blendOptionsHelp() + programOptionsHelp()};
+}
+
 }  // namespace hanim::pha::cli

@@ -1,10 +1,10 @@
 // `pha analyze FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml [--json] [--plot OUT.png]
 //  [--fps N] [--from T0 --to T1] [--force] [blending options]`: per-transition quality figures.
-#include "core/atomic_file.h"
 #include "pha/analyze.h"
+#include "core/atomic_file.h"
 #include "pha/analyze_plot.h"
-#include "pha/cli.h"
-#include "pha/player_options.h"
+#include "pha/cli/blend_options.h"
+#include "pha/cli/program.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -53,7 +53,7 @@ int runAnalyze(const std::vector<std::string>& args) {
       } else if (a == "--force") {
         force = true;
         ++i;
-      } else if (!parsePlayerOption(args, i, settings) && !parseProgramOption(args, i, o)) {
+      } else if (!parseBlendOption(args, i, settings) && !parseProgramOption(args, i, o)) {
         throw UsageError("unknown option '" + a + "'");
       }
     } catch (const std::invalid_argument& e) {
@@ -93,16 +93,18 @@ int runAnalyze(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool registered = registerSubcommand(
-    {"analyze", "FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml [--json] [--plot OUT.png]",
-     "per-transition quality figures: length, pose gap, angular-velocity jump with/without blending", runAnalyze,
-     "  --model FILE       the model: OGRE .skeleton.xml or .mesh.xml\n"
-     "  --json             the figures as JSON (docs/blending.md)\n"
-     "  --plot OUT.png     joint angles over time, transition windows shaded (top: blended, bottom: none)\n"
-     "  --fps N            sampling rate (default 120)\n"
-     "  --from T --to T    plot only this time range (seconds)\n"
-     "  --force            replace an existing plot\n" +
-         playerOptionsHelp() + programOptionsHelp()});
-
 }  // namespace
+
+Subcommand analyzeSubcommand() {
+  return {"analyze", "FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml [--json] [--plot OUT.png]",
+          "per-transition quality figures: length, pose gap, angular-velocity jump with/without blending", runAnalyze,
+          "  --model FILE       the model: OGRE .skeleton.xml or .mesh.xml\n"
+          "  --json             the figures as JSON (docs/blending.md)\n"
+          "  --plot OUT.png     joint angles over time, transition windows shaded (top: blended, bottom: none)\n"
+          "  --fps N            sampling rate (default 120)\n"
+          "  --from T --to T    plot only this time range (seconds)\n"
+          "  --force            replace an existing plot\n" +
+              blendOptionsHelp() + programOptionsHelp()};
+}
+
 }  // namespace hanim::pha::cli

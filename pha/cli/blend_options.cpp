@@ -1,4 +1,4 @@
-#include "pha/player_options.h"
+#include "pha/cli/blend_options.h"
 
 #include "core/ogre_xml.h"
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace hanim::pha {
+namespace hanim::pha::cli {
 
 namespace {
 std::string value(const std::vector<std::string>& args, size_t& i) {
@@ -20,7 +20,7 @@ bool endsWith(const std::string& s, const std::string& e) {
 }
 }  // namespace
 
-bool parsePlayerOption(const std::vector<std::string>& args, size_t& i, BlendSettings& s) {
+bool parseBlendOption(const std::vector<std::string>& args, size_t& i, BlendSettings& s) {
   const std::string& a = args[i];
   if (a == "--weight") {
     const std::string v = value(args, i);
@@ -60,7 +60,7 @@ bool parsePlayerOption(const std::vector<std::string>& args, size_t& i, BlendSet
   return true;
 }
 
-std::string playerOptionsHelp() {
+std::string blendOptionsHelp() {
   return "  --weight F         transition weight function: linear, cosine (default), circular, cubic (R7.6)\n"
          "  --slerp            spherical rotation interpolation (default NLERP, R7.7)\n"
          "  --spline           Catmull-Rom translation between keys (default linear, R7.7)\n"
@@ -94,22 +94,6 @@ Model loadModel(const std::string& path) {
   return m;
 }
 
-Diagnostics fillTransitionLengths(Timeline& tl, const Skeleton* model, BlendSettings settings) {
-  if (tl.instances.empty()) return {};
-  const Skeleton* s = model;
-  if (!s) {
-    for (const ClipFile& f : tl.files)
-      if (f.data && !f.data->skeleton.bones.empty()) {
-        s = &f.data->skeleton;
-        break;
-      }
-  }
-  if (!s) return {};
-  const Blender p(tl, *s, std::move(settings));
-  p.annotate(tl);
-  return p.diagnostics();
-}
-
 int loadModelForCli(const std::string& path, Model& model, std::ostream& err) {
   try {
     model = loadModel(path);
@@ -123,4 +107,4 @@ int loadModelForCli(const std::string& path, Model& model, std::ostream& err) {
   return 0;
 }
 
-}  // namespace hanim::pha
+}  // namespace hanim::pha::cli

@@ -1,13 +1,29 @@
-// `pha`: the PHA program tool. Subcommands register themselves (pha/cli.h); this file only
-// dispatches and turns exceptions into exit statuses (architecture.md §4).
-#include "pha/cli.h"
+// `pha`: the PHA program tool. This file holds the table of subcommands (pha/cli/subcommand.h),
+// dispatches on the first argument and turns exceptions into exit statuses (architecture.md §4).
+#include "pha/cli/subcommand.h"
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 
 using namespace hanim::pha::cli;
 
 namespace {
+
+constexpr const char* kVersion = "0.1.0";
+
+/// Every subcommand, sorted by name (the order of `pha --help`).
+const std::vector<Subcommand>& subcommands() {
+  static const std::vector<Subcommand> table = {analyzeSubcommand(), bakeSubcommand(), checkSubcommand(),
+                                                timelineSubcommand()};
+  return table;
+}
+
+const Subcommand* findSubcommand(const std::string& name) {
+  for (const Subcommand& c : subcommands())
+    if (c.name == name) return &c;
+  return nullptr;
+}
 
 void usage(std::ostream& os) {
   os << "usage: pha COMMAND [OPTIONS]\n\n"

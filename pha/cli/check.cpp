@@ -1,5 +1,5 @@
 // `pha check FILE.pha [--root DIR]`: parse and link; diagnostics only (architecture.md §4).
-#include "pha/cli.h"
+#include "pha/cli/program.h"
 
 #include <iostream>
 
@@ -26,9 +26,12 @@ int runCheck(const std::vector<std::string>& args) {
   return l.status;
 }
 
-const bool registered = registerSubcommand(
-    {"check", "FILE.pha [--root DIR] [--procedure NAME] [--format text|json]",
-     "parse and link a program; print its problems (exit 1 when there are errors)", runCheck, programOptionsHelp()});
-
 }  // namespace
+
+Subcommand checkSubcommand() {
+  return {"check", "FILE.pha [--root DIR] [--procedure NAME] [--format text|json]",
+          "parse and link a program; print its problems (exit 1 when there are errors)", runCheck,
+          programOptionsHelp()};
+}
+
 }  // namespace hanim::pha::cli

@@ -1,7 +1,7 @@
 // `pha timeline FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]`: the flat
 // timeline as a table or as the JSON of architecture.md §5.
-#include "pha/cli.h"
-#include "pha/player_options.h"
+#include "pha/blender.h"
+#include "pha/cli/program.h"
 #include "pha/timeline_format.h"
 
 #include <iostream>
@@ -32,10 +32,12 @@ int runTimeline(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool registered =
-    registerSubcommand({"timeline", "FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]",
-                        "link a program and print its flat timeline (a table, or JSON with --json)", runTimeline,
-                        "  --json             the timeline as JSON (architecture.md §5)\n" + programOptionsHelp()});
-
 }  // namespace
+
+Subcommand timelineSubcommand() {
+  return {"timeline", "FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]",
+          "link a program and print its flat timeline (a table, or JSON with --json)", runTimeline,
+          "  --json             the timeline as JSON (architecture.md §5)\n" + programOptionsHelp()};
+}
+
 }  // namespace hanim::pha::cli

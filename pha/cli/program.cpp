@@ -1,24 +1,15 @@
-#include "pha/cli.h"
+#include "pha/cli/program.h"
+
+#include "converters/x3d2ogre/conversion.h"
 
 #include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
-#include <algorithm>
-#include <map>
 #include <ostream>
-
-#if defined(HANIM_PHA_WITH_X3D)
-#include "converters/x3d2ogre/conversion.h"
-#endif
 
 namespace hanim::pha::cli {
 
 namespace {
-
-std::map<std::string, Subcommand>& registry() {
-  static std::map<std::string, Subcommand> r;  // function-local: safe during static initialisation
-  return r;
-}
 
 uint64_t parseLimit(const std::string& option, const std::string& value) {
   uint64_t v = 0;
@@ -40,22 +31,6 @@ std::string folderOf(const std::string& path) {
 }
 
 }  // namespace
-
-bool registerSubcommand(Subcommand command) {
-  registry()[command.name] = std::move(command);
-  return true;
-}
-
-std::vector<Subcommand> subcommands() {
-  std::vector<Subcommand> r;
-  for (const auto& [name, c] : registry()) r.push_back(c);
-  return r;
-}
-
-const Subcommand* findSubcommand(const std::string& name) {
-  auto it = registry().find(name);
-  return it == registry().end() ? nullptr : &it->second;
-}
 
 bool parseProgramOption(const std::vector<std::string>& args, size_t& i, ProgramOptions& o) {
   const std::string& a = args[i];
@@ -106,14 +81,10 @@ std::string programOptionsHelp() {
 }
 
 X3dClipLoader x3dClipLoader() {
-#if defined(HANIM_PHA_WITH_X3D)
   return [](const std::string& path) {
     Diagnostics ignored;  // conversion notes are not the PHA program's business
     return x3d::convertClipsFromX3d(path, ignored);
   };
-#else
-  return {};
-#endif
 }
 
 Linked loadAndLink(const ProgramOptions& o, bool requireEntry, std::ostream& err) {

@@ -1,55 +1,20 @@
-// The `pha` command line: a registry of subcommands (check and timeline here; bake and analyze
-// register themselves from their own files) and the option handling they share.
-//
-// A subcommand lives in its own pha/cli_<name>.cpp and registers itself at static-initialisation
-// time:
-//
-//   static const bool registered = hanim::pha::cli::registerSubcommand(
-//       {"bake", "FILE.pha --model SKELETON -o OUT [...]", "bake the program into one clip", runBake});
-//
-// (the `pha` executable links hanim_pha as a whole archive so that such files are kept).
+// What every `pha` subcommand that reads a PHA program shares: the program options (--root,
+// --config, --procedure, --mode, limits, --format), loading and linking with the diagnostics
+// printed, the diagnostics as JSON, and the `.x3d` clip converter (converters/x3d2ogre).
 #pragma once
 
 #include "core/diagnostics.h"
+#include "pha/cli/subcommand.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
 #include "pha/timeline.h"
 
-#include <functional>
 #include <iosfwd>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace hanim::pha::cli {
-
-inline constexpr const char* kVersion = "0.1.0";
-
-/// A subcommand. `run` gets the arguments after the subcommand's name and returns the exit status
-/// (0 success, 1 the input has problems, 2 usage error or unreadable file; architecture.md §4).
-/// It may throw UsageError (printed with the usage line, exit 2).
-struct Subcommand {
-  std::string name;     ///< e.g. "timeline"
-  std::string usage;    ///< arguments after the name, e.g. "FILE.pha [--root DIR] [--json]"
-  std::string summary;  ///< one line for `pha --help`
-  std::function<int(const std::vector<std::string>& args)> run;
-  std::string help;  ///< optional: the options, one per line, for `pha NAME --help`
-};
-
-/// Adds a subcommand (names are unique; a second registration of a name replaces the first).
-/// Returns true so it can initialise a static.
-bool registerSubcommand(Subcommand command);
-/// All registered subcommands, sorted by name.
-std::vector<Subcommand> subcommands();
-/// The one named `name`, or nullptr.
-const Subcommand* findSubcommand(const std::string& name);
-
-/// A usage error: bad or missing option (exit status 2).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// The options every subcommand that reads a PHA program shares.
 struct ProgramOptions {
@@ -87,8 +52,9 @@ Linked loadAndLink(const ProgramOptions& options, bool requireEntry, std::ostrea
 ///  "summary": {"errors", "warnings", "notes"}} as one line of JSON.
 std::string diagnosticsJson(const Diagnostics& diagnostics);
 
-/// The `.x3d` clip converter of this build, or an empty function when the converters library
-/// does not provide one.
+/// The `.x3d` clip converter: converters/x3d2ogre's convertClipsFromX3d in this process. Its
+/// conversion notes and warnings are dropped (they concern the X3D file, not the program); a failed
+/// conversion throws InputError, which the loader reports at the `load` element.
 X3dClipLoader x3dClipLoader();
 
 }  // namespace hanim::pha::cli
