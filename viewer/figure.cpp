@@ -34,15 +34,16 @@ namespace hanim::viewer {
 
 namespace {
 
-vtkSmartPointer<vtkTexture> loadTexture(const ViewerMaterial& m, const std::vector<std::string>& dirs,
+vtkSmartPointer<vtkTexture> loadTexture(const ScriptMaterial& m, const std::vector<std::string>& dirs,
                                         Diagnostics& report) {
-  std::string path = (fs::path(m.scriptDir) / m.texture).string();
+  const Material& mat = m.material;
+  std::string path = (fs::path(m.scriptDir) / mat.texture).string();
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
-    const std::string found = findInDirs(fs::path(m.texture).filename().string(), dirs);
+    const std::string found = findInDirs(fs::path(mat.texture).filename().string(), dirs);
     if (found.empty()) {
-      report.warning(m.file, m.line, 0,
-                     "texture '" + m.texture + "' of material '" + m.name + "' not found; drawing its colour only",
+      report.warning(m.file, mat.line, 0,
+                     "texture '" + mat.texture + "' of material '" + mat.name + "' not found; drawing its colour only",
                      "material.texture");
       return nullptr;
     }
@@ -52,14 +53,14 @@ vtkSmartPointer<vtkTexture> loadTexture(const ViewerMaterial& m, const std::vect
   vtkSmartPointer<vtkImageReader2> reader;
   reader.TakeReference(factory->CreateImageReader2(path.c_str()));
   if (!reader) {
-    report.warning(m.file, m.line, 0, "texture '" + path + "' is not an image VTK can read; drawing the colour only",
+    report.warning(m.file, mat.line, 0, "texture '" + path + "' is not an image VTK can read; drawing the colour only",
                    "material.texture");
     return nullptr;
   }
   reader->SetFileName(path.c_str());
   reader->Update();
   if (reader->GetOutput()->GetNumberOfPoints() == 0) {
-    report.warning(m.file, m.line, 0, "texture '" + path + "' could not be decoded; drawing the colour only",
+    report.warning(m.file, mat.line, 0, "texture '" + path + "' could not be decoded; drawing the colour only",
                    "material.texture");
     return nullptr;
   }
@@ -71,29 +72,30 @@ vtkSmartPointer<vtkTexture> loadTexture(const ViewerMaterial& m, const std::vect
   return tex;
 }
 
-void applyMaterial(vtkActor* actor, const ViewerMaterial* m) {
+void applyMaterial(vtkActor* actor, const ScriptMaterial* sm) {
   vtkProperty* p = actor->GetProperty();
   p->SetInterpolationToPhong();
   // OGRE's default `cull_hardware clockwise`: back faces are not drawn. Besides matching OGRE this
   // halves what llvmpipe rasterises and shades for a closed skin (bench/README.md).
-  const std::string cull = m ? m->cullHardware : "clockwise";
-  p->SetBackfaceCulling(cull == "clockwise");
-  p->SetFrontfaceCulling(cull == "anticlockwise");
-  if (!m) {
+  const CullHardware cull = sm ? sm->material.cullHardware : CullHardware::Clockwise;
+  p->SetBackfaceCulling(cull == CullHardware::Clockwise);
+  p->SetFrontfaceCulling(cull == CullHardware::Anticlockwise);
+  if (!sm) {
     p->SetColor(0.75, 0.75, 0.75);
     p->SetAmbient(0.15);
     p->SetDiffuse(0.85);
     return;
   }
-  p->SetDiffuseColor(m->diffuse.r, m->diffuse.g, m->diffuse.b);
-  p->SetAmbientColor(m->ambient.r, m->ambient.g, m->ambient.b);
+  const Material& m = sm->material;
+  p->SetDiffuseColor(m.diffuse.r, m.diffuse.g, m.diffuse.b);
+  p->SetAmbientColor(m.ambient.r, m.ambient.g, m.ambient.b);
   p->SetAmbient(0.15);
   p->SetDiffuse(0.85);
-  const double spec = std::max({m->specular.r, m->specular.g, m->specular.b});
+  const double spec = std::max({m.specular.r, m.specular.g, m.specular.b});
   p->SetSpecular(spec);
-  p->SetSpecularColor(m->specular.r, m->specular.g, m->specular.b);
-  p->SetSpecularPower(m->shininess > 0.0f ? m->shininess : 1.0);
-  p->SetOpacity(std::clamp(double(m->diffuse.a), 0.0, 1.0));
+  p->SetSpecularColor(m.specular.r, m.specular.g, m.specular.b);
+  p->SetSpecularPower(m.shininess > 0.0f ? m.shininess : 1.0);
+  p->SetOpacity(std::clamp(double(m.alpha), 0.0, 1.0));
 }
 
 }  // namespace
@@ -174,7 +176,7 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
     pd->SetPolys(cells);
 
     std::string matName = materialOverride.empty() ? sm.material : materialOverride;
-    const ViewerMaterial* mat = model_.materials.find(matName);
+    const ScriptMaterial* mat = model_.materials.find(matName);
     if (!mat && !materialOverride.empty() && model_.materials.find(sm.material)) {
       // R11.4 `material` names one the model's scripts lack: keep the submesh's own, say so once
       if (!overrideWarned_)
@@ -189,7 +191,7 @@ Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnosti
       report.warning(model_.meshFile, 0, 0, "material '" + matName + "' not found in any .material file; drawn grey",
                      "material.missing");
     vtkSmartPointer<vtkTexture> tex;
-    if (mat && !mat->texture.empty()) {
+    if (mat && !mat->material.texture.empty()) {
       if (g.uvs.empty() || g.uvs[0].size() != g.vertexCount()) {
         report.warning(model_.meshFile, 0, 0,
                        "material '" + matName + "' has a texture but the submesh has no texture coordinates",

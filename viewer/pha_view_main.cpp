@@ -162,10 +162,7 @@ int run(int argc, char** argv) {
       vm.skeleton.skeleton = q.skeleton;
       vm.skeleton.clips = q.clips;
       Diagnostics ignore;
-      const std::string tmp = (fs::temp_directory_path() / "pha-view-mannequin.material").string();
-      writeFileAtomic(tmp, q.materialScript, true);
-      vm.materials.loadScript(tmp, ignore);
-      fs::remove(tmp);
+      vm.materials.addScript(q.materialScript, "(built-in mannequin).material", "", ignore);
       three.push_back(vm);
     }
     models = three;
