@@ -98,140 +98,183 @@ void applyMaterial(vtkActor* actor, const ScriptMaterial* sm) {
   p->SetOpacity(std::clamp(double(m.alpha), 0.0, 1.0));
 }
 
+/// The submesh's triangles on the skinned arrays of its geometry, as one offsets/connectivity
+/// pair (no per-cell insertion), in vertex-cache order when that is better: fewer vertices
+/// skinned and lit again (triangle_order.h).
+vtkSmartPointer<vtkPolyData> trianglesOf(const SubMesh& sm, size_t vertexCount, vtkPoints* points,
+                                         vtkFloatArray* normals) {
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  if (normals) pd->GetPointData()->SetNormals(normals);
+  const vtkIdType nt = vtkIdType(sm.indices.size() / 3);
+  vtkNew<vtkIdTypeArray> offsets, conn;
+  offsets->SetNumberOfTuples(nt + 1);
+  conn->SetNumberOfTuples(nt * 3);
+  for (vtkIdType t = 0; t <= nt; ++t) offsets->SetValue(t, 3 * t);
+  const std::vector<uint32_t> drawn = cacheFriendlyIndices(sm.indices, vertexCount);
+  for (vtkIdType k = 0; k < nt * 3; ++k) conn->SetValue(k, vtkIdType(drawn[size_t(k)]));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, conn);
+  pd->SetPolys(cells);
+  return pd;
+}
+
+/// The texture of `mat` for geometry `g` drawn as `pd`, with the texture coordinates put on `pd`;
+/// null (with a warning) when the material has none, the geometry has no UVs, or the image is
+/// missing or unreadable.
+vtkSmartPointer<vtkTexture> textureOf(const ScriptMaterial* mat, const std::string& matName, const Geometry& g,
+                                      vtkPolyData* pd, const std::vector<std::string>& dirs,
+                                      const std::string& meshFile, Diagnostics& report) {
+  if (!mat || mat->material.texture.empty()) return nullptr;
+  if (g.uvs.empty() || g.uvs[0].size() != g.vertexCount()) {
+    report.warning(meshFile, 0, 0,
+                   "material '" + matName + "' has a texture but the submesh has no texture coordinates",
+                   "material.texture");
+    return nullptr;
+  }
+  vtkSmartPointer<vtkTexture> tex = loadTexture(*mat, dirs, report);
+  if (!tex) return nullptr;
+  vtkNew<vtkFloatArray> tc;
+  tc->SetNumberOfComponents(2);
+  tc->SetName("TCoords");
+  tc->SetNumberOfTuples(vtkIdType(g.vertexCount()));
+  for (size_t v = 0; v < g.vertexCount(); ++v) {
+    // OGRE's v points down, OpenGL's up
+    tc->SetTypedComponent(vtkIdType(v), 0, g.uvs[0][v].x);
+    tc->SetTypedComponent(vtkIdType(v), 1, 1.0f - g.uvs[0][v].y);
+  }
+  pd->GetPointData()->SetTCoords(tc);
+  return tex;
+}
+
 }  // namespace
 
 Figure::Figure(ViewerModel model, const std::string& materialOverride, Diagnostics& report) : model_(std::move(model)) {
-  const Skeleton& sk = model_.skeleton.skeleton;
+  startInBindPose();
+  const std::vector<int> geometryOfSubmesh = buildSkinnedGeometries();
+  measureBindBounds();
+  for (size_t i = 0; i < model_.mesh.submeshes.size(); ++i)
+    addSubmesh(model_.mesh.submeshes[i], geometryOfSubmesh[i], materialOverride, report);
+  reportInfluenceLimit(report);
+  skin();
+}
+
+void Figure::startInBindPose() {
+  const Skeleton& sk = skeleton();
   bindModel_ = sk.bindModel();
   local_ = sk.bindLocal();
   poseModel_ = bindModel_;
   skinningPalette(bindModel_, poseModel_, palette_);
-  const size_t boneCount = sk.bones.size();
-  std::vector<std::string> dirs{fs::path(model_.meshFile).parent_path().string()};
+}
 
-  auto makeSkinned = [&](const Geometry& g, const std::vector<BoneAssignment>& given) {
-    Skinned s;
-    // OGRE keeps the 4 largest influences of a vertex and renormalises when it loads a mesh
-    // (Mesh::_rationaliseBoneAssignments, OGRE_MAX_BLEND_WEIGHTS = 4); both skinning paths
-    // draw that
-    std::vector<uint32_t> count(g.vertexCount(), 0);
-    bool over = false;
-    for (const BoneAssignment& a : given)
-      if (a.vertex < count.size() && ++count[a.vertex] > kGpuInfluences) over = true;
-    if (over) {
-      std::vector<BoneAssignment> limited = given;
-      const WeightReport w = limitWeights(limited, g.vertexCount(), kGpuInfluences);
-      overFour_ += w.verticesOverLimit;
-      s.rig = SkinningRig(g, limited, boneCount);
-    } else {
-      s.rig = SkinningRig(g, given, boneCount);
-    }
-    s.points = vtkSmartPointer<vtkPoints>::New();
-    s.points->SetDataTypeToFloat();
-    s.points->SetNumberOfPoints(vtkIdType(g.vertexCount()));
-    if (s.rig.hasNormals()) {
-      s.normals = vtkSmartPointer<vtkFloatArray>::New();
-      s.normals->SetNumberOfComponents(3);
-      s.normals->SetName("Normals");
-      s.normals->SetNumberOfTuples(vtkIdType(g.vertexCount()));
-    }
-    return s;
-  };
-  const bool anyShared = std::any_of(model_.mesh.submeshes.begin(), model_.mesh.submeshes.end(),
-                                     [](const SubMesh& s) { return s.useSharedVertices; });
-  int sharedIndex = -1;
-  if (anyShared) {
-    sharedIndex = int(geometries_.size());
-    geometries_.push_back(makeSkinned(model_.mesh.shared, model_.mesh.sharedAssignments));
+Figure::Skinned Figure::skinnedGeometry(const Geometry& g, const std::vector<BoneAssignment>& given) {
+  const size_t boneCount = skeleton().bones.size();
+  Skinned s;
+  // OGRE keeps the 4 largest influences of a vertex and renormalises when it loads a mesh
+  // (Mesh::_rationaliseBoneAssignments, OGRE_MAX_BLEND_WEIGHTS = 4); both skinning paths
+  // draw that
+  std::vector<uint32_t> count(g.vertexCount(), 0);
+  bool over = false;
+  for (const BoneAssignment& a : given)
+    if (a.vertex < count.size() && ++count[a.vertex] > kGpuInfluences) over = true;
+  if (over) {
+    std::vector<BoneAssignment> limited = given;
+    const WeightReport w = limitWeights(limited, g.vertexCount(), kGpuInfluences);
+    overFour_ += w.verticesOverLimit;
+    s.rig = SkinningRig(g, limited, boneCount);
+  } else {
+    s.rig = SkinningRig(g, given, boneCount);
   }
+  s.points = vtkSmartPointer<vtkPoints>::New();
+  s.points->SetDataTypeToFloat();
+  s.points->SetNumberOfPoints(vtkIdType(g.vertexCount()));
+  if (s.rig.hasNormals()) {
+    s.normals = vtkSmartPointer<vtkFloatArray>::New();
+    s.normals->SetNumberOfComponents(3);
+    s.normals->SetName("Normals");
+    s.normals->SetNumberOfTuples(vtkIdType(g.vertexCount()));
+  }
+  return s;
+}
+
+std::vector<int> Figure::buildSkinnedGeometries() {
+  const Mesh& mesh = model_.mesh;
+  int shared = -1;
+  if (std::any_of(mesh.submeshes.begin(), mesh.submeshes.end(), [](const SubMesh& s) { return s.useSharedVertices; })) {
+    shared = int(geometries_.size());
+    geometries_.push_back(skinnedGeometry(mesh.shared, mesh.sharedAssignments));
+  }
+  std::vector<int> of;
+  for (const SubMesh& sm : mesh.submeshes) {
+    if (sm.useSharedVertices) {
+      of.push_back(shared);
+      continue;
+    }
+    of.push_back(int(geometries_.size()));
+    geometries_.push_back(skinnedGeometry(sm.geometry, sm.assignments));
+  }
+  return of;
+}
+
+void Figure::measureBindBounds() {
   bindMin_ = glm::vec3(std::numeric_limits<float>::max());
   bindMax_ = glm::vec3(-std::numeric_limits<float>::max());
-  for (const SubMesh& sm : model_.mesh.submeshes) {
-    int gi = sharedIndex;
-    if (!sm.useSharedVertices) {
-      gi = int(geometries_.size());
-      geometries_.push_back(makeSkinned(sm.geometry, sm.assignments));
-    }
-    const Geometry& g = model_.mesh.geometryOf(sm);
-    for (const glm::vec3& p : g.positions) {
+  for (const SubMesh& sm : model_.mesh.submeshes)
+    for (const glm::vec3& p : model_.mesh.geometryOf(sm).positions) {
       bindMin_ = glm::min(bindMin_, p);
       bindMax_ = glm::max(bindMax_, p);
     }
-    Skinned& s = geometries_[size_t(gi)];
-    auto pd = vtkSmartPointer<vtkPolyData>::New();
-    pd->SetPoints(s.points);
-    if (s.normals) pd->GetPointData()->SetNormals(s.normals);
-    // triangles as one offsets/connectivity pair (no per-cell insertion)
-    const vtkIdType nt = vtkIdType(sm.indices.size() / 3);
-    vtkNew<vtkIdTypeArray> offsets, conn;
-    offsets->SetNumberOfTuples(nt + 1);
-    conn->SetNumberOfTuples(nt * 3);
-    for (vtkIdType t = 0; t <= nt; ++t) offsets->SetValue(t, 3 * t);
-    // drawn in vertex-cache order when that is better: fewer vertices skinned and lit again
-    // (triangle_order.h)
-    const std::vector<uint32_t> drawn = cacheFriendlyIndices(sm.indices, g.vertexCount());
-    for (vtkIdType k = 0; k < nt * 3; ++k) conn->SetValue(k, vtkIdType(drawn[size_t(k)]));
-    vtkNew<vtkCellArray> cells;
-    cells->SetData(offsets, conn);
-    pd->SetPolys(cells);
-
-    std::string matName = materialOverride.empty() ? sm.material : materialOverride;
-    const ScriptMaterial* mat = model_.materials.find(matName);
-    if (!mat && !materialOverride.empty() && model_.materials.find(sm.material)) {
-      // R11.4 `material` names one the model's scripts lack: keep the submesh's own, say so once
-      if (!overrideWarned_)
-        report.warning(model_.meshFile, 0, 0,
-                       "material '" + materialOverride + "' not found; drawing each submesh's own material",
-                       "material.missing");
-      overrideWarned_ = true;
-      matName = sm.material;
-      mat = model_.materials.find(matName);
-    }
-    if (!mat)
-      report.warning(model_.meshFile, 0, 0, "material '" + matName + "' not found in any .material file; drawn grey",
-                     "material.missing");
-    vtkSmartPointer<vtkTexture> tex;
-    if (mat && !mat->material.texture.empty()) {
-      if (g.uvs.empty() || g.uvs[0].size() != g.vertexCount()) {
-        report.warning(model_.meshFile, 0, 0,
-                       "material '" + matName + "' has a texture but the submesh has no texture coordinates",
-                       "material.texture");
-      } else {
-        tex = loadTexture(*mat, dirs, report);
-        if (tex) {
-          vtkNew<vtkFloatArray> tc;
-          tc->SetNumberOfComponents(2);
-          tc->SetName("TCoords");
-          tc->SetNumberOfTuples(vtkIdType(g.vertexCount()));
-          for (size_t v = 0; v < g.vertexCount(); ++v) {
-            // OGRE's v points down, OpenGL's up
-            tc->SetTypedComponent(vtkIdType(v), 0, g.uvs[0][v].x);
-            tc->SetTypedComponent(vtkIdType(v), 1, 1.0f - g.uvs[0][v].y);
-          }
-          pd->GetPointData()->SetTCoords(tc);
-        }
-      }
-    }
-    vtkNew<SkinnedMapper> mapper;
-    mapper->SetInputData(pd);
-    mapper->StaticOn();  // the pipeline never changes; only the arrays do (viewers.md §2)
-    mapper->ScalarVisibilityOff();
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    applyMaterial(actor, mat);
-    if (tex) actor->SetTexture(tex);
-    actors_.push_back(actor);
-    polyData_.push_back(pd);
-    actorGeometry_.push_back(gi);
-  }
   if (bindMin_.x > bindMax_.x) bindMin_ = bindMax_ = glm::vec3(0.0f);
-  if (overFour_ > 0)
-    report.note(model_.meshFile, 0, 0,
-                std::to_string(overFour_) +
-                    " vertices have more than 4 bone influences; drawn with their 4 largest, renormalised (as OGRE "
-                    "loads them)",
-                "R11.1");
-  skin();
+}
+
+const ScriptMaterial* Figure::materialOf(const SubMesh& sm, const std::string& materialOverride, std::string& name,
+                                         Diagnostics& report) {
+  name = materialOverride.empty() ? sm.material : materialOverride;
+  const ScriptMaterial* mat = model_.materials.find(name);
+  if (!mat && !materialOverride.empty() && model_.materials.find(sm.material)) {
+    // R11.4 `material` names one the model's scripts lack: keep the submesh's own, say so once
+    if (!overrideWarned_)
+      report.warning(model_.meshFile, 0, 0,
+                     "material '" + materialOverride + "' not found; drawing each submesh's own material",
+                     "material.missing");
+    overrideWarned_ = true;
+    name = sm.material;
+    mat = model_.materials.find(name);
+  }
+  if (!mat)
+    report.warning(model_.meshFile, 0, 0, "material '" + name + "' not found in any .material file; drawn grey",
+                   "material.missing");
+  return mat;
+}
+
+void Figure::addSubmesh(const SubMesh& sm, int geometry, const std::string& materialOverride, Diagnostics& report) {
+  const Geometry& g = model_.mesh.geometryOf(sm);
+  Skinned& s = geometries_[size_t(geometry)];
+  vtkSmartPointer<vtkPolyData> pd = trianglesOf(sm, g.vertexCount(), s.points, s.normals);
+  std::string matName;
+  const ScriptMaterial* mat = materialOf(sm, materialOverride, matName, report);
+  const std::vector<std::string> dirs{fs::path(model_.meshFile).parent_path().string()};
+  vtkSmartPointer<vtkTexture> tex = textureOf(mat, matName, g, pd, dirs, model_.meshFile, report);
+  vtkNew<SkinnedMapper> mapper;
+  mapper->SetInputData(pd);
+  mapper->StaticOn();  // the pipeline never changes; only the arrays do (viewers.md §2)
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  applyMaterial(actor, mat);
+  if (tex) actor->SetTexture(tex);
+  actors_.push_back(actor);
+  polyData_.push_back(pd);
+  actorGeometry_.push_back(geometry);
+}
+
+void Figure::reportInfluenceLimit(Diagnostics& report) const {
+  if (overFour_ == 0) return;
+  report.note(model_.meshFile, 0, 0,
+              std::to_string(overFour_) +
+                  " vertices have more than 4 bone influences; drawn with their 4 largest, renormalised (as OGRE "
+                  "loads them)",
+              "R11.1");
 }
 
 std::string Figure::useGpuSkinning(int maxVertexUniformComponents) {

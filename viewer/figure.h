@@ -94,6 +94,24 @@ class Figure {
     vtkSmartPointer<vtkPoints> points;
     vtkSmartPointer<vtkFloatArray> normals;
   };
+  // The passes of the constructor, in order.
+  /// Pose, model-space pose and skinning matrices of the bind pose.
+  void startInBindPose();
+  /// One Skinned per geometry (the shared one first, when a submesh uses it, then each submesh's
+  /// own), with at most 4 influences per vertex; returns each submesh's index into geometries_.
+  std::vector<int> buildSkinnedGeometries();
+  Skinned skinnedGeometry(const Geometry& geometry, const std::vector<BoneAssignment>& assignments);
+  /// bindMin_/bindMax_ over every submesh's vertices (0, 0 when there are none).
+  void measureBindBounds();
+  /// The actor of one submesh: its triangles, material, texture and mapper.
+  void addSubmesh(const SubMesh& submesh, int geometry, const std::string& materialOverride, Diagnostics& report);
+  /// The material a submesh is drawn with (the override, else its own; null = none found, with a
+  /// warning); `name` gets the name looked up last.
+  const ScriptMaterial* materialOf(const SubMesh& submesh, const std::string& materialOverride, std::string& name,
+                                   Diagnostics& report);
+  /// The note about vertices whose influences were cut to 4.
+  void reportInfluenceLimit(Diagnostics& report) const;
+
   ViewerModel model_;
   std::unique_ptr<AnimationSource> source_;
   std::vector<Transform> bindModel_, local_, poseModel_;

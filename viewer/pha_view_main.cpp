@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace fs = std::filesystem;
 using namespace hanim;
@@ -83,8 +84,10 @@ int writeFrames(Viewer& v, const CommandLine& cli) {
   return encodeVideo(cli);
 }
 
-int run(int argc, char** argv) {
-  CommandLine cli;
+// The passes of a run, in order. A pass that ends the run returns its exit status.
+
+/// 1. The command line; --help and --version end here.
+std::optional<int> parseArguments(int argc, char** argv, CommandLine& cli) {
   try {
     cli = parseCommandLine(argc, argv);
   } catch (const UsageError& e) {
@@ -99,7 +102,11 @@ int run(int argc, char** argv) {
     std::cout << "pha-view " << kVersion << "\n";
     return 0;
   }
-  Diagnostics report;
+  return std::nullopt;
+}
+
+/// 2. The configuration file under the options, and the inputs it names checked.
+std::optional<int> resolveSettings(const CommandLine& cli, Diagnostics& report, ViewSettings& settings) {
   std::optional<ConfigFile> config;
   if (!cli.config.empty()) {
     std::error_code ec;
@@ -109,7 +116,6 @@ int run(int argc, char** argv) {
     }
     config = readConfigFile(cli.config, report);
   }
-  ViewSettings settings;
   try {
     settings = mergeSettings(cli, config ? &*config : nullptr);
   } catch (const UsageError& e) {
@@ -125,7 +131,11 @@ int run(int argc, char** argv) {
     std::cerr << "pha-view: no model: give --model M.mesh.xml (or `model` in pha.config.xml)\n";
     return 2;
   }
+  return std::nullopt;
+}
 
+/// 3. An X display: a private Xvfb for off-screen work when DISPLAY is unset.
+std::optional<int> prepareDisplay(const CommandLine& cli) {
   const bool headless = cli.offscreen || cli.bench;
   if (const std::string why = headless ? ensureDisplay() : std::string(); !why.empty()) {
     std::cerr << "pha-view: " << why << "\n";
@@ -136,40 +146,45 @@ int run(int argc, char** argv) {
                  "xvfb-run -a\n";
     return 2;
   }
+  return std::nullopt;
+}
 
+/// 4. The window (or off-screen picture) and how figures are skinned and lit.
+ViewerOptions viewerOptions(const CommandLine& cli) {
   ViewerOptions vo;
-  vo.offscreen = headless;
+  vo.offscreen = cli.offscreen || cli.bench;
   vo.width = cli.bench && !cli.sizeGiven ? 800 : cli.width;
   vo.height = cli.bench && !cli.sizeGiven ? 600 : cli.height;
   vo.skinning = cli.skinning;
   vo.shading = cli.shading;
-  Viewer viewer(vo);
+  return vo;
+}
 
+/// The built-in ~20k-vertex mannequin as a model (its material script read from memory).
+ViewerModel mannequinModel() {
+  Mannequin q = makeMannequin();
+  ViewerModel vm;
+  vm.meshFile = "(built-in mannequin)";
+  vm.mesh = q.mesh;
+  vm.skeleton.skeleton = q.skeleton;
+  vm.skeleton.clips = q.clips;
+  Diagnostics ignore;
+  vm.materials.addScript(q.materialScript, "(built-in mannequin).material", "", ignore);
+  return vm;
+}
+
+/// 5. The models; --bench shows three humanoids: the given models repeated, or the mannequin.
+std::vector<ViewerModel> loadModels(const ViewSettings& settings, const CommandLine& cli, Diagnostics& report) {
   std::vector<ViewerModel> models;
   for (const std::string& m : settings.models) models.push_back(loadModel(m, settings.resourceDirs, report));
-  if (cli.bench) {
-    // three humanoids: the given models repeated, or the built-in ~20k-vertex mannequin
-    std::vector<ViewerModel> three;
-    for (int i = 0; i < 3; ++i) {
-      if (!models.empty()) {
-        three.push_back(models[size_t(i) % models.size()]);
-        continue;
-      }
-      Mannequin q = makeMannequin();
-      ViewerModel vm;
-      vm.meshFile = "(built-in mannequin)";
-      vm.mesh = q.mesh;
-      vm.skeleton.skeleton = q.skeleton;
-      vm.skeleton.clips = q.clips;
-      Diagnostics ignore;
-      vm.materials.addScript(q.materialScript, "(built-in mannequin).material", "", ignore);
-      three.push_back(vm);
-    }
-    models = three;
-  }
-  for (ViewerModel& m : models) viewer.addFigure(std::make_unique<Figure>(std::move(m), settings.material, report));
-  for (const std::string& n : viewer.notes()) report.note("", 0, 0, n);
+  if (!cli.bench) return models;
+  std::vector<ViewerModel> three;
+  for (size_t i = 0; i < 3; ++i) three.push_back(models.empty() ? mannequinModel() : models[i % models.size()]);
+  return three;
+}
 
+/// 6. What every figure plays: --clip, else the program, else its model's first animation.
+void chooseSources(Viewer& viewer, const CommandLine& cli, const ViewSettings& settings, Diagnostics& report) {
   const std::string clip = cli.clip;
   const std::string program = settings.program, root = settings.root, procedure = cli.procedure;
   viewer.setSettings(settings.play);
@@ -192,13 +207,18 @@ int run(int argc, char** argv) {
     report.note("", 0, 0,
                 "no program or --clip given: playing the model's first animation '" +
                     viewer.figure(0).source()->info(0).clip + "'");
-  printDiagnostics(report);
+}
 
+/// 7. Speed, play range, the start, and the camera on the figures.
+void startClock(Viewer& viewer, const CommandLine& cli) {
   viewer.clock().setSpeed(cli.speed);
   if (cli.from || cli.to) viewer.clock().setRange(cli.from.value_or(0.0), cli.to.value_or(viewer.clock().length()));
   viewer.clock().restart();
   viewer.frameCamera();
+}
 
+/// 8. What was asked for: frame-time figures, a picture, a frame sequence, or the window.
+int produceOutput(Viewer& viewer, const CommandLine& cli) {
   if (cli.bench) {
     const BenchStats st = runBench(viewer, cli.benchFrames);
     std::cout << formatBench(st, viewer);
@@ -217,6 +237,23 @@ int run(int argc, char** argv) {
   }
   viewer.run();
   return 0;
+}
+
+int run(int argc, char** argv) {
+  CommandLine cli;
+  if (const auto done = parseArguments(argc, argv, cli)) return *done;
+  Diagnostics report;
+  ViewSettings settings;
+  if (const auto done = resolveSettings(cli, report, settings)) return *done;
+  if (const auto done = prepareDisplay(cli)) return *done;
+  Viewer viewer(viewerOptions(cli));
+  for (ViewerModel& m : loadModels(settings, cli, report))
+    viewer.addFigure(std::make_unique<Figure>(std::move(m), settings.material, report));
+  for (const std::string& n : viewer.notes()) report.note("", 0, 0, n);
+  chooseSources(viewer, cli, settings, report);
+  printDiagnostics(report);
+  startClock(viewer, cli);
+  return produceOutput(viewer, cli);
 }
 
 }  // namespace
