@@ -1,7 +1,7 @@
 // The PHA linker (pha-spec.md §4 R4.7/R4.11, D4.1/D4.2/D4.6/D4.10/D4.11, §5 R5.3, §6): resolves
-// every name of every module read, rejects recursion, and flattens the entry procedure into a
-// Timeline with all rescaling (R6.2), repeats, transition ownership (R6.5, D6.1-D6.3), seconds
-// (R6.1) and playback rates (R6.3) worked out.
+// every name of every module read (pha/name_resolution.h), rejects recursion, and flattens the
+// entry procedure into a Timeline with all rescaling (R6.2), repeats, transition ownership (R6.5,
+// D6.1-D6.3), seconds (R6.1) and playback rates (R6.3) worked out.
 #pragma once
 
 #include "core/diagnostics.h"
@@ -41,12 +41,8 @@ struct LinkOptions {
 
 /// Links `program`. Every problem is added to `diags` (errors with file:line:col and the rule; notes
 /// for candidates and call chains). Checked, in every procedure of every module (D4.11):
-/// - R4.11/D4.1/D4.6/D4.10 each call name resolves to exactly one procedure or clip: unqualified
-///   names among the module's procedures, its direct includes' procedures and its direct loads'
-///   clips; qualified names (longest module part first) only in the caller, its includes and loads;
-///   unknown names list the nearest visible names; ambiguous names list every candidate and where it
-///   is defined; a name found only in a module the caller does not include is explained (D4.1);
-/// - R4.7 `main` cannot be called;
+/// - R4.11/D4.1/D4.6/D4.10, R4.7 each call name resolves to exactly one procedure or clip, and
+///   never to `main` (resolveCall, pha/name_resolution.h, says how and what is reported);
 /// - R5.3 no procedure calls itself through any chain (the error shows the whole chain with the
 ///   place of every call);
 /// and for the entry procedure: the limits above, and that every clip instance gets a finite,

@@ -1,6 +1,6 @@
 #include "pha/loader.h"
 
-#include "pha/names.h"
+#include "pha/name_syntax.h"
 #include "pha/parser.h"
 
 #include <cerrno>

@@ -1,6 +1,6 @@
 #include "pha/parser.h"
 
-#include "pha/names.h"
+#include "pha/name_syntax.h"
 
 #include <cerrno>
 #include <cmath>

@@ -1,5 +1,7 @@
-// Name helpers shared by the PHA parser, loader and linker: dotted-name syntax (D4.5) and the
-// "did you mean" suggestions of D4.3/D4.6.
+// The syntax of PHA names and the "did you mean" suggestions made from them, shared by the
+// parser, loader and name resolution: which strings are names and dotted module names (D4.5), and
+// which known names are near a misspelt one (D4.3/D4.6). Nothing here looks a name up in a
+// program; pha/name_resolution.h does.
 #pragma once
 
 #include <string>
@@ -18,7 +20,8 @@ std::vector<std::string> splitDotted(std::string_view s);
 /// (`..`, `/`, `\`, an absolute path, an empty or ill-formed component).
 std::string dottedNameProblem(std::string_view s);
 
-/// Edit distance (insertions, deletions, substitutions, and swaps of neighbours count 1).
+/// Edit distance (insertions, deletions, substitutions, and swaps of neighbours count 1; the
+/// optimal string alignment distance): 0 for equal strings, at most max(|a|, |b|).
 size_t editDistance(std::string_view a, std::string_view b);
 
 /// The candidates nearest to `name` (at most `max`, closest first, ties in candidate order),

@@ -1,4 +1,4 @@
-#include "pha/names.h"
+#include "pha/name_syntax.h"
 
 #include <algorithm>
 #include <numeric>
