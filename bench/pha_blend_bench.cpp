@@ -1,4 +1,4 @@
-// Per-frame cost of blending during a transition (issue 6): our Blender (clip + transition segment,
+// Per-frame cost of blending during a transition: our Blender (clip + transition segment,
 // mode 2, then local-to-model) and a raw cross-fade kernel (two clips + transition segment + two
 // blends + local-to-model), against OGRE 1.12's own AnimationState blending of two animations on
 // the same skeleton (libOgreMain, headless) as the baseline. Skeletons: H-Anim LOA 2 (71 joints)

@@ -1,4 +1,4 @@
-// Linking and flattening a large PHA program (issue 5 target: 100,000 calls over 1,000 modules in
+// Linking and flattening a large PHA program (target: 100,000 calls over 1,000 modules in
 // under 1 s, memory proportional to the timeline). The program is generated once into a temporary
 // ROOT: Entry.pha includes M0..M999; each module has 10 procedures of 9 calls (clips of one shared
 // clip file, and p_j calls p_{j-1} once), and main calls all 10,000 procedures:

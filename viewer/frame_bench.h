@@ -1,4 +1,4 @@
-// pha-view --bench: frame time statistics of the viewer's own loop (issue 8 "Speed").
+// pha-view --bench: frame time statistics of the viewer's own loop (docs/viewer.md "Benchmark").
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // The viewer controller: a VTK window with the figures, ground, lights, HUD and timeline strip;
-// the playback clock; key handling (R11.3 plus the additions of issue 8); live reload; capture.
+// the playback clock; key handling (R11.3 and the keys docs/viewer.md adds); live reload; capture.
 //
 // Tests drive it like a user: keys go in through handleKey() or as injected VTK key events
 // (iren->SetKeyEventInformation + InvokeEvent(KeyPressEvent), which the viewer's interactor style

@@ -1,5 +1,5 @@
 // Replays every kept fuzz finding (tests/fuzz-regressions/<harness>/*) and every committed seed
-// (tests/fuzz/seeds/<harness>/*) through its harness (issue 9). A harness must return normally:
+// (tests/fuzz/seeds/<harness>/*) through its harness. A harness must return normally:
 // a crash, a sanitizer report (in the ASan build) or an escaping exception fails the test.
 #include "tests/fuzz/harness/harness.h"
 #include "tests/support/test_util.h"

@@ -105,7 +105,7 @@ Timeline twoAuthorWalk() {
   return b.build();
 }
 
-// The quality bar (issue 6): the largest angular-velocity jump across any transition with blending
+// The quality bar: the largest angular-velocity jump across any transition with blending
 // is at most half of the largest without it, for every transition that has a length too; no joint
 // turns more than 20 deg between two frames at 120 fps (a long-way turn or a snap would).
 TEST(Analyze, QualityOnAWalkOfTwoSteps) {

@@ -1,4 +1,4 @@
-// Property (issue 5): for random well-formed programs, the clips a procedure call expands to last
+// Property: for random well-formed programs, the clips a procedure call expands to last
 // exactly duration x repeat x (all R6.2 factors above it) x tickLength, and clips abut (R6.4).
 // The expected values come from the test's own model of the program it wrote, not from the linker.
 #include "tests/pha/support/pha_fixture.h"

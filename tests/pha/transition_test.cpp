@@ -91,7 +91,7 @@ TEST(AutoLength, HalfDegreeRuleAndSpeedFloorR7_3) {
   EXPECT_TRUE(r.floorUsed);
   EXPECT_NEAR(r.seconds, 0.5, 1e-5);
   TransitionSettings slow;
-  slow.speedFloor = rad(5.0);  // configurable floor: now the clips' own 10 deg/s is used
+  slow.speedFloor = rad(5.0);  // a floor under the clips' own 10 deg/s: theirs is used
   EXPECT_NEAR(automaticLength(segmentOf(a, b, s), a, 1.0, b, 1.0, slow).seconds, 1.5, 1e-4);
   slowB.tracks[0] = rotXTrack("l_elbow", {{0.0f, 10.4}, {1.0f, 20.0}});  // gap 0.4 deg
   const BoundClip b2(slowB, s);

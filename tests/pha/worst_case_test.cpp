@@ -1,4 +1,4 @@
-// Generated worst cases for the PHA tools (issue 9): parse + load + link time grows linearly with
+// Generated worst cases for the PHA tools: parse + load + link time grows linearly with
 // the number of calls, parallel branches and modules (growth ratio n -> 8n, tests/support/growth.h),
 // measured on an in-memory ROOT (pha/root_files.h) so that the disk does not add noise.
 #include "core/ogre_xml.h"
@@ -50,7 +50,8 @@ void manyCalls(int n) {
 void manyBranches(int n) {
   std::string branches;
   for (int i = 0; i < n; ++i)
-    branches += "<sequence joints=\"l_hip\"><call name=\"a\" duration=\"1\"/><call name=\"b\" duration=\"2\"/></sequence>\n";
+    branches +=
+        "<sequence joints=\"l_hip\"><call name=\"a\" duration=\"1\"/><call name=\"b\" duration=\"2\"/></sequence>\n";
   MemoryFiles mem;
   mem.add("/r/Main.pha", module("<load src=\"c.Clips\"/>\n<procedure name=\"main\">\n<parallel>\n" + branches +
                                 "</parallel>\n<call name=\"a\" duration=\"1\"/>\n</procedure>"));

@@ -1,4 +1,4 @@
-// Complexity guards for generated worst cases (issue 9): "time stays bounded" checked as a growth
+// Complexity guards for generated worst cases: "time stays bounded" checked as a growth
 // ratio, not as a timer. The work is run at size n and 8n and the thread CPU times compared: linear
 // work gives a ratio near 8, quadratic near 64. Each size is timed three times and the fastest
 // kept, so a busy machine does not make the test flaky; sizes are chosen so the small run takes

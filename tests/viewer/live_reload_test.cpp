@@ -1,4 +1,4 @@
-// Live reload (issue 8): an edit on disk reaches the running viewer without a restart; a broken
+// Live reload: an edit on disk reaches the running viewer without a restart; a broken
 // edit keeps the last good program and shows the diagnostic in the HUD.
 #include "tests/viewer/viewer_fixture.h"
 

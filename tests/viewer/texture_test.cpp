@@ -1,4 +1,4 @@
-// Textures (issue 8): a material's texture image is read with VTK's image readers and drawn with
+// Textures: a material's texture image is read with VTK's image readers and drawn with
 // the mesh's first UV set; a missing texture is a warning and the colour is drawn instead.
 #include "tests/viewer/viewer_fixture.h"
 

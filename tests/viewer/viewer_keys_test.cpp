@@ -1,4 +1,4 @@
-// Keys (R11.3 and the additions of issue 8), sent as VTK key events into the viewer's interactor
+// Keys (R11.3 and the keys docs/viewer.md adds), sent as VTK key events into the viewer's interactor
 // the way a user's key press arrives, and clicks on the timeline strip.
 #include "tests/viewer/viewer_fixture.h"
 

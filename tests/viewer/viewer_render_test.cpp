@@ -1,4 +1,4 @@
-// Rendering (issue 8 tests): the picture is not blank, the figure lands where the camera framing
+// Rendering: the picture is not blank, the figure lands where the camera framing
 // puts it, its colours come from the material, the walk moves the legs, J turns the figure.
 //
 // The figure's pixels are found independently of the renderer's bookkeeping: the same frame is

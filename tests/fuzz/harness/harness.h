@@ -1,4 +1,4 @@
-// The fuzz harnesses (issue 9): one function per input format, run on arbitrary bytes. Each is
+// The fuzz harnesses: one function per input format, run on arbitrary bytes. Each is
 // called by its libFuzzer target (tests/fuzz/<name>_fuzz.cpp, built with HANIM_FUZZ=ON) and, in the
 // normal test suite, on every input kept under tests/fuzz-regressions/<name>/ and every committed
 // seed (tests/fuzz/replay_test.cpp). A harness returns normally for every input: diagnostics and
