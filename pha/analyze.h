@@ -19,9 +19,9 @@
 namespace hanim::pha {
 
 struct JointTransitionFigures {
-  int bone = -1;
-  std::string joint;
-  double gapDeg = 0.0;       ///< angle between the first clip's last and the second's first pose
+  int bone = -1;             ///< index into the model skeleton's bones
+  std::string joint;         ///< that bone's name
+  double gapDeg = 0.0;       ///< angle between the first clip's last and the second's first pose, degrees [0, 180]
   double jumpWith = 0.0;     ///< largest angular-velocity jump in the window, blended, deg/s
   double jumpWithout = 0.0;  ///< the same with no transition, deg/s
 };
@@ -39,14 +39,14 @@ struct TransitionAnalysis {
 };
 
 struct ProgramAnalysis {
-  double seconds = 0.0;          ///< program length
-  double fps = 0.0;              ///< sampling rate used
+  double seconds = 0.0;          ///< program length, seconds
+  double fps = 0.0;              ///< sampling rate used, frames per second
   double maxAngularSpeed = 0.0;  ///< deg/s, over all joints and frames (blended)
-  std::string maxSpeedJoint;
-  double maxSpeedTime = 0.0;     ///< seconds
-  double maxFrameTurnDeg = 0.0;  ///< largest rotation of any joint between two consecutive frames
+  std::string maxSpeedJoint;     ///< the joint of maxAngularSpeed ("" when nothing turns)
+  double maxSpeedTime = 0.0;     ///< program time of maxAngularSpeed, seconds
+  double maxFrameTurnDeg = 0.0;  ///< largest rotation of any joint between two consecutive frames, degrees
   double rootPathLength = 0.0;   ///< metres travelled by the root bone (model space, 3D polyline)
-  std::vector<TransitionAnalysis> transitions;
+  std::vector<TransitionAnalysis> transitions;  ///< one per Blender::transitions() entry, same order
 };
 
 /// Analyses a program on `skeleton` (the model). `fps` > 0 (default 120). Throws as Blender does.

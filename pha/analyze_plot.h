@@ -30,7 +30,8 @@ struct Plot {
 Plot plotProgram(const Timeline& timeline, const Skeleton& skeleton, const BlendSettings& settings,
                  const PlotOptions& options);
 
-/// PNG encoding of an RGB image (row-major, 3 bytes per pixel), exposed for tests.
+/// PNG encoding of an RGB image (row-major, top row first, 3 bytes per pixel: `rgb` holds
+/// width * height * 3 bytes, width and height > 0), exposed for tests.
 std::string encodePng(int width, int height, const std::vector<unsigned char>& rgb);
 
 }  // namespace hanim::pha

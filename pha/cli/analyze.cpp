@@ -7,7 +7,6 @@
 #include "pha/cli/program.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 
 namespace hanim::pha::cli {
@@ -23,74 +22,45 @@ double number(const std::string& option, const std::string& v, double lo, double
 }
 
 int runAnalyze(const std::vector<std::string>& args) {
-  ProgramOptions o;
-  BlendSettings settings;
+  BlendCommandOptions c;
   PlotOptions plot;
-  std::string model, png;
-  bool json = false, force = false;
+  std::string png;
+  bool json = false;
   double fps = 120.0;
   for (size_t i = 0; i < args.size();) {
     const std::string& a = args[i];
-    auto value = [&]() {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      i += 2;
-      return args[i - 1];
-    };
-    try {
-      if (a == "--model") {
-        model = value();
-      } else if (a == "--json") {
-        json = true;
-        ++i;
-      } else if (a == "--plot") {
-        png = value();
-      } else if (a == "--fps") {
-        fps = number(a, value(), 1.0, 10000.0);
-      } else if (a == "--from") {
-        plot.from = number(a, value(), 0.0, 1e7);
-      } else if (a == "--to") {
-        plot.to = number(a, value(), 0.0, 1e7);
-      } else if (a == "--force") {
-        force = true;
-        ++i;
-      } else if (!parseBlendOption(args, i, settings) && !parseProgramOption(args, i, o)) {
-        throw UsageError("unknown option '" + a + "'");
-      }
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
+    if (a == "--json") {
+      json = true;
+      ++i;
+    } else if (a == "--plot") {
+      png = optionValue(args, i);
+    } else if (a == "--fps") {
+      fps = number(a, optionValue(args, i), 1.0, 10000.0);
+    } else if (a == "--from") {
+      plot.from = number(a, optionValue(args, i), 0.0, 1e7);
+    } else if (a == "--to") {
+      plot.to = number(a, optionValue(args, i), 0.0, 1e7);
+    } else if (!parseBlendCommandOption(args, i, c)) {
+      throw UsageError("unknown option '" + a + "'");
     }
   }
-  if (model.empty()) throw UsageError("--model SKELETON.skeleton.xml (or MESH.mesh.xml) is required");
-  if (!png.empty() && !force && std::ifstream(png).good()) {
-    std::cerr << png << ": error: the output exists; use --force to replace it\n";
-    return 2;
-  }
-  Model m;
-  if (const int status = loadModelForCli(model, m, std::cerr)) return status;
-  Linked l = loadAndLink(o, true, std::cerr);
-  if (l.status != 0 || !l.timeline) return l.status ? l.status : 1;
-  if (o.mode) settings.mode = BlendMode(o.mode);
-  try {
-    const ProgramAnalysis a = analyzeProgram(*l.timeline, m.skeleton, settings, fps);
-    std::cout << (json ? analysisJson(a, *l.timeline) : analysisTable(a));
-    if (!png.empty()) {
-      plot.fps = fps;
-      const Plot p = plotProgram(*l.timeline, m.skeleton, settings, plot);
-      writeFileAtomic(png, p.png, force);
-      if (!json) {
-        std::cout << "plot " << png << ":";
-        for (size_t i = 0; i < p.joints.size(); ++i) std::cout << " " << p.colours[i] << "=" << p.joints[i];
-        std::cout << "\n";
-      }
+  requireModel(c);
+  BlendInputs in;
+  if (const int status = loadBlendInputs(c, png, in)) return status;
+  const Timeline& tl = *in.linked.timeline;
+  return runBlendWork("analyse", [&] {
+    const ProgramAnalysis a = analyzeProgram(tl, in.model.skeleton, c.settings, fps);
+    std::cout << (json ? analysisJson(a, tl) : analysisTable(a));
+    if (png.empty()) return;
+    plot.fps = fps;
+    const Plot p = plotProgram(tl, in.model.skeleton, c.settings, plot);
+    writeFileAtomic(png, p.png, c.force);
+    if (!json) {
+      std::cout << "plot " << png << ":";
+      for (size_t i = 0; i < p.joints.size(); ++i) std::cout << " " << p.colours[i] << "=" << p.joints[i];
+      std::cout << "\n";
     }
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: cannot analyse: " << e.what() << "\n";
-    return 1;
-  } catch (const std::runtime_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+  });
 }
 
 }  // namespace

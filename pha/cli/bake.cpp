@@ -10,7 +10,6 @@
 #include "pha/cli/program.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 
 namespace hanim::pha::cli {
@@ -21,46 +20,30 @@ bool endsWith(const std::string& s, const std::string& e) {
 }
 
 int runBake(const std::vector<std::string>& args) {
-  ProgramOptions o;
-  BlendSettings settings;
+  BlendCommandOptions c;
   BakeOptions bake;
-  std::string model, out, format;
-  bool force = false;
+  std::string out, format;
   for (size_t i = 0; i < args.size();) {
     const std::string& a = args[i];
-    auto value = [&]() {
-      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
-      i += 2;
-      return args[i - 1];
-    };
-    try {
-      if (a == "--model") {
-        model = value();
-      } else if (a == "-o" || a == "--output") {
-        out = value();
-      } else if (a == "--format") {
-        format = value();
-        if (format != "ogre" && format != "x3d" && format != "gltf")
-          throw UsageError("--format must be ogre, x3d or gltf, not '" + format + "'");
-      } else if (a == "--fps") {
-        const std::string v = value();
-        char* end = nullptr;
-        bake.fps = std::strtod(v.c_str(), &end);
-        if (end == v.c_str() || *end || !(bake.fps > 0.0) || bake.fps > 10000.0)
-          throw UsageError("--fps must be a number in (0, 10000], not '" + v + "'");
-      } else if (a == "--name") {
-        bake.name = value();
-      } else if (a == "--force") {
-        force = true;
-        ++i;
-      } else if (!parseBlendOption(args, i, settings) && !parseProgramOption(args, i, o)) {
-        throw UsageError("unknown option '" + a + "'");
-      }
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
+    if (a == "-o" || a == "--output") {
+      out = optionValue(args, i);
+    } else if (a == "--format") {
+      format = optionValue(args, i);
+      if (format != "ogre" && format != "x3d" && format != "gltf")
+        throw UsageError("--format must be ogre, x3d or gltf, not '" + format + "'");
+    } else if (a == "--fps") {
+      const std::string v = optionValue(args, i);
+      char* end = nullptr;
+      bake.fps = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end || !(bake.fps > 0.0) || bake.fps > 10000.0)
+        throw UsageError("--fps must be a number in (0, 10000], not '" + v + "'");
+    } else if (a == "--name") {
+      bake.name = optionValue(args, i);
+    } else if (!parseBlendCommandOption(args, i, c)) {
+      throw UsageError("unknown option '" + a + "'");
     }
   }
-  if (model.empty()) throw UsageError("--model SKELETON.skeleton.xml (or MESH.mesh.xml) is required");
+  requireModel(c);
   if (out.empty()) throw UsageError("-o OUT is required");
   if (format.empty()) {
     if (endsWith(out, ".x3d"))
@@ -70,35 +53,23 @@ int runBake(const std::vector<std::string>& args) {
     else
       format = "ogre";
   }
-  if (!force && std::ifstream(out).good()) {
-    std::cerr << out << ": error: the output exists; use --force to replace it\n";
-    return 2;
-  }
-  Model m;
-  if (const int status = loadModelForCli(model, m, std::cerr)) return status;
-  Linked l = loadAndLink(o, true, std::cerr);
-  if (l.status != 0 || !l.timeline) return l.status ? l.status : 1;
-  if (o.mode) settings.mode = BlendMode(o.mode);
-  try {
-    Blender blender(*l.timeline, m.skeleton, settings);
+  BlendInputs in;
+  if (const int status = loadBlendInputs(c, out, in)) return status;
+  const Timeline& tl = *in.linked.timeline;
+  const Model& m = in.model;
+  return runBlendWork("bake", [&] {
+    Blender blender(tl, m.skeleton, c.settings);
     std::cerr << blender.diagnostics().format();
-    const Clip baked = bakeClip(blender, *l.timeline, bake);
+    const Clip baked = bakeClip(blender, tl, bake);
     std::string bytes;
     if (format == "ogre")
       bytes = bakeOgreSkeletonXml(m.skeleton, baked);
     else if (format == "x3d")
-      bytes = bakeX3d(m.skeleton, baked, l.timeline->module.empty() ? "humanoid" : l.timeline->module);
+      bytes = bakeX3d(m.skeleton, baked, tl.module.empty() ? "humanoid" : tl.module);
     else
       bytes = bakeGlb(m.skeleton, baked, m.mesh ? &*m.mesh : nullptr);
-    writeFileAtomic(out, bytes, force);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "error: cannot bake: " << e.what() << "\n";
-    return 1;
-  } catch (const std::runtime_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
-  return 0;
+    writeFileAtomic(out, bytes, c.force);
+  });
 }
 
 }  // namespace

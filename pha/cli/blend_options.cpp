@@ -4,28 +4,30 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 
 namespace hanim::pha::cli {
 
 namespace {
-std::string value(const std::vector<std::string>& args, size_t& i) {
-  if (i + 1 >= args.size()) throw std::invalid_argument("option " + args[i] + " needs a value");
-  i += 2;
-  return args[i - 1];
-}
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 bool endsWith(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
 }  // namespace
 
+std::string optionValue(const std::vector<std::string>& args, size_t& i) {
+  if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
+  i += 2;
+  return args[i - 1];
+}
+
 bool parseBlendOption(const std::vector<std::string>& args, size_t& i, BlendSettings& s) {
   const std::string& a = args[i];
   if (a == "--weight") {
-    const std::string v = value(args, i);
+    const std::string v = optionValue(args, i);
     const auto f = parseWeightFunction(v);
-    if (!f) throw std::invalid_argument("--weight must be linear, cosine, circular or cubic, not '" + v + "'");
+    if (!f) throw UsageError("--weight must be linear, cosine, circular or cubic, not '" + v + "'");
     s.weight = *f;
   } else if (a == "--slerp") {
     s.interpolation.rotation = RotationInterpolation::Slerp;
@@ -40,20 +42,20 @@ bool parseBlendOption(const std::vector<std::string>& args, size_t& i, BlendSett
     s.transitions = false;
     ++i;
   } else if (a == "--speed-floor") {
-    const std::string v = value(args, i);
+    const std::string v = optionValue(args, i);
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
     if (end == v.c_str() || *end || !(d > 0.0) || !(d < 1e6))
-      throw std::invalid_argument("--speed-floor must be a number of degrees per second > 0, not '" + v + "'");
+      throw UsageError("--speed-floor must be a number of degrees per second > 0, not '" + v + "'");
     s.transition.speedFloor = d * 3.14159265358979323846 / 180.0;
   } else if (a == "--root-motion") {
-    const std::string v = value(args, i);
+    const std::string v = optionValue(args, i);
     if (v == "accumulate")
       s.rootMotion = RootMotion::Accumulate;
     else if (v == "absolute")
       s.rootMotion = RootMotion::Absolute;
     else
-      throw std::invalid_argument("--root-motion must be accumulate or absolute, not '" + v + "'");
+      throw UsageError("--root-motion must be accumulate or absolute, not '" + v + "'");
   } else {
     return false;
   }
@@ -68,6 +70,22 @@ std::string blendOptionsHelp() {
          "  --speed-floor D    floor of the mean speed for automatic lengths, deg/s (default 30, R7.3)\n"
          "  --root-motion M    accumulate (default) or absolute (§8)\n"
          "  --no-transitions   join clips with no transitions\n";
+}
+
+bool parseBlendCommandOption(const std::vector<std::string>& args, size_t& i, BlendCommandOptions& o) {
+  if (args[i] == "--model") {
+    o.model = optionValue(args, i);
+  } else if (args[i] == "--force") {
+    o.force = true;
+    ++i;
+  } else {
+    return parseBlendOption(args, i, o.settings) || parseProgramOption(args, i, o.program);
+  }
+  return true;
+}
+
+void requireModel(const BlendCommandOptions& o) {
+  if (o.model.empty()) throw UsageError("--model SKELETON.skeleton.xml (or MESH.mesh.xml) is required");
 }
 
 Model loadModel(const std::string& path) {
@@ -102,6 +120,31 @@ int loadModelForCli(const std::string& path, Model& model, std::ostream& err) {
     return 1;
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+int loadBlendInputs(BlendCommandOptions& o, const std::string& output, BlendInputs& inputs) {
+  if (!output.empty() && !o.force && exists(output)) {
+    std::cerr << output << ": error: the output exists; use --force to replace it\n";
+    return 2;
+  }
+  if (const int status = loadModelForCli(o.model, inputs.model, std::cerr)) return status;
+  inputs.linked = loadAndLink(o.program, true, std::cerr);
+  if (inputs.linked.status != 0 || !inputs.linked.timeline) return inputs.linked.status ? inputs.linked.status : 1;
+  if (o.program.mode) o.settings.mode = BlendMode(o.program.mode);
+  return 0;
+}
+
+int runBlendWork(const std::string& action, const std::function<void()>& work) {
+  try {
+    work();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: cannot " << action << ": " << e.what() << "\n";
+    return 1;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
   return 0;

@@ -5,7 +5,9 @@
 #include "core/mesh.h"
 #include "core/skeleton.h"
 #include "pha/blender.h"
+#include "pha/cli/program.h"
 
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -13,13 +15,30 @@
 
 namespace hanim::pha::cli {
 
+/// The value of option args[i], args[i + 1]; advances i past both. Throws UsageError ("option X
+/// needs a value") when there is none.
+std::string optionValue(const std::vector<std::string>& args, size_t& i);
+
 /// Blending options: --weight linear|cosine|circular|cubic, --slerp, --spline, --pair-only,
 /// --speed-floor DEG_PER_S, --root-motion accumulate|absolute, --no-transitions.
-/// If args[i] is one of them, consumes it (and its value) and returns true. Throws
-/// std::invalid_argument with a message on a bad value (callers turn it into a usage error).
+/// If args[i] is one of them, consumes it (and its value) and returns true. Throws UsageError on
+/// a missing or bad value.
 bool parseBlendOption(const std::vector<std::string>& args, size_t& i, BlendSettings& settings);
 /// Their help lines.
 std::string blendOptionsHelp();
+
+/// The options every subcommand that blends a program on a model takes.
+struct BlendCommandOptions {
+  ProgramOptions program;  ///< FILE and the program options (pha/cli/program.h)
+  BlendSettings settings;  ///< the blending options; --mode is added by loadBlendInputs
+  std::string model;       ///< --model FILE (required, see requireModel)
+  bool force = false;      ///< --force: an existing output is replaced
+};
+/// If args[i] is --model, --force, a blending option or a program option, consumes it (and its
+/// value) and returns true. Throws UsageError on a missing or bad value.
+bool parseBlendCommandOption(const std::vector<std::string>& args, size_t& i, BlendCommandOptions& options);
+/// Throws UsageError when no --model was given.
+void requireModel(const BlendCommandOptions& options);
 
 /// The model a program is blended on, as given by --model.
 struct Model {
@@ -35,5 +54,22 @@ Model loadModel(const std::string& path);
 /// loadModel() for a subcommand: on failure prints the diagnostic to `err` and returns the exit
 /// status (1 bad content, 2 unreadable file); 0 on success, with `model` filled.
 int loadModelForCli(const std::string& path, Model& model, std::ostream& err);
+
+/// What a blending subcommand works on: the model and the linked program.
+struct BlendInputs {
+  Model model;
+  Linked linked;  ///< linked.timeline is set when loadBlendInputs returns 0
+};
+/// The steps `pha bake` and `pha analyze` share before they blend, each printing why it stops to
+/// std::cerr: `output` ("" = none) must not exist unless options.force (else exit status 2), the
+/// model must load (loadModelForCli), the program must link with its entry procedure
+/// (loadAndLink); --mode, when given, goes into options.settings.mode. Returns 0 with `inputs`
+/// filled, else the exit status.
+int loadBlendInputs(BlendCommandOptions& options, const std::string& output, BlendInputs& inputs);
+/// Runs the blending `work` of a subcommand and turns what it throws into the exit status, printed
+/// to std::cerr: std::invalid_argument (the program cannot be blended on this model) as
+/// "error: cannot ACTION: ..." -> 1, std::runtime_error (such as an output that cannot be written)
+/// as "error: ..." -> 2. Returns 0 when `work` returns.
+int runBlendWork(const std::string& action, const std::function<void()>& work);
 
 }  // namespace hanim::pha::cli
