@@ -60,9 +60,9 @@ class Loader {
     if (realRoot_.empty() || files_.kind(realRoot_) != RootFiles::Kind::Folder)
       throw UnreadableInput("ROOT '" + p.root + "' is not a readable folder");
     if (!files_.readable(entryFile))
-      throw UnreadableInput("cannot read '" + entryFile + "': " +
-                            (files_.kind(entryFile) != RootFiles::Kind::Missing ? "not a readable file"
-                                                                                 : std::strerror(ENOENT)));
+      throw UnreadableInput(
+          "cannot read '" + entryFile +
+          "': " + (files_.kind(entryFile) != RootFiles::Kind::Missing ? "not a readable file" : std::strerror(ENOENT)));
     const std::string entryReal = files_.canonical(entryFile);
     const std::string entryName = dottedNameOf(entryFile, p.root, files_);
     addModule(p, entryFile, entryReal, entryName);
