@@ -12,6 +12,7 @@ add_library(hanim_core STATIC
   quaternion.cpp
   rules.cpp
   skeleton.cpp
+  tool_process.cpp
   transform.cpp
   xml_document.cpp
 )

@@ -7,11 +7,11 @@
 // start. A joint's angular velocity between frames k and k+1 is the rotation vector of
 // q(k+1) * q(k)^-1 (local rotation) divided by the frame time, in deg/s; a "jump" is the length of
 // the difference of two consecutive velocities (deg/s). Without blending, the same window is
-// sampled from a player with transitions off, where the pose gap shows as one frame of
+// sampled from a blender with transitions off, where the pose gap shows as one frame of
 // (gap / frame time) velocity: that is the jerk a viewer sees.
 #pragma once
 
-#include "pha/player.h"
+#include "pha/blender.h"
 
 #include <string>
 #include <vector>
@@ -19,15 +19,15 @@
 namespace hanim::pha {
 
 struct JointTransitionFigures {
-  int bone = -1;
-  std::string joint;
-  double gapDeg = 0.0;       ///< angle between the first clip's last and the second's first pose
+  int bone = -1;             ///< index into the model skeleton's bones
+  std::string joint;         ///< that bone's name
+  double gapDeg = 0.0;       ///< angle between the first clip's last and the second's first pose, degrees [0, 180]
   double jumpWith = 0.0;     ///< largest angular-velocity jump in the window, blended, deg/s
   double jumpWithout = 0.0;  ///< the same with no transition, deg/s
 };
 
 struct TransitionAnalysis {
-  TransitionInfo info;                         ///< where, how long, origin (pha/player.h)
+  TransitionInfo info;                         ///< where, how long, origin (pha/blender.h)
   std::string fromClip, toClip;                ///< qualified clip names ("" for a parallel's hold)
   double gapMeanDeg = 0.0;                     ///< mean pose gap over the paired bones (R7.3's delta), degrees
   double gapMaxDeg = 0.0;                      ///< largest pose gap, degrees
@@ -39,18 +39,18 @@ struct TransitionAnalysis {
 };
 
 struct ProgramAnalysis {
-  double seconds = 0.0;          ///< program length
-  double fps = 0.0;              ///< sampling rate used
+  double seconds = 0.0;          ///< program length, seconds
+  double fps = 0.0;              ///< sampling rate used, frames per second
   double maxAngularSpeed = 0.0;  ///< deg/s, over all joints and frames (blended)
-  std::string maxSpeedJoint;
-  double maxSpeedTime = 0.0;     ///< seconds
-  double maxFrameTurnDeg = 0.0;  ///< largest rotation of any joint between two consecutive frames
+  std::string maxSpeedJoint;     ///< the joint of maxAngularSpeed ("" when nothing turns)
+  double maxSpeedTime = 0.0;     ///< program time of maxAngularSpeed, seconds
+  double maxFrameTurnDeg = 0.0;  ///< largest rotation of any joint between two consecutive frames, degrees
   double rootPathLength = 0.0;   ///< metres travelled by the root bone (model space, 3D polyline)
-  std::vector<TransitionAnalysis> transitions;
+  std::vector<TransitionAnalysis> transitions;  ///< one per Blender::transitions() entry, same order
 };
 
-/// Analyses a program on `skeleton` (the model). `fps` > 0 (default 120). Throws as Player does.
-ProgramAnalysis analyzeProgram(const Timeline& timeline, const Skeleton& skeleton, const PlayerSettings& settings,
+/// Analyses a program on `skeleton` (the model). `fps` > 0 (default 120). Throws as Blender does.
+ProgramAnalysis analyzeProgram(const Timeline& timeline, const Skeleton& skeleton, const BlendSettings& settings,
                                double fps = 120.0);
 
 /// The JSON text of an analysis (docs/blending.md describes the fields), with a trailing newline.

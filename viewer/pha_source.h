@@ -1,9 +1,9 @@
 // AnimationSource for a PHA program: the pha library's loader and linker make the Timeline, its
-// Player blends it on the figure's skeleton (R11.1: clips attached by bone name).
+// Blender blends it on the figure's skeleton (R11.1: clips attached by bone name).
 // Available when the pha library is part of the build (HANIM_VIEWER_HAS_PHA).
 #pragma once
 
-#if __has_include("pha/player.h") && __has_include("pha/linker.h")
+#if __has_include("pha/blender.h") && __has_include("pha/linker.h")
 #define HANIM_VIEWER_HAS_PHA 1
 #endif
 
@@ -21,9 +21,10 @@ struct PhaProgramSpec {
   std::string procedure = "main";  ///< entry procedure (R4.7)
 };
 
-/// Loads and links `spec` and binds it to `skeleton` with `settings`. Throws SourceError (every
-/// diagnostic) when loading or linking fails, or std::runtime_error when the viewer was built
-/// without the pha library.
+/// Loads and links `spec` and binds it to `skeleton` with `settings`. `.x3d` clip files are
+/// converted by running x3d2ogre (viewer/x3d_clip_tool.h; its diagnostics go to stderr). Throws
+/// SourceError (every diagnostic) when loading or linking fails, or std::runtime_error when the
+/// viewer was built without the pha library.
 std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton& skeleton,
                                                const PlaySettings& settings);
 

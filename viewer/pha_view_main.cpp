@@ -1,6 +1,7 @@
 // pha-view: plays PHA programs (or one clip) on converted humanoids; see docs/viewer.md.
 #include "core/atomic_file.h"
 #include "core/ogre_xml.h"
+#include "core/tool_process.h"
 #include "viewer/clip_resolver.h"
 #include "viewer/frame_bench.h"
 #include "viewer/headless_display.h"
@@ -16,8 +17,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-
-#include <unistd.h>
+#include <optional>
 
 namespace fs = std::filesystem;
 using namespace hanim;
@@ -31,20 +31,35 @@ void printDiagnostics(const Diagnostics& d) {
   for (const Diagnostic& x : d.items) std::cerr << x.format() << "\n";
 }
 
-bool onPath(const char* program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::string p = path;
-  size_t b = 0;
-  while (b <= p.size()) {
-    size_t e = p.find(':', b);
-    if (e == std::string::npos) e = p.size();
-    const fs::path f = fs::path(p.substr(b, e - b)) / program;
-    std::error_code ec;
-    if (fs::is_regular_file(f, ec) && ::access(f.c_str(), X_OK) == 0) return true;
-    b = e + 1;
+/// DIR/animation.mp4 from the frames DIR/frame_%05d.png, by ffmpeg when it is on PATH (a note
+/// otherwise). Written to a temporary name first, then renamed.
+int encodeVideo(const CommandLine& cli) {
+  const std::string mp4 = (fs::path(cli.framesDir) / "animation.mp4").string();
+  if (findOnPath("ffmpeg").empty()) {
+    std::cout << "note: ffmpeg is not installed, so no " << mp4
+              << " was made (install ffmpeg, or encode the PNG frames with any tool)\n";
+    return 0;
   }
-  return false;
+  std::error_code ec;
+  if (fs::exists(mp4, ec) && !cli.force) {
+    std::cerr << mp4 << ": error: exists (use --force to replace it)\n";
+    return 1;
+  }
+  const std::string tmp = (fs::path(cli.framesDir) / ".animation.tmp.mp4").string();
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%g", cli.fps);
+  const ProcessResult r =
+      runProcess("ffmpeg", {"-loglevel", "error", "-y", "-framerate", fps, "-i", cli.framesDir + "/frame_%05d.png",
+                            "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", tmp});
+  std::cerr << r.err;
+  if (!r.succeeded()) {
+    fs::remove(tmp, ec);
+    std::cerr << mp4 << ": error: ffmpeg failed" << (r.started ? "" : ": " + r.error) << "\n";
+    return 1;
+  }
+  fs::rename(tmp, mp4, ec);
+  std::cout << "wrote " << mp4 << "\n";
+  return 0;
 }
 
 int writeFrames(Viewer& v, const CommandLine& cli) {
@@ -66,33 +81,13 @@ int writeFrames(Viewer& v, const CommandLine& cli) {
   out.commit();
   std::cout << "wrote " << n << " frames (" << from << " s to " << to << " s at " << cli.fps << " fps) to "
             << cli.framesDir << "\n";
-  const std::string mp4 = (fs::path(cli.framesDir) / "animation.mp4").string();
-  if (!onPath("ffmpeg")) {
-    std::cout << "note: ffmpeg is not installed, so no " << mp4
-              << " was made (install ffmpeg, or encode the PNG frames with any tool)\n";
-    return 0;
-  }
-  if (fs::exists(mp4, ec) && !cli.force) {
-    std::cerr << mp4 << ": error: exists (use --force to replace it)\n";
-    return 1;
-  }
-  const std::string tmp = (fs::path(cli.framesDir) / ".animation.tmp.mp4").string();
-  char fps[32];
-  std::snprintf(fps, sizeof fps, "%g", cli.fps);
-  const std::string cmd = std::string("ffmpeg -loglevel error -y -framerate ") + fps + " -i '" + cli.framesDir +
-                          "/frame_%05d.png' -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '" + tmp + "'";
-  if (std::system(cmd.c_str()) != 0) {
-    fs::remove(tmp, ec);
-    std::cerr << mp4 << ": error: ffmpeg failed\n";
-    return 1;
-  }
-  fs::rename(tmp, mp4, ec);
-  std::cout << "wrote " << mp4 << "\n";
-  return 0;
+  return encodeVideo(cli);
 }
 
-int run(int argc, char** argv) {
-  CommandLine cli;
+// The passes of a run, in order. A pass that ends the run returns its exit status.
+
+/// 1. The command line; --help and --version end here.
+std::optional<int> parseArguments(int argc, char** argv, CommandLine& cli) {
   try {
     cli = parseCommandLine(argc, argv);
   } catch (const UsageError& e) {
@@ -107,7 +102,11 @@ int run(int argc, char** argv) {
     std::cout << "pha-view " << kVersion << "\n";
     return 0;
   }
-  Diagnostics report;
+  return std::nullopt;
+}
+
+/// 2. The configuration file under the options, and the inputs it names checked.
+std::optional<int> resolveSettings(const CommandLine& cli, Diagnostics& report, ViewSettings& settings) {
   std::optional<ConfigFile> config;
   if (!cli.config.empty()) {
     std::error_code ec;
@@ -117,7 +116,6 @@ int run(int argc, char** argv) {
     }
     config = readConfigFile(cli.config, report);
   }
-  ViewSettings settings;
   try {
     settings = mergeSettings(cli, config ? &*config : nullptr);
   } catch (const UsageError& e) {
@@ -133,7 +131,11 @@ int run(int argc, char** argv) {
     std::cerr << "pha-view: no model: give --model M.mesh.xml (or `model` in pha.config.xml)\n";
     return 2;
   }
+  return std::nullopt;
+}
 
+/// 3. An X display: a private Xvfb for off-screen work when DISPLAY is unset.
+std::optional<int> prepareDisplay(const CommandLine& cli) {
   const bool headless = cli.offscreen || cli.bench;
   if (const std::string why = headless ? ensureDisplay() : std::string(); !why.empty()) {
     std::cerr << "pha-view: " << why << "\n";
@@ -144,43 +146,45 @@ int run(int argc, char** argv) {
                  "xvfb-run -a\n";
     return 2;
   }
+  return std::nullopt;
+}
 
+/// 4. The window (or off-screen picture) and how figures are skinned and lit.
+ViewerOptions viewerOptions(const CommandLine& cli) {
   ViewerOptions vo;
-  vo.offscreen = headless;
+  vo.offscreen = cli.offscreen || cli.bench;
   vo.width = cli.bench && !cli.sizeGiven ? 800 : cli.width;
   vo.height = cli.bench && !cli.sizeGiven ? 600 : cli.height;
   vo.skinning = cli.skinning;
   vo.shading = cli.shading;
-  Viewer viewer(vo);
+  return vo;
+}
 
+/// The built-in ~20k-vertex mannequin as a model (its material script read from memory).
+ViewerModel mannequinModel() {
+  Mannequin q = makeMannequin();
+  ViewerModel vm;
+  vm.meshFile = "(built-in mannequin)";
+  vm.mesh = q.mesh;
+  vm.skeleton.skeleton = q.skeleton;
+  vm.skeleton.clips = q.clips;
+  Diagnostics ignore;
+  vm.materials.addScript(q.materialScript, "(built-in mannequin).material", "", ignore);
+  return vm;
+}
+
+/// 5. The models; --bench shows three humanoids: the given models repeated, or the mannequin.
+std::vector<ViewerModel> loadModels(const ViewSettings& settings, const CommandLine& cli, Diagnostics& report) {
   std::vector<ViewerModel> models;
   for (const std::string& m : settings.models) models.push_back(loadModel(m, settings.resourceDirs, report));
-  if (cli.bench) {
-    // three humanoids: the given models repeated, or the built-in ~20k-vertex mannequin
-    std::vector<ViewerModel> three;
-    for (int i = 0; i < 3; ++i) {
-      if (!models.empty()) {
-        three.push_back(models[size_t(i) % models.size()]);
-        continue;
-      }
-      Mannequin q = makeMannequin();
-      ViewerModel vm;
-      vm.meshFile = "(built-in mannequin)";
-      vm.mesh = q.mesh;
-      vm.skeleton.skeleton = q.skeleton;
-      vm.skeleton.clips = q.clips;
-      Diagnostics ignore;
-      const std::string tmp = (fs::temp_directory_path() / "pha-view-mannequin.material").string();
-      writeFileAtomic(tmp, q.materialScript, true);
-      vm.materials.loadScript(tmp, ignore);
-      fs::remove(tmp);
-      three.push_back(vm);
-    }
-    models = three;
-  }
-  for (ViewerModel& m : models) viewer.addFigure(std::make_unique<Figure>(std::move(m), settings.material, report));
-  for (const std::string& n : viewer.notes()) report.note("", 0, 0, n);
+  if (!cli.bench) return models;
+  std::vector<ViewerModel> three;
+  for (size_t i = 0; i < 3; ++i) three.push_back(models.empty() ? mannequinModel() : models[i % models.size()]);
+  return three;
+}
 
+/// 6. What every figure plays: --clip, else the program, else its model's first animation.
+void chooseSources(Viewer& viewer, const CommandLine& cli, const ViewSettings& settings, Diagnostics& report) {
   const std::string clip = cli.clip;
   const std::string program = settings.program, root = settings.root, procedure = cli.procedure;
   viewer.setSettings(settings.play);
@@ -203,13 +207,18 @@ int run(int argc, char** argv) {
     report.note("", 0, 0,
                 "no program or --clip given: playing the model's first animation '" +
                     viewer.figure(0).source()->info(0).clip + "'");
-  printDiagnostics(report);
+}
 
+/// 7. Speed, play range, the start, and the camera on the figures.
+void startClock(Viewer& viewer, const CommandLine& cli) {
   viewer.clock().setSpeed(cli.speed);
   if (cli.from || cli.to) viewer.clock().setRange(cli.from.value_or(0.0), cli.to.value_or(viewer.clock().length()));
   viewer.clock().restart();
   viewer.frameCamera();
+}
 
+/// 8. What was asked for: frame-time figures, a picture, a frame sequence, or the window.
+int produceOutput(Viewer& viewer, const CommandLine& cli) {
   if (cli.bench) {
     const BenchStats st = runBench(viewer, cli.benchFrames);
     std::cout << formatBench(st, viewer);
@@ -228,6 +237,23 @@ int run(int argc, char** argv) {
   }
   viewer.run();
   return 0;
+}
+
+int run(int argc, char** argv) {
+  CommandLine cli;
+  if (const auto done = parseArguments(argc, argv, cli)) return *done;
+  Diagnostics report;
+  ViewSettings settings;
+  if (const auto done = resolveSettings(cli, report, settings)) return *done;
+  if (const auto done = prepareDisplay(cli)) return *done;
+  Viewer viewer(viewerOptions(cli));
+  for (ViewerModel& m : loadModels(settings, cli, report))
+    viewer.addFigure(std::make_unique<Figure>(std::move(m), settings.material, report));
+  for (const std::string& n : viewer.notes()) report.note("", 0, 0, n);
+  chooseSources(viewer, cli, settings, report);
+  printDiagnostics(report);
+  startClock(viewer, cli);
+  return produceOutput(viewer, cli);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The fuzz harnesses (issue 9): one function per input format, run on arbitrary bytes. Each is
+// The fuzz harnesses: one function per input format, run on arbitrary bytes. Each is
 // called by its libFuzzer target (tests/fuzz/<name>_fuzz.cpp, built with HANIM_FUZZ=ON) and, in the
 // normal test suite, on every input kept under tests/fuzz-regressions/<name>/ and every committed
 // seed (tests/fuzz/replay_test.cpp). A harness returns normally for every input: diagnostics and
@@ -17,7 +17,7 @@ namespace hanim::fuzz {
 void ogreXml(std::string_view bytes);
 /// The PHA parser (pha-spec §4) and the D4.8 number grammars.
 void phaParser(std::string_view bytes);
-/// Loader + linker + player on an in-memory ROOT (see phaBundle below).
+/// Loader + linker + blender on an in-memory ROOT (see phaBundle below).
 void phaLink(std::string_view bytes);
 /// x3d2ogre's whole conversion, stylesheets included, into memory.
 void x3dConvert(std::string_view bytes);
