@@ -81,7 +81,7 @@ TEST(X3dClipTool, AFileTheToolRejectsIsAnInputErrorWithTheToolsDiagnostic) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.diagnostic.file, bad);
-    EXPECT_EQ(e.diagnostic.rule, "hanim.nohumanoid");
+    EXPECT_EQ(e.diagnostic.rule, "humanoid.missing");
     EXPECT_EQ(e.diagnostic.severity, Severity::Error);
     EXPECT_EQ(std::string(e.what()), e.diagnostic.message);
     EXPECT_EQ(e.diagnostic.message.rfind("no humanoid in this file", 0), 0u) << e.diagnostic.message;
