@@ -1,15 +1,15 @@
 #include "core/atomic_file.h"
 
-#include <algorithm>
-#include <cerrno>
-#include <cstdlib>
-#include <cstdio>
-#include <cstring>
 #include <fcntl.h>
-#include <fstream>
-#include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
 
 namespace hanim {
 
@@ -102,7 +102,8 @@ void OutputSet::add(const std::string& path, std::string_view content) {
 
 void OutputSet::commit() {
   for (size_t i = 0; i < temps_.size(); ++i) {
-    if (!overwrite_ && exists(finals_[i])) throw std::runtime_error(finals_[i] + ": output exists (use --force to replace it)");
+    if (!overwrite_ && exists(finals_[i]))
+      throw std::runtime_error(finals_[i] + ": output exists (use --force to replace it)");
   }
   for (size_t i = 0; i < temps_.size(); ++i) {
     if (std::rename(temps_[i].c_str(), finals_[i].c_str()) != 0)

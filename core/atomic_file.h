@@ -16,7 +16,7 @@ void writeFileAtomic(const std::string& path, std::string_view content, bool ove
 /// renames them all into place. If anything fails before commit() (or the object is destroyed
 /// without commit()), the temporaries are removed and no destination is touched.
 class OutputSet {
-public:
+ public:
   explicit OutputSet(bool overwrite) : overwrite_(overwrite) {}
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
@@ -29,7 +29,7 @@ public:
   void commit();
   const std::vector<std::string>& paths() const { return finals_; }
 
-private:
+ private:
   bool overwrite_;
   std::vector<std::string> temps_, finals_;
   bool committed_ = false;

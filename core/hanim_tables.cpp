@@ -49,11 +49,13 @@ const std::unordered_map<std::string, Alias>& aliasMap() {
       r.emplace(s + "calcaneuscuboid", Alias{s + "calcaneocuboid", AliasKind::Spelling});
       r.emplace(s + "talocalcaneal", Alias{s + "talocalcaneonavicular", AliasKind::Spelling});
       r.emplace(s + "cuneonavicular", Alias{s + "cuneonavicular_2", AliasKind::Spelling});
-      r.emplace(s + "tarsal_proximal_interphalangeal", Alias{s + "tarsal_proximal_interphalangeal_2", AliasKind::Spelling});
+      r.emplace(s + "tarsal_proximal_interphalangeal",
+                Alias{s + "tarsal_proximal_interphalangeal_2", AliasKind::Spelling});
       r.emplace(s + "tarsal_distal_interphalangeal", Alias{s + "tarsal_distal_interphalangeal_2", AliasKind::Spelling});
       r.emplace(s + "carpometacarpal", Alias{s + "carpometacarpal_2", AliasKind::Spelling});
       r.emplace(s + "metacarpophalangeal", Alias{s + "metacarpophalangeal_2", AliasKind::Spelling});
-      r.emplace(s + "carpal_proximal_interphalangeal", Alias{s + "carpal_proximal_interphalangeal_2", AliasKind::Spelling});
+      r.emplace(s + "carpal_proximal_interphalangeal",
+                Alias{s + "carpal_proximal_interphalangeal_2", AliasKind::Spelling});
       r.emplace(s + "carpal_distal_interphalangeal", Alias{s + "carpal_distal_interphalangeal_2", AliasKind::Spelling});
     }
     return r;

@@ -13,14 +13,14 @@
 namespace hanim {
 
 struct JointInfo {
-  const char* name;        ///< H-Anim 2.0 joint name
-  const char* parent;      ///< parent in the full LOA-4 tree ("" for humanoid_root)
-  const char* segment;     ///< segment the joint moves
-  int loaMin;              ///< lowest LOA (0..4) that contains the joint
-  const char* group;       ///< root, pelvis, leg, foot, spine, head, face, arm, hand
-  const char* hanim1Name;  ///< H-Anim 1.x name when different, else ""
-  const char* hanim1Segment;  ///< 1.x segment name when different, else ""
-  const char* parentAtLoa[3];  ///< parent when built to exactly LOA 1, 2, 3 ("" = not in that LOA)
+  const char* name;              ///< H-Anim 2.0 joint name
+  const char* parent;            ///< parent in the full LOA-4 tree ("" for humanoid_root)
+  const char* segment;           ///< segment the joint moves
+  int loaMin;                    ///< lowest LOA (0..4) that contains the joint
+  const char* group;             ///< root, pelvis, leg, foot, spine, head, face, arm, hand
+  const char* hanim1Name;        ///< H-Anim 1.x name when different, else ""
+  const char* hanim1Segment;     ///< 1.x segment name when different, else ""
+  const char* parentAtLoa[3];    ///< parent when built to exactly LOA 1, 2, 3 ("" = not in that LOA)
   const char* loa123FigureName;  ///< unnumbered name in the LOA 1-3 figures (foot ray 2), else ""
   struct {
     glm::dvec3 value;
@@ -29,11 +29,11 @@ struct JointInfo {
 };
 
 struct SiteInfo {
-  const char* name;           ///< feature point name (a Site adds _tip, _view or _pt)
+  const char* name;  ///< feature point name (a Site adds _tip, _view or _pt)
   const char* parentSegment;
   const char* parentJoint;
   int loaMin;
-  const char* aliases;        ///< comma separated (1.x, CAESAR names)
+  const char* aliases;  ///< comma separated (1.x, CAESAR names)
   struct {
     glm::dvec3 value;
     bool present;
@@ -65,10 +65,10 @@ std::optional<std::string> expectedParent(std::string_view joint, int loa);
 
 /// Why a name is an alias.
 enum class AliasKind {
-  Hanim1,         ///< an H-Anim 1.x / 200x joint name (l_ankle, HumanoidRoot, l_index1 ...)
-  Loa123Figure,   ///< an unnumbered foot name of the LOA 1-3 figures (l_metatarsophalangeal ...)
-  DigitOne,       ///< v1N written with a digit one for vlN
-  Spelling,       ///< another spelling listed by X3DUOM/Schematron (l_calcaneuscuboid, SIJ ...)
+  Hanim1,        ///< an H-Anim 1.x / 200x joint name (l_ankle, HumanoidRoot, l_index1 ...)
+  Loa123Figure,  ///< an unnumbered foot name of the LOA 1-3 figures (l_metatarsophalangeal ...)
+  DigitOne,      ///< v1N written with a digit one for vlN
+  Spelling,      ///< another spelling listed by X3DUOM/Schematron (l_calcaneuscuboid, SIJ ...)
 };
 
 struct Alias {

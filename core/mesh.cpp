@@ -6,6 +6,27 @@
 
 namespace hanim {
 
+bool weightsLimited(const std::vector<BoneAssignment>& a, size_t maxPerVertex) {
+  for (size_t i = 0; i < a.size();) {
+    size_t j = i;
+    double sum = 0.0;
+    while (j < a.size() && a[j].vertex == a[i].vertex) {
+      const BoneAssignment& x = a[j];
+      if (!(x.weight > 0.0f)) return false;
+      if (j > i && (a[j - 1].weight < x.weight || (a[j - 1].weight == x.weight && a[j - 1].bone >= x.bone)))
+        return false;
+      for (size_t k = i; k < j; ++k)
+        if (a[k].bone == x.bone) return false;
+      sum += x.weight;
+      ++j;
+    }
+    if (j - i > maxPerVertex || std::fabs(sum - 1.0) > 1e-6) return false;
+    if (j < a.size() && a[j].vertex < a[i].vertex) return false;
+    i = j;
+  }
+  return true;
+}
+
 WeightReport limitWeights(std::vector<BoneAssignment>& a, size_t vertexCount, size_t maxPerVertex) {
   WeightReport rep;
   // merge duplicates and drop non-positive weights
@@ -33,7 +54,8 @@ WeightReport limitWeights(std::vector<BoneAssignment>& a, size_t vertexCount, si
     if (keep > maxPerVertex) {
       ++rep.verticesOverLimit;
       rep.influencesDropped += keep - maxPerVertex;
-      for (size_t k = i + maxPerVertex; k < j; ++k) rep.maxDroppedWeight = std::max(rep.maxDroppedWeight, merged[k].weight);
+      for (size_t k = i + maxPerVertex; k < j; ++k)
+        rep.maxDroppedWeight = std::max(rep.maxDroppedWeight, merged[k].weight);
       keep = maxPerVertex;
     }
     double sum = 0.0;

@@ -16,26 +16,24 @@ struct BoneAssignment {
   uint32_t vertex = 0;  ///< index into the owning geometry
   uint16_t bone = 0;    ///< bone index (OGRE bone id)
   float weight = 0.0f;  ///< in (0, 1]; the weights of one vertex sum to 1 after Mesh::limitWeights
-  bool operator==(const BoneAssignment& o) const {
-    return vertex == o.vertex && bone == o.bone && weight == o.weight;
-  }
+  bool operator==(const BoneAssignment& o) const { return vertex == o.vertex && bone == o.bone && weight == o.weight; }
 };
 
 /// Vertex attributes. Every non-empty array has one entry per position.
 struct Geometry {
-  std::vector<glm::vec3> positions;             ///< metres, model space, bind pose
-  std::vector<glm::vec3> normals;               ///< unit length; empty = none
-  std::vector<std::vector<glm::vec2>> uvs;      ///< 0..8 sets of (u, v); v points down (OGRE/D3D)
-  std::vector<glm::vec4> colours;               ///< diffuse RGBA in [0, 1]; empty = none
+  std::vector<glm::vec3> positions;         ///< metres, model space, bind pose
+  std::vector<glm::vec3> normals;           ///< unit length; empty = none
+  std::vector<std::vector<glm::vec2>> uvs;  ///< 0..8 sets of (u, v); v points down (OGRE/D3D)
+  std::vector<glm::vec4> colours;           ///< diffuse RGBA in [0, 1]; empty = none
   size_t vertexCount() const { return positions.size(); }
 };
 
 /// A part of the mesh drawn with one material.
 struct SubMesh {
-  std::string material;          ///< OGRE material name; unique per submesh in a written mesh
+  std::string material;  ///< OGRE material name; unique per submesh in a written mesh
   bool useSharedVertices = false;
-  Geometry geometry;             ///< used when !useSharedVertices
-  std::vector<uint32_t> indices; ///< triangle list, 3 per triangle
+  Geometry geometry;                        ///< used when !useSharedVertices
+  std::vector<uint32_t> indices;            ///< triangle list, 3 per triangle
   std::vector<BoneAssignment> assignments;  ///< for `geometry` (when !useSharedVertices)
 };
 
@@ -50,8 +48,8 @@ struct Mesh {
 
 /// Report of limitWeights().
 struct WeightReport {
-  size_t verticesOverLimit = 0;   ///< vertices that had more than `maxPerVertex` influences
-  size_t influencesDropped = 0;   ///< influences removed (lowest first)
+  size_t verticesOverLimit = 0;  ///< vertices that had more than `maxPerVertex` influences
+  size_t influencesDropped = 0;  ///< influences removed (lowest first)
   size_t verticesRenormalised = 0;
   size_t verticesUnweighted = 0;  ///< vertices with no influence at all (left as they are)
   float maxDroppedWeight = 0.0f;  ///< largest weight removed, before renormalisation
@@ -61,6 +59,11 @@ struct WeightReport {
 /// bone index), drops non-positive weights, merges duplicate (vertex, bone) pairs, and renormalises
 /// each vertex's weights to sum 1. Assignments come out sorted by (vertex, weight descending, bone).
 WeightReport limitWeights(std::vector<BoneAssignment>& assignments, size_t vertexCount, size_t maxPerVertex = 4);
+
+/// True when limitWeights(assignments, ..., maxPerVertex) would leave `assignments` as they are:
+/// sorted as it sorts them, at most `maxPerVertex` positive weights per vertex, no bone twice on a
+/// vertex, each vertex's weights summing to 1 within 1e-6.
+bool weightsLimited(const std::vector<BoneAssignment>& assignments, size_t maxPerVertex = 4);
 
 /// Skinned geometry: positions and normals of one Geometry after skinning.
 struct SkinnedVertices {

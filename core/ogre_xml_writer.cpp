@@ -128,7 +128,7 @@ std::string writeSkeletonXml(const Skeleton& skeleton, const std::vector<Clip>& 
   Out o;
   size_t estimate = 4096 + skeleton.bones.size() * 256;
   for (const Clip& c : clips)
-    for (const Track& t : c.tracks) estimate += 64 + t.keys.size() * 330;
+    for (const Track& t : c.tracks) estimate += 96 + (t.keys.size() + 2) * 420;
   o.s.reserve(estimate);
   o << kXmlDeclaration << "<skeleton blendmode=\"" << (cumulative ? "cumulative" : "average") << "\">\n  <bones>\n";
   for (size_t i = 0; i < skeleton.bones.size(); ++i) {
@@ -237,22 +237,28 @@ void writeGeometry(Out& o, const Geometry& g, const char* element, const std::st
   o << in << "  </vertexbuffer>\n" << in << "</" << element << ">\n";
 }
 
-void writeAssignments(Out& o, std::vector<BoneAssignment> a, size_t vertexCount, size_t boneCount,
+void writeAssignments(Out& o, const std::vector<BoneAssignment>& given, size_t vertexCount, size_t boneCount,
                       const std::string& what, const char* indent, Diagnostics* report) {
-  for (const BoneAssignment& x : a) {
+  for (const BoneAssignment& x : given) {
     if (x.vertex >= vertexCount)
       throw std::invalid_argument(what + ": bone assignment for vertex " + std::to_string(x.vertex) + " out of range");
     if (boneCount && x.bone >= boneCount)
       throw std::invalid_argument(what + ": bone index " + std::to_string(x.bone) + " out of range");
     if (!std::isfinite(x.weight)) throw std::invalid_argument(what + ": a bone weight is NaN or infinite");
   }
-  const WeightReport r = limitWeights(a, vertexCount, 4);
-  if (report && r.verticesOverLimit)
-    report->warning("", 0, 0,
-                    what + ": " + std::to_string(r.verticesOverLimit) + " vertices had more than 4 bone weights; " +
-                        std::to_string(r.influencesDropped) + " lowest dropped (largest " +
-                        formatFloat(r.maxDroppedWeight) + ") and the rest renormalised",
-                    "ogre.weights");
+  // Assignments limited already (the converter's) are written as they are, without a copy.
+  std::vector<BoneAssignment> limited;
+  if (!weightsLimited(given, 4)) {
+    limited = given;
+    const WeightReport r = limitWeights(limited, vertexCount, 4);
+    if (report && r.verticesOverLimit)
+      report->warning("", 0, 0,
+                      what + ": " + std::to_string(r.verticesOverLimit) + " vertices had more than 4 bone weights; " +
+                          std::to_string(r.influencesDropped) + " lowest dropped (largest " +
+                          formatFloat(r.maxDroppedWeight) + ") and the rest renormalised",
+                      "ogre.weights");
+  }
+  const std::vector<BoneAssignment>& a = limited.empty() ? given : limited;
   if (a.empty()) return;
   o << indent << "<boneassignments>\n";
   for (const BoneAssignment& x : a) {
@@ -268,8 +274,15 @@ void writeAssignments(Out& o, std::vector<BoneAssignment> a, size_t vertexCount,
 
 std::string writeMeshXml(const Mesh& mesh, size_t boneCount, Diagnostics* report) {
   Out o;
-  size_t estimate = 4096 + mesh.shared.vertexCount() * 200;
-  for (const SubMesh& s : mesh.submeshes) estimate += s.geometry.vertexCount() * 200 + s.indices.size() * 12;
+  // One allocation for the whole text (upper bounds per element with the longest numbers): growing
+  // a string of megabytes copies it and touches fresh pages each time.
+  const auto geometryBytes = [](const Geometry& g) {
+    return g.vertexCount() *
+           (70 + 60 + (g.normals.empty() ? 0 : 60) + (g.colours.empty() ? 0 : 80) + 50 * g.uvs.size());
+  };
+  size_t estimate = 4096 + geometryBytes(mesh.shared) + mesh.sharedAssignments.size() * 90;
+  for (const SubMesh& s : mesh.submeshes)
+    estimate += 512 + geometryBytes(s.geometry) + s.indices.size() / 3 * 60 + s.assignments.size() * 90;
   o.s.reserve(estimate);
   o << kXmlDeclaration << "<mesh>\n";
   if (mesh.shared.vertexCount() > 0) writeGeometry(o, mesh.shared, "sharedgeometry", "shared geometry", "  ");

@@ -51,9 +51,7 @@ double angleBetween(const glm::dquat& a, const glm::dquat& b) {
   return 2.0 * std::atan2(s, std::fabs(d.w));
 }
 
-float angleBetween(const glm::quat& a, const glm::quat& b) {
-  return float(angleBetween(glm::dquat(a), glm::dquat(b)));
-}
+float angleBetween(const glm::quat& a, const glm::quat& b) { return float(angleBetween(glm::dquat(a), glm::dquat(b))); }
 
 int makeHemisphereContinuous(std::vector<glm::quat>& keys) {
   int flipped = 0;

@@ -20,7 +20,7 @@ struct Bone {
 /// Bones indexed 0..N-1 (the index is the OGRE bone id / handle). Parents may come after their
 /// children in the list; order() gives an order in which every parent precedes its children.
 class Skeleton {
-public:
+ public:
   std::vector<Bone> bones;
 
   /// Index of the bone named `name`, or -1.

@@ -9,10 +9,10 @@ namespace hanim {
 
 /// Translation, rotation and scale of a node relative to its parent.
 struct Transform {
-  glm::vec3 translation{0.0f};              ///< metres, in the parent's frame
+  glm::vec3 translation{0.0f};                 ///< metres, in the parent's frame
   glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  ///< unit quaternion (w, x, y, z)
-  glm::vec3 scale{1.0f};                    ///< per-axis factor; 1 = none. Non-uniform scale under
-                                            ///< rotated parents is composed as OGRE does (no shear)
+  glm::vec3 scale{1.0f};                       ///< per-axis factor; 1 = none. Non-uniform scale under
+                                               ///< rotated parents is composed as OGRE does (no shear)
   bool operator==(const Transform& o) const {
     return translation == o.translation && rotation == o.rotation && scale == o.scale;
   }

@@ -130,10 +130,17 @@ XmlDocument XmlDocument::parseMemory(std::string_view text, const std::string& n
   if (text.size() > limits.maxFileBytes)
     throw InputError(name, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes",
                      "limit");
+  return parseText(std::string(text), name, limits);
+}
+
+XmlDocument XmlDocument::parseText(std::string text, const std::string& name, const XmlLimits& limits) {
+  if (text.size() > limits.maxFileBytes)
+    throw InputError(name, 0, 0, "file is larger than the limit of " + std::to_string(limits.maxFileBytes) + " bytes",
+                     "limit");
   if (text.size() > size_t(INT32_MAX)) throw InputError(name, 0, 0, "file is too large for the XML parser", "limit");
   XmlDocument d;
   d.name_ = name;
-  d.text_.assign(text.data(), text.size());
+  d.text_ = std::move(text);
   ErrorCapture cap;
   xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
   if (!ctxt) throw InputError(name, 0, 0, "out of memory creating the XML parser", "io");
@@ -183,7 +190,8 @@ XmlDocument XmlDocument::parseMemory(std::string_view text, const std::string& n
 
 std::string readInputFile(const std::string& path, uint64_t maxBytes) {
   struct stat st {};
-  if (stat(path.c_str(), &st) != 0) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
+  if (stat(path.c_str(), &st) != 0)
+    throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(errno), "io");
   if (!S_ISREG(st.st_mode)) throw InputError(path, 0, 0, "not a regular file", "io");
   const std::string tooLarge = "file is larger than the limit of " + std::to_string(maxBytes) + " bytes";
   if (uint64_t(st.st_size) > maxBytes) throw InputError(path, 0, 0, tooLarge, "limit");
@@ -196,7 +204,7 @@ std::string readInputFile(const std::string& path, uint64_t maxBytes) {
 }
 
 XmlDocument XmlDocument::parseFile(const std::string& path, const XmlLimits& limits) {
-  return parseMemory(readInputFile(path, limits.maxFileBytes), path, limits);
+  return parseText(readInputFile(path, limits.maxFileBytes), path, limits);
 }
 
 int XmlDocument::columnOf(const xmlNode* n) const {

@@ -64,6 +64,8 @@ class XmlDocument {
   int columnOf(const xmlNode* n) const;
 
  private:
+  /// parseMemory's work on text it owns (parseFile's buffer is moved in, not copied).
+  static XmlDocument parseText(std::string text, const std::string& name, const XmlLimits& limits);
   xmlDoc* doc_ = nullptr;
   std::string name_;
   std::string text_;

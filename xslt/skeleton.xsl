@@ -14,8 +14,8 @@
     - which clips: every clip of the humanoid, in document order; names: the TimeSensor's DEF, or
       the HAnimMotion's name, else its DEF, else clipN (N = its position among the humanoid's
       clips, from 1); a repeated name gets _2, _3, ... [clip.duplicate].
-  The numbers are C++ (docs/x3d2ogre.md): each bone's bind pose comes from h:bind-position,
-  h:bind-rotation and h:bind-scale, and an animation's tracks are written by the converter for
+  The numbers are C++ (docs/x3d2ogre.md): each bone's bind pose comes from h:bind-pose, and an
+  animation's tracks are written by the converter for
   every bone its clip moves, in place of <h:tracks clip="C"/>. What this stylesheet writes is read
   back and checked, then the OGRE skeleton is written by the converter (converters/x3d2ogre/
   skeleton_output.h): anything OGRE's skeleton does not have, or numbers other than the
@@ -29,9 +29,8 @@
 <xsl:stylesheet version="1.0"
     xmlns:xsl="http://www.w3.org/1999/XSL/Transform"
     xmlns:h="urn:hanim:x3d2ogre"
-    xmlns:str="http://exslt.org/strings"
     xmlns:exsl="http://exslt.org/common"
-    exclude-result-prefixes="str exsl">
+    exclude-result-prefixes="exsl">
   <xsl:output method="xml" indent="yes" encoding="UTF-8"/>
   <xsl:param name="name" select="''"/>
   <xsl:param name="keep-names" select="'false'"/>
@@ -43,27 +42,19 @@
   <xsl:variable name="base-names">
     <xsl:for-each select="$humanoid//HAnimJoint">
       <xsl:sort select="@h:index" data-type="number"/>
-      <xsl:variable name="base">
-        <xsl:choose>
-          <xsl:when test="string(@name) = '' and string(@DEF) != ''"><xsl:value-of select="@DEF"/></xsl:when>
-          <xsl:when test="string(@name) = ''"><xsl:value-of select="concat('joint_', @h:index)"/></xsl:when>
-          <xsl:when test="$keep-names != 'true' and @h:standard and @h:standard != @name">
-            <xsl:value-of select="@h:standard"/>
-          </xsl:when>
-          <xsl:otherwise><xsl:value-of select="@name"/></xsl:otherwise>
-        </xsl:choose>
-      </xsl:variable>
-      <j index="{@h:index}" ref="{@h:ref}" def="{@DEF}" base="{$base}">
+      <j index="{@h:index}" ref="{@h:ref}" def="{@DEF}" name="{@name}">
         <xsl:if test="parent::HAnimJoint"><xsl:attribute name="parent"><xsl:value-of select="../@h:index"/></xsl:attribute></xsl:if>
+        <xsl:attribute name="base">
+          <xsl:choose>
+            <xsl:when test="string(@name) = '' and string(@DEF) != ''"><xsl:value-of select="@DEF"/></xsl:when>
+            <xsl:when test="string(@name) = ''"><xsl:value-of select="concat('joint_', @h:index)"/></xsl:when>
+            <xsl:when test="$keep-names != 'true' and @h:standard and @h:standard != @name">
+              <xsl:value-of select="@h:standard"/>
+            </xsl:when>
+            <xsl:otherwise><xsl:value-of select="@name"/></xsl:otherwise>
+          </xsl:choose>
+        </xsl:attribute>
       </j>
-      <xsl:choose>
-        <xsl:when test="string(@name) = ''">
-          <h:diagnostic severity="warning" rule="name.missing" ref="{@h:ref}" node="{@DEF}">joint without a name; its bone is named '<xsl:value-of select="$base"/>'</h:diagnostic>
-        </xsl:when>
-        <xsl:when test="$base != @name">
-          <h:diagnostic severity="note" rule="name.alias" ref="{@h:ref}" suggestion="{$base}">joint '<xsl:value-of select="@name"/>' is an H-Anim 1.x/alias name; its bone is named '<xsl:value-of select="$base"/>'</h:diagnostic>
-        </xsl:when>
-      </xsl:choose>
     </xsl:for-each>
   </xsl:variable>
   <xsl:key name="by-base" match="j" use="@base"/>
@@ -72,26 +63,41 @@
   <!-- The final names: the n-th joint of one base name is base_n (n >= 2). -->
   <xsl:variable name="bone-list">
     <xsl:for-each select="exsl:node-set($base-names)/j">
-      <xsl:variable name="n">
-        <xsl:choose>
-          <xsl:when test="count(key('by-base', @base)) = 1">1</xsl:when>
-          <xsl:otherwise><xsl:value-of select="count(preceding-sibling::j[@base = current()/@base]) + 1"/></xsl:otherwise>
-        </xsl:choose>
-      </xsl:variable>
-      <xsl:variable name="final">
-        <xsl:choose>
-          <xsl:when test="$n = 1"><xsl:value-of select="@base"/></xsl:when>
-          <xsl:otherwise><xsl:value-of select="concat(@base, '_', $n)"/></xsl:otherwise>
-        </xsl:choose>
-      </xsl:variable>
-      <b index="{@index}" name="{$final}">
-        <xsl:copy-of select="@parent"/>
-      </b>
-      <xsl:if test="$n != 1">
-        <h:diagnostic severity="warning" rule="name.duplicate" ref="{@ref}" node="{@def}">a second joint is named '<xsl:value-of select="@base"/>'; its bone is named '<xsl:value-of select="$final"/>'</h:diagnostic>
-      </xsl:if>
+      <xsl:choose>
+        <xsl:when test="count(key('by-base', @base)) = 1">
+          <xsl:call-template name="bone-name"><xsl:with-param name="n" select="1"/></xsl:call-template>
+        </xsl:when>
+        <xsl:otherwise>
+          <xsl:call-template name="bone-name">
+            <xsl:with-param name="n" select="count(preceding-sibling::j[@base = current()/@base]) + 1"/>
+          </xsl:call-template>
+        </xsl:otherwise>
+      </xsl:choose>
     </xsl:for-each>
   </xsl:variable>
+
+  <!-- One <b index name [parent]/> for joint j (the context), and what its name says. -->
+  <xsl:template name="bone-name">
+    <xsl:param name="n"/>
+    <b index="{@index}">
+      <xsl:copy-of select="@parent"/>
+      <xsl:attribute name="name">
+        <xsl:value-of select="@base"/>
+        <xsl:if test="$n != 1"><xsl:value-of select="concat('_', $n)"/></xsl:if>
+      </xsl:attribute>
+    </b>
+    <xsl:choose>
+      <xsl:when test="@name = ''">
+        <h:diagnostic severity="warning" rule="name.missing" ref="{@ref}" node="{@def}">joint without a name; its bone is named '<xsl:value-of select="@base"/>'</h:diagnostic>
+      </xsl:when>
+      <xsl:when test="@base != @name">
+        <h:diagnostic severity="note" rule="name.alias" ref="{@ref}" suggestion="{@base}">joint '<xsl:value-of select="@name"/>' is an H-Anim 1.x/alias name; its bone is named '<xsl:value-of select="@base"/>'</h:diagnostic>
+      </xsl:when>
+    </xsl:choose>
+    <xsl:if test="$n != 1">
+      <h:diagnostic severity="warning" rule="name.duplicate" ref="{@ref}" node="{@def}">a second joint is named '<xsl:value-of select="@base"/>'; its bone is named '<xsl:value-of select="concat(@base, '_', $n)"/>'</h:diagnostic>
+    </xsl:if>
+  </xsl:template>
   <xsl:variable name="bones" select="exsl:node-set($bone-list)/b"/>
 
   <xsl:template match="/">
@@ -99,18 +105,16 @@
       <xsl:for-each select="/X3D/Scene/HAnimHumanoid[position() &gt; 1]">
         <h:diagnostic severity="warning" rule="hanim.multiple" ref="{@h:ref}">only the first humanoid of a file is converted; '<xsl:value-of select="@name"/>' is skipped</h:diagnostic>
       </xsl:for-each>
-      <xsl:copy-of select="exsl:node-set($base-names)/h:diagnostic | exsl:node-set($bone-list)/h:diagnostic"/>
+      <xsl:copy-of select="exsl:node-set($bone-list)/h:diagnostic"/>
       <bones>
         <xsl:for-each select="$bones">
-          <xsl:variable name="p" select="str:tokenize(h:bind-position($hi, @index), ' ')"/>
-          <xsl:variable name="r" select="str:tokenize(h:bind-rotation($hi, @index), ' ')"/>
-          <xsl:variable name="s" select="str:tokenize(h:bind-scale($hi, @index), ' ')"/>
+          <xsl:variable name="b" select="h:bind-pose($hi, @index)"/>
           <bone id="{@index}" name="{@name}" h:joint="{@index}">
-            <position x="{$p[1]}" y="{$p[2]}" z="{$p[3]}"/>
-            <rotation angle="{$r[1]}">
-              <axis x="{$r[2]}" y="{$r[3]}" z="{$r[4]}"/>
+            <position x="{$b/@x}" y="{$b/@y}" z="{$b/@z}"/>
+            <rotation angle="{$b/@angle}">
+              <axis x="{$b/@ax}" y="{$b/@ay}" z="{$b/@az}"/>
             </rotation>
-            <scale x="{$s[1]}" y="{$s[2]}" z="{$s[3]}"/>
+            <scale x="{$b/@sx}" y="{$b/@sy}" z="{$b/@sz}"/>
           </bone>
         </xsl:for-each>
       </bones>

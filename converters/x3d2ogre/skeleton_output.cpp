@@ -19,8 +19,8 @@ void checkBindPose(const ResultTree& t, const xmlNode* bone, const std::string& 
   const auto mismatch = [&](const xmlNode* n, const std::string& what, const std::string& expected) {
     t.fail(n, "bone '" + name + "': its " + what + " is not the bind pose the converter computed for joint '" + joint +
                   "' (" + expected +
-                  "); bind poses, keys and the mesh are computed together, so take them from h:bind-position, "
-                  "h:bind-rotation and h:bind-scale unchanged");
+                  "); bind poses, keys and the mesh are computed together, so take them from h:bind-pose "
+                  "unchanged");
   };
   const xmlNode* p = t.one(bone, "position");
   t.allowOnly(p, {"x", "y", "z"}, {}, {}, {});

@@ -5,7 +5,7 @@
 //     <bones>
 //       <bone id="0" name="NAME" h:joint="J">                     one per joint of that humanoid
 //         <position x y z/> <rotation angle><axis x y z/></rotation> <scale x y z/>
-//       </bone>                                                    (h:bind-position/-rotation/-scale)
+//       </bone>                                                    (from h:bind-pose)
 //     </bones>
 //     <bonehierarchy><boneparent bone="B" parent="P"/>...</bonehierarchy>
 //     <animations>

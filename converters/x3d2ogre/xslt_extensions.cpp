@@ -6,6 +6,8 @@
 
 #include <libxml/xpathInternals.h>
 #include <libxslt/extensions.h>
+#include <libxslt/transform.h>
+#include <libxslt/variables.h>
 #include <libxslt/xsltutils.h>
 
 #include <cmath>
@@ -42,26 +44,33 @@ const Transform* popJoint(xmlXPathParserContextPtr ctxt, int nargs, const char* 
   return nullptr;
 }
 
-void push(xmlXPathParserContextPtr ctxt, const std::string& s) {
-  valuePush(ctxt, xmlXPathNewString(reinterpret_cast<const xmlChar*>(s.c_str())));
-}
-
-std::string floats(const glm::vec3& v) { return formatFloat(v.x) + " " + formatFloat(v.y) + " " + formatFloat(v.z); }
-
-void fnBindPosition(xmlXPathParserContextPtr ctxt, int nargs) {
-  if (const Transform* t = popJoint(ctxt, nargs, "bind-position")) push(ctxt, floats(t->translation));
-}
-
-void fnBindRotation(xmlXPathParserContextPtr ctxt, int nargs) {
-  if (const Transform* t = popJoint(ctxt, nargs, "bind-rotation")) {
-    const AxisAngle aa = toAxisAngle(glm::dquat(t->rotation));
-    push(ctxt, formatDouble(aa.angle) + " " + formatDouble(aa.axis.x) + " " + formatDouble(aa.axis.y) + " " +
-                   formatDouble(aa.axis.z));
+void fnBindPose(xmlXPathParserContextPtr ctxt, int nargs) {
+  const Transform* t = popJoint(ctxt, nargs, "bind-pose");
+  if (!t) return;
+  xsltTransformContextPtr tc = xsltXPathGetTransformContext(ctxt);
+  xmlDocPtr container = xsltCreateRVT(tc);
+  if (!container) {
+    xmlXPathSetError(ctxt, XPATH_MEMORY_ERROR);
+    return;
   }
-}
-
-void fnBindScale(xmlXPathParserContextPtr ctxt, int nargs) {
-  if (const Transform* t = popJoint(ctxt, nargs, "bind-scale")) push(ctxt, floats(t->scale));
+  xsltRegisterLocalRVT(tc, container);
+  xmlNodePtr e = xmlNewDocNode(container, nullptr, reinterpret_cast<const xmlChar*>("bind-pose"), nullptr);
+  xmlAddChild(reinterpret_cast<xmlNodePtr>(container), e);
+  const auto set = [&](const char* name, const std::string& value) {
+    xmlSetProp(e, reinterpret_cast<const xmlChar*>(name), reinterpret_cast<const xmlChar*>(value.c_str()));
+  };
+  set("x", formatFloat(t->translation.x));
+  set("y", formatFloat(t->translation.y));
+  set("z", formatFloat(t->translation.z));
+  const AxisAngle aa = toAxisAngle(glm::dquat(t->rotation));
+  set("angle", formatDouble(aa.angle));
+  set("ax", formatDouble(aa.axis.x));
+  set("ay", formatDouble(aa.axis.y));
+  set("az", formatDouble(aa.axis.z));
+  set("sx", formatFloat(t->scale.x));
+  set("sy", formatFloat(t->scale.y));
+  set("sz", formatFloat(t->scale.z));
+  valuePush(ctxt, xmlXPathNewNodeSet(e));
 }
 
 }  // namespace
@@ -75,9 +84,7 @@ void registerXsltExtensions() {
   static std::once_flag once;
   std::call_once(once, [] {
     const auto* ns = reinterpret_cast<const xmlChar*>(kHanimNamespace);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bind-position"), ns, fnBindPosition);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bind-rotation"), ns, fnBindRotation);
-    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bind-scale"), ns, fnBindScale);
+    xsltRegisterExtModuleFunction(reinterpret_cast<const xmlChar*>("bind-pose"), ns, fnBindPose);
   });
 }
 

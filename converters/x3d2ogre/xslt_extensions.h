@@ -1,11 +1,13 @@
 // The C++ maths the skeleton stylesheet calls (namespace kHanimNamespace, urn:hanim:x3d2ogre,
-// usually bound to the prefix h): the bind pose the converter computed for a joint (bind_pose.h), as the OGRE bone
-// writes it. Results are strings of space-separated numbers (split them with EXSLT str:tokenize):
+// usually bound to the prefix h): the bind pose the converter computed for a joint (bind_pose.h),
+// as the OGRE bone writes it:
 //
-//   h:bind-position(HUMANOID, JOINT) -> 'x y z'         metres, each a float written %.9g
-//   h:bind-rotation(HUMANOID, JOINT) -> 'angle ax ay az' radians in [0, pi], unit axis (identity:
-//                                                        '0 1 0 0'), shortest round-trip doubles
-//   h:bind-scale(HUMANOID, JOINT)    -> 'x y z'         each a float written %.9g
+//   h:bind-pose(HUMANOID, JOINT) -> a node-set of one element
+//       <bind-pose x y z angle ax ay az sx sy sz/>
+//     x y z:      the position, metres, each a float written %.9g
+//     angle:      radians in [0, pi]; ax ay az: the unit axis (identity: angle 0, axis 1 0 0);
+//                 shortest round-trip doubles
+//     sx sy sz:   the scale, floats written %.9g
 //
 // HUMANOID is the humanoid's h:index, JOINT the joint's h:index in the normalised document. An
 // index that is not a whole number naming a joint, or a call outside a conversion, raises an XPath

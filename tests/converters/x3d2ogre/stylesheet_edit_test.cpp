@@ -121,8 +121,10 @@ TEST(StylesheetEdits, KeepHanim1Names) {
 
 TEST(StylesheetEdits, PrefixEveryBone) {
   TempDir dir;
-  editedCopy(dir, "skeleton.xsl", R"x(<b index="{@index}" name="{$final}">)x",
-             R"x(<b index="{@index}" name="{concat('fig_', $final)}">)x");
+  editedCopy(dir, "skeleton.xsl", R"x(<xsl:attribute name="name">
+        <xsl:value-of select="@base"/>)x",
+             R"x(<xsl:attribute name="name">
+        <xsl:value-of select="concat('fig_', @base)"/>)x");
   RunResult r = convert(dir, true);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const SkeletonFile sk = readSkeletonXmlFile(dir.file("out/fig.skeleton.xml"));
@@ -169,8 +171,8 @@ TEST(StylesheetEdits, InconsistentEditsAreRefusedAtTheirLine) {
     std::string file, from, to, lineOf, message;
   };
   const Case cases[] = {
-      {"scaled bone positions", "skeleton.xsl", R"x(<position x="{$p[1]}" y="{$p[2]}" z="{$p[3]}"/>)x",
-       R"x(<position x="{$p[1] * 2}" y="{$p[2] * 2}" z="{$p[3] * 2}"/>)x", "<position x=", "is not the bind pose"},
+      {"scaled bone positions", "skeleton.xsl", R"x(<position x="{$b/@x}" y="{$b/@y}" z="{$b/@z}"/>)x",
+       R"x(<position x="{$b/@x * 2}" y="{$b/@y * 2}" z="{$b/@z * 2}"/>)x", "<position x=", "is not the bind pose"},
       {"a bone renamed in <bones> only", "skeleton.xsl", R"x(<bone id="{@index}" name="{@name}" h:joint="{@index}">)x",
        R"x(<bone id="{@index}" name="{concat('x_', @name)}" h:joint="{@index}">)x",
        "<boneparent bone=", "there is no such bone"},
