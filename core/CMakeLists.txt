@@ -14,6 +14,7 @@ add_library(hanim_core STATIC
   skeleton.cpp
   tool_process.cpp
   transform.cpp
+  x3d_writer.cpp
   xml_document.cpp
 )
 target_link_libraries(hanim_core PUBLIC glm::glm LibXml2::LibXml2)

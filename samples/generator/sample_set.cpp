@@ -4,7 +4,7 @@
 #include "samples/generator/pha_programs.h"
 #include "samples/generator/segment_shapes.h"
 #include "samples/generator/skin_builder.h"
-#include "samples/generator/x3d_writer.h"
+#include "samples/generator/sample_x3d.h"
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #include "samples/generator/segment_shapes.h"
 
-#include "samples/generator/x3d_writer.h"
+#include "samples/generator/sample_x3d.h"
 
 #include <cmath>
 #include <sstream>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "samples/generator/body.h"
-#include "samples/generator/x3d_writer.h"
+#include "samples/generator/sample_x3d.h"
 
 #include <vector>
 

@@ -172,6 +172,7 @@ TEST(Bake, X3dHumanoidReproducesTheBlender) {
   std::map<std::string, glm::vec3> center;
   std::map<std::string, std::string> parent;
   std::map<std::string, std::vector<float>> rotKeys, rotValues, posValues;
+  std::map<std::string, std::string> target;  // interpolator DEF -> joint name
   std::function<void(xmlNode*, const std::string&)> walk = [&](xmlNode* n, const std::string& par) {
     for (xmlNode* c = n->children; c; c = c->next) {
       if (c->type != XML_ELEMENT_NODE) continue;
@@ -184,13 +185,14 @@ TEST(Bake, X3dHumanoidReproducesTheBlender) {
         parent[j] = par;
         next = j;
       } else if (name == "OrientationInterpolator") {
-        std::string j = *attribute(c, "DEF");
-        j = j.substr(0, j.size() - std::string("_rotation").size());
-        rotKeys[j] = floats(*attribute(c, "key"));
-        rotValues[j] = floats(*attribute(c, "keyValue"));
+        rotKeys[*attribute(c, "DEF")] = floats(*attribute(c, "key"));
+        rotValues[*attribute(c, "DEF")] = floats(*attribute(c, "keyValue"));
       } else if (name == "PositionInterpolator") {
-        std::string j = *attribute(c, "DEF");
-        posValues[j.substr(0, j.size() - std::string("_translation").size())] = floats(*attribute(c, "keyValue"));
+        posValues[*attribute(c, "DEF")] = floats(*attribute(c, "keyValue"));
+      } else if (name == "ROUTE" && *attribute(c, "toField") != "set_fraction") {
+        // interpolator -> joint: which joint each interpolator drives
+        std::string j = *attribute(c, "toNode");
+        target[*attribute(c, "fromNode")] = j.substr(std::string("hanim_").size());
       } else if (name == "TimeSensor") {
         EXPECT_NEAR(floats(*attribute(c, "cycleInterval"))[0], 4.0, 1e-6);
       }
@@ -198,6 +200,15 @@ TEST(Bake, X3dHumanoidReproducesTheBlender) {
     }
   };
   walk(doc.root(), "");
+  // the interpolators by the joint their ROUTE drives
+  for (auto* values : {&rotKeys, &rotValues, &posValues}) {
+    std::map<std::string, std::vector<float>> byJoint;
+    for (auto& [def, v] : *values) {
+      ASSERT_TRUE(target.count(def)) << def << " drives no joint";
+      byJoint[target[def]] = v;
+    }
+    *values = byJoint;
+  }
   ASSERT_EQ(center.size(), s.bones.size());
   ASSERT_EQ(rotKeys.size(), baked.tracks.size());
   EXPECT_EQ(posValues.count("humanoid_root"), 1u);

@@ -1,4 +1,5 @@
-// Writes the sample humanoids and clip files as X3D 4.0 XML (hanim.md §3, §5, §6, §7).
+// The sample humanoids and clip files as X3D 4.0 XML, written by core's X3D writer
+// (core/x3d_writer.h; hanim.md §3, §5, §6, §7).
 //
 // Layout decisions (also in samples/README.md):
 // - profile='Immersive' with <component name='HAnim' level='1'/> (no HAnimMotion, so level 1).
@@ -12,6 +13,7 @@
 
 #include "samples/generator/body.h"
 #include "samples/generator/clip_authoring.h"
+#include "core/x3d_writer.h"
 
 #include <glm/glm.hpp>
 
@@ -63,8 +65,8 @@ struct HumanoidDoc {
 std::string writeX3d(const HumanoidDoc& humanoid, const std::vector<ClipDef>& clips, const std::string& title,
                      const std::string& description);
 
-/// Decimal text of `v` with at most `decimals` fractional digits, trailing zeros and "-0" removed.
-std::string formatNumber(double v, int decimals);
+/// Decimal text of `v` with at most `decimals` fractional digits (core's formatDecimal).
+inline std::string formatNumber(double v, int decimals) { return formatDecimal(v, decimals); }
 
 /// The weights of one vertex rounded to 1/1000 so that they still sum to exactly 1 (the largest
 /// absorbs the rounding); influences that round to 0 are dropped.

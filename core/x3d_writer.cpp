@@ -1,0 +1,216 @@
+#include "core/x3d_writer.h"
+
+#include "core/quaternion.h"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace hanim {
+
+std::string formatDecimal(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  if (s.find('.') != std::string::npos) {
+    while (!s.empty() && s.back() == '0') s.pop_back();
+    if (!s.empty() && s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '\'':
+        o += "&apos;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+class Writer {
+ public:
+  explicit Writer(const X3dHumanoidScene& s) : s_(s) {}
+
+  std::string vec(const glm::dvec3& v, int decimals) const {
+    return formatDecimal(v.x, decimals) + " " + formatDecimal(v.y, decimals) + " " + formatDecimal(v.z, decimals);
+  }
+  std::string pos(const glm::dvec3& v) const { return vec(v, s_.positionDecimals); }
+  std::string rotation(const glm::dquat& q) const {
+    const AxisAngle a = toAxisAngle(q);
+    if (a.angle < 1e-9) return "0 0 1 0";
+    return vec(a.axis, s_.rotationDecimals) + " " + formatDecimal(a.angle, s_.rotationDecimals);
+  }
+
+  void check() const {
+    if (s_.joints.empty()) throw std::invalid_argument("X3D writer: a humanoid without joints");
+    for (size_t j = 0; j < s_.joints.size(); ++j) {
+      const int p = s_.joints[j].parent;
+      if ((j == 0 && p >= 0) || p >= int(j))
+        throw std::invalid_argument("X3D writer: joint '" + s_.joints[j].name +
+                                    "': a root comes first and parents before their children");
+      if (s_.joints[j].skinIndex.size() != s_.joints[j].skinWeight.size())
+        throw std::invalid_argument("X3D writer: joint '" + s_.joints[j].name + "': one skin weight per index");
+      for (uint32_t v : s_.joints[j].skinIndex)
+        if (!s_.skin || v >= s_.skin->positions.size())
+          throw std::invalid_argument("X3D writer: joint '" + s_.joints[j].name + "': a skin index outside the skin");
+    }
+    for (const X3dClip& c : s_.clips) {
+      if (c.fractions.size() < 2) throw std::invalid_argument("X3D writer: clip " + c.name + " needs two keys");
+      for (const X3dTrack& t : c.tracks)
+        if (t.joint < 0 || size_t(t.joint) >= s_.joints.size() ||
+            (!t.rotations.empty() && t.rotations.size() != c.fractions.size()) ||
+            (!t.translations.empty() && t.translations.size() != c.fractions.size()))
+          throw std::invalid_argument("X3D writer: clip " + c.name + ": a track without one value per key");
+    }
+  }
+
+  void joint(std::ostringstream& o, size_t j, int depth) const {
+    const X3dJoint& jd = s_.joints[j];
+    const std::string ind(size_t(depth) * 2, ' ');
+    o << ind << "<HAnimJoint DEF='hanim_" << jd.name << "' name='" << jd.name << "' center='" << pos(jd.center) << "'";
+    if (jd.parent < 0) o << " containerField='skeleton'";
+    if (!jd.skinIndex.empty()) {
+      o << "\n" << ind << "    skinCoordIndex='";
+      for (size_t i = 0; i < jd.skinIndex.size(); ++i) o << (i ? " " : "") << jd.skinIndex[i];
+      o << "'\n" << ind << "    skinCoordWeight='";
+      for (size_t i = 0; i < jd.skinWeight.size(); ++i) o << (i ? " " : "") << formatDecimal(jd.skinWeight[i], 3);
+      o << "'";
+    }
+    o << ">\n";
+    if (!jd.segment.empty()) {
+      o << ind << "  <HAnimSegment DEF='hanim_" << jd.segment << "' name='" << jd.segment << "'>\n";
+      if (!jd.segmentShapes.empty()) {
+        o << ind << "    <Transform translation='" << pos(jd.center) << "'>\n" << jd.segmentShapes;
+        o << ind << "    </Transform>\n";
+      }
+      for (const X3dSite& s : s_.sites) {
+        if (s.joint != int(j)) continue;
+        o << ind << "    <HAnimSite DEF='hanim_" << s.name << "' name='" << s.name << "' translation='"
+          << pos(s.position) << "'/>\n";
+      }
+      o << ind << "  </HAnimSegment>\n";
+    }
+    for (size_t c = j + 1; c < s_.joints.size(); ++c)
+      if (s_.joints[c].parent == int(j)) joint(o, c, depth + 1);
+    o << ind << "</HAnimJoint>\n";
+  }
+
+  void skin(std::ostringstream& o) const {
+    const X3dSkin& m = *s_.skin;
+    o << "      <Coordinate DEF='SkinCoord' containerField='skinCoord' point='";
+    for (size_t i = 0; i < m.positions.size(); ++i) o << (i ? " " : "") << pos(m.positions[i]);
+    o << "'/>\n      <Normal DEF='SkinNormal' containerField='skinNormal' vector='";
+    for (size_t i = 0; i < m.normals.size(); ++i) o << (i ? " " : "") << vec(m.normals[i], 3);
+    o << "'/>\n";
+    o << "      <Shape containerField='skin'>\n        <Appearance>\n          <Material DEF='SkinMaterial' "
+         "diffuseColor='"
+      << vec(m.material.diffuse, 3) << "' specularColor='" << vec(m.material.specular, 3) << "' shininess='"
+      << formatDecimal(m.material.shininess, 3) << "'/>\n        </Appearance>\n";
+    o << "        <IndexedFaceSet solid='true' ccw='true' coordIndex='";
+    for (size_t t = 0; t + 2 < m.triangles.size(); t += 3)
+      o << (t ? " " : "") << m.triangles[t] << " " << m.triangles[t + 1] << " " << m.triangles[t + 2] << " -1";
+    o << "'>\n          <Coordinate USE='SkinCoord'/>\n          <Normal USE='SkinNormal'/>\n";
+    o << "        </IndexedFaceSet>\n      </Shape>\n";
+  }
+
+  void clip(std::ostringstream& o, const X3dClip& c) const {
+    if (!c.description.empty()) o << "    <!-- " << escape(c.description) << " -->\n";
+    o << "    <TimeSensor DEF='" << c.name << "' cycleInterval='" << formatDecimal(c.cycleInterval, 4) << "' loop='"
+      << (c.loop ? "true" : "false") << "'/>\n";
+    std::string keys;
+    for (size_t i = 0; i < c.fractions.size(); ++i)
+      keys += (i ? " " : "") + formatDecimal(c.fractions[i], s_.keyDecimals);
+    std::vector<std::pair<std::string, std::string>> routes;  // interpolator DEF -> joint DEF + field
+    for (const X3dTrack& t : c.tracks) {
+      if (t.translations.empty()) continue;
+      const std::string& joint = s_.joints[size_t(t.joint)].name;
+      const std::string def = c.name + "_" + joint + "_translation";
+      o << "    <PositionInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
+      for (size_t i = 0; i < t.translations.size(); ++i) o << (i ? ", " : "") << pos(t.translations[i]);
+      o << "'/>\n";
+      routes.push_back({def, "hanim_" + joint + " translation"});
+    }
+    for (const X3dTrack& t : c.tracks) {
+      if (t.rotations.empty()) continue;
+      const std::string& joint = s_.joints[size_t(t.joint)].name;
+      const std::string def = c.name + "_" + joint + "_rotation";
+      o << "    <OrientationInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
+      for (size_t i = 0; i < t.rotations.size(); ++i) o << (i ? ", " : "") << rotation(t.rotations[i]);
+      o << "'/>\n";
+      routes.push_back({def, "hanim_" + joint + " rotation"});
+    }
+    for (const auto& [def, target] : routes) {
+      const std::string node = target.substr(0, target.find(' ')), field = target.substr(target.find(' ') + 1);
+      o << "    <ROUTE fromNode='" << c.name << "' fromField='fraction_changed' toNode='" << def
+        << "' toField='set_fraction'/>\n";
+      o << "    <ROUTE fromNode='" << def << "' fromField='value_changed' toNode='" << node << "' toField='" << field
+        << "'/>\n";
+    }
+  }
+
+ private:
+  const X3dHumanoidScene& s_;
+};
+
+}  // namespace
+
+std::string writeX3dHumanoid(const X3dHumanoidScene& s) {
+  const Writer w(s);
+  w.check();
+  std::ostringstream o;
+  o << "<?xml version='1.0' encoding='UTF-8'?>\n";
+  o << "<X3D profile='Immersive' version='4.0'>\n  <head>\n    <component name='HAnim' level='1'/>\n";
+  o << "    <meta name='title' content='" << escape(s.title) << "'/>\n";
+  o << "    <meta name='description' content='" << escape(s.description) << "'/>\n";
+  for (const auto& [name, content] : s.meta)
+    o << "    <meta name='" << escape(name) << "' content='" << escape(content) << "'/>\n";
+  o << "  </head>\n";
+  o << "  <Scene>\n    <WorldInfo title='" << escape(s.title) << "'/>\n";
+  o << "    <NavigationInfo type='\"EXAMINE\" \"ANY\"'/>\n";
+  const std::string height = formatDecimal(s.joints[0].center.y, 3);
+  o << "    <Viewpoint description='Front' position='0 " << height << " 4.2' centerOfRotation='0 " << height
+    << " 0'/>\n";
+  o << "    <HAnimHumanoid DEF='hanim_" << s.name << "' name='" << s.name << "' version='2.0' loa='" << s.loa << "'";
+  if (!s.info.empty()) {
+    o << "\n        info='";
+    for (size_t i = 0; i < s.info.size(); ++i) o << (i ? " " : "") << "\"" << escape(s.info[i]) << "\"";
+    o << "'";
+  }
+  o << ">\n";
+  for (size_t j = 0; j < s.joints.size(); ++j)
+    if (s.joints[j].parent < 0) w.joint(o, j, 3);
+  if (s.skin) w.skin(o);
+  for (const X3dJoint& j : s.joints) o << "      <HAnimJoint USE='hanim_" << j.name << "' containerField='joints'/>\n";
+  for (const X3dJoint& j : s.joints)
+    if (!j.segment.empty()) o << "      <HAnimSegment USE='hanim_" << j.segment << "' containerField='segments'/>\n";
+  for (const X3dSite& site : s.sites)
+    if (site.joint >= 0 && !s.joints[size_t(site.joint)].segment.empty())
+      o << "      <HAnimSite USE='hanim_" << site.name << "' containerField='sites'/>\n";
+  o << "    </HAnimHumanoid>\n";
+  for (const X3dClip& c : s.clips) w.clip(o, c);
+  o << "  </Scene>\n</X3D>\n";
+  return o.str();
+}
+
+}  // namespace hanim
