@@ -33,13 +33,22 @@ for t in "${targets[@]}"; do
     pha_parser) dict=pha; find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
     pha_link) dict=pha ;;
     *) dict=x3d
-       [ -d "$shared/corpus/x3d" ] && find "$shared/corpus/x3d" -name '*.x3d' -size -256k -exec cp -t "$seeds" {} +
-       find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.x3d" -size -256k -print | head -200 | xargs -r cp -t "$seeds" || true ;;
+       # small inputs: the targets convert or validate a whole scene per run
+       [ -d "$shared/corpus/x3d" ] && find "$shared/corpus/x3d" -name '*.x3d' -size -16k -exec cp -t "$seeds" {} +
+       find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.x3d" -size -16k -print | head -200 | xargs -r cp -t "$seeds" || true ;;
+  esac
+  # Per target: the longest input, and libFuzzer's entropic scheduling off where its bookkeeping
+  # was most of the time (x3d_convert: 45 % of the profile, twice the runs per second off, the same
+  # coverage after 60 s; docs/reliability.md).
+  maxlen=65536 extra=()
+  case "$h" in
+    x3d_convert) maxlen=16384 extra=(-entropic=0) ;;
+    validator) maxlen=16384 ;;
   esac
   before=$(ls "$build/findings/$t" | grep -cv '^slow-unit-' || true)
   echo "== fuzz: $t for ${secs}s ($(ls "$seeds" | wc -l) seeds, dictionary $dict)"
   set +e
-  "$build/tests/fuzz/$t" -max_total_time="$secs" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  "$build/tests/fuzz/$t" -max_total_time="$secs" -max_len="$maxlen" "${extra[@]}" -timeout=10 -rss_limit_mb=2048 \
     -dict="tests/fuzz/dict/$dict.dict" -artifact_prefix="$build/findings/$t/" -print_final_stats=1 \
     -close_fd_mask=3 "$build/corpus-$t" "$seeds" > "$build/findings/$t.log" 2>&1
   rc=$?

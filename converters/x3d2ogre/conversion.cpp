@@ -50,9 +50,10 @@ struct Input {
   std::vector<std::vector<X3dClip>> clips;  // per humanoid
 };
 
-Input readInput(const std::string& path, const ConvertOptions& opt, Diagnostics& diags) {
+/// `text` null: read the file `path`; else the text, named `path` in diagnostics.
+Input readInput(const std::string& path, const std::string_view* text, const ConvertOptions& opt, Diagnostics& diags) {
   Input in;
-  in.scene = Scene::load(path, opt.load);
+  in.scene = text ? Scene::loadMemory(*text, path, opt.load) : Scene::load(path, opt.load);
   diags.append(in.scene->diagnostics);
   in.humanoids = findHumanoids(*in.scene, diags);
   if (in.humanoids.empty())
@@ -298,8 +299,8 @@ struct Prepared {
   NormalizedView view;
 };
 
-Prepared prepare(const std::string& path, const ConvertOptions& opt, Diagnostics& diags) {
-  Input in = readInput(path, opt, diags);
+Prepared prepare(const std::string& path, const std::string_view* text, const ConvertOptions& opt, Diagnostics& diags) {
+  Input in = readInput(path, text, opt, diags);
   std::vector<HumanoidModel> models;
   for (size_t hi = 0; hi < in.humanoids.size(); ++hi)
     models.push_back(modelHumanoid(in.humanoids[hi], in.clips[hi], opt, path));
@@ -311,15 +312,18 @@ Prepared prepare(const std::string& path, const ConvertOptions& opt, Diagnostics
 }  // namespace
 
 std::string normalizedDocument(const std::string& path, const ConvertOptions& opt, Diagnostics& diags) {
-  Prepared p = prepare(path, opt, diags);
+  Prepared p = prepare(path, nullptr, opt, diags);
   for (const HumanoidModel& m : p.models) diags.append(m.diags);
   return p.view.text();
 }
 
-Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagnostics& diags) {
+namespace {
+
+Conversion convert(const std::string& path, const std::string_view* text, const ConvertOptions& opt,
+                   Diagnostics& diags) {
   Conversion out;
   out.baseName = opt.name.empty() ? stemOf(path) : opt.name;
-  Prepared p = prepare(path, opt, diags);
+  Prepared p = prepare(path, text, opt, diags);
   Diagnostics decided;
   const Decisions d = runStylesheets(p.view, out.baseName, opt, p.input.humanoids, p.models, decided);
   const Humanoid& h = p.input.humanoids[d.skeleton.humanoid];
@@ -398,6 +402,17 @@ Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagno
   promoteBrokenReferences(diags);
   diags.sortByPlace(path);
   return out;
+}
+
+}  // namespace
+
+Conversion convertX3d(const std::string& path, const ConvertOptions& opt, Diagnostics& diags) {
+  return convert(path, nullptr, opt, diags);
+}
+
+Conversion convertX3dText(std::string_view text, const std::string& name, const ConvertOptions& opt,
+                          Diagnostics& diags) {
+  return convert(name, &text, opt, diags);
 }
 
 SkeletonFile convertClipsFromX3d(const std::string& path, Diagnostics& diags) {

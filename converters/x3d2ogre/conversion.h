@@ -20,6 +20,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hanim::x3d {
@@ -79,6 +80,11 @@ struct Conversion {
 /// ("skin.index-range") — are errors: the Conversion is still returned, and the CLI then writes
 /// nothing and exits 1.
 Conversion convertX3d(const std::string& path, const ConvertOptions& options, Diagnostics& diags);
+
+/// The same for X3D text in memory, named `name` in diagnostics (Inline, ExternProto and texture
+/// URLs resolve against name's folder, as for a file of that name).
+Conversion convertX3dText(std::string_view text, const std::string& name, const ConvertOptions& options,
+                          Diagnostics& diags);
 
 /// The skeleton and clips of an X3D file exactly as `x3d2ogre --clips-only` writes them (used by
 /// the PHA loader to load `.x3d` clip files on the fly). Throws like convertX3d.

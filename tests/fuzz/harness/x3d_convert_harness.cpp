@@ -11,45 +11,36 @@ namespace hanim::fuzz {
 
 namespace {
 
-// The converter reads a path (Inline and ExternProto URLs are relative to it), so each input is
-// written to one file in a private temporary folder (on tmpfs when TMPDIR points there).
-const std::string& inputPath() {
-  static const std::string path = [] {
+/// A private empty folder (textures are confined to it, so none is found), removed at exit.
+const std::string& emptyFolder() {
+  static const std::string dir = [] {
     const char* tmp = std::getenv("TMPDIR");
-    std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/hanim-fuzz-XXXXXX";
-    if (!::mkdtemp(dir.data())) throw std::runtime_error("mkdtemp failed");
-    return dir + "/input.x3d";
+    std::string d = std::string(tmp && *tmp ? tmp : "/tmp") + "/hanim-fuzz-XXXXXX";
+    if (!::mkdtemp(d.data())) throw std::runtime_error("mkdtemp failed");
+    std::atexit([] { ::rmdir(dir.c_str()); });
+    return d;
   }();
-  static const bool cleanup = [] {
-    // leave nothing behind in TMPDIR when the fuzzer or the replay test exits normally
-    std::atexit([] {
-      ::unlink(path.c_str());
-      ::rmdir(path.substr(0, path.rfind('/')).c_str());
-    });
-    return true;
-  }();
-  (void)cleanup;
-  return path;
+  return dir;
 }
 
 }  // namespace
 
 void x3dConvert(std::string_view bytes) {
-  const std::string& path = inputPath();
-  if (FILE* f = std::fopen(path.c_str(), "wb")) {
-    std::fwrite(bytes.data(), 1, bytes.size(), f);
-    std::fclose(f);
-  }
   x3d::ConvertOptions options;
   options.load.limits.maxFileBytes = 1 << 20;
-  options.load.loadInlines = false;  // an Inline of input.x3d itself would only repeat the work
+  // From memory, under a short name (no file to write per run, no heap copies of a long path in
+  // every diagnostic place); nothing outside the text is read: no Inline, no ExternProto file, and
+  // textures only inside an empty folder.
+  options.load.loadInlines = false;
+  options.load.resolveExternProtos = false;
+  options.load.confineTo = emptyFolder();
   // Robustness, not capacity: small expansion limits keep every run well under the 10 s timeout
   // (the defaults allow ~1M boxes, several seconds under ASan).
   options.load.expansion.maxNodes = 100'000;
   options.load.expansion.maxVertices = 500'000;
   Diagnostics diags;
   try {
-    const x3d::Conversion c = x3d::convertX3d(path, options, diags);
+    const x3d::Conversion c = x3d::convertX3dText(bytes, "f.x3d", options, diags);
     (void)c.summary.clips.size();
   } catch (const InputError&) {
   }
