@@ -56,7 +56,8 @@ void BM_Libxml2Baseline(benchmark::State& state, const char* file) {
 BENCHMARK_CAPTURE(BM_Convert, JinLOA4, "JinLOA4.x3d")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Libxml2Baseline, JinLOA4, "JinLOA4.x3d")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Convert, HAnim1LOA3, "HAnim1SpecificationLOA3Animation.x3d")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Libxml2Baseline, HAnim1LOA3, "HAnim1SpecificationLOA3Animation.x3d")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Libxml2Baseline, HAnim1LOA3, "HAnim1SpecificationLOA3Animation.x3d")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -75,9 +75,9 @@ struct X3dTrack {
 };
 
 struct X3dClip {
-  std::string name;         ///< TimeSensor DEF
-  std::string description;  ///< one line, written as a comment before it ("" = none)
-  double cycleInterval = 1.0;   ///< seconds, > 0
+  std::string name;            ///< TimeSensor DEF
+  std::string description;     ///< one line, written as a comment before it ("" = none)
+  double cycleInterval = 1.0;  ///< seconds, > 0
   bool loop = false;
   std::vector<double> fractions;  ///< key fractions in [0, 1], non-decreasing; at least 2
   std::vector<X3dTrack> tracks;   ///< each channel with one value per fraction, or empty
@@ -86,7 +86,7 @@ struct X3dClip {
 struct X3dHumanoidScene {
   std::string title, description;
   std::vector<std::pair<std::string, std::string>> meta;  ///< further <meta name content/>, in order
-  std::string name;  ///< HAnimHumanoid name (DEF hanim_NAME)
+  std::string name;                                       ///< HAnimHumanoid name (DEF hanim_NAME)
   int loa = 1;
   std::vector<std::string> info;  ///< "key=value" strings for HAnimHumanoid.info
   std::vector<X3dJoint> joints;   ///< parents before children; joints[0] is a root (humanoid_root)
@@ -99,8 +99,8 @@ struct X3dHumanoidScene {
 };
 
 /// The X3D text. Throws std::invalid_argument when the scene cannot be written as described (no
-/// joints, a first joint that is not a root, a parent after its child, a clip with fewer than 2 keys, a track with another number
-/// of values than keys, a skin index outside the skin).
+/// joints, a first joint that is not a root, a parent after its child, a clip with fewer than 2 keys, a track with
+/// another number of values than keys, a skin index outside the skin).
 std::string writeX3dHumanoid(const X3dHumanoidScene& scene);
 
 }  // namespace hanim

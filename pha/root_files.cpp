@@ -32,9 +32,7 @@ class DiskFiles final : public RootFiles {
   bool readable(const std::string& path) const override {
     return kind(path) == Kind::File && ::access(path.c_str(), R_OK) == 0;
   }
-  std::string read(const std::string& path, uint64_t maxBytes) const override {
-    return readInputFile(path, maxBytes);
-  }
+  std::string read(const std::string& path, uint64_t maxBytes) const override { return readInputFile(path, maxBytes); }
 };
 
 }  // namespace
@@ -81,8 +79,7 @@ std::string MemoryFiles::canonical(const std::string& path) const {
 
 std::string MemoryFiles::read(const std::string& path, uint64_t maxBytes) const {
   auto it = files_.find(normalise(path));
-  if (it == files_.end())
-    throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(ENOENT), "io");
+  if (it == files_.end()) throw InputError(path, 0, 0, std::string("cannot read file: ") + std::strerror(ENOENT), "io");
   if (uint64_t(it->second.size()) > maxBytes)
     throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
   return it->second;

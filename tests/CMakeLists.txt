@@ -34,3 +34,9 @@ foreach(dir converters pha viewer samples fuzz golden)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Every C++ file is clang-format clean (scripts/check-format.sh).
+find_program(HANIM_CLANG_FORMAT clang-format)
+if(HANIM_CLANG_FORMAT)
+  add_test(NAME CodeFormat.EveryFileIsClangFormatClean COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-format.sh)
+endif()

@@ -1,6 +1,5 @@
 #include "viewer/gpu_skinning.h"
 
-#include <vtk_glew.h>  // glFlush
 #include <vtkActor.h>
 #include <vtkFloatArray.h>
 #include <vtkObjectFactory.h>
@@ -11,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkShaderProperty.h>
 #include <vtkUniforms.h>
+#include <vtk_glew.h>  // glFlush
 
 #include <algorithm>
 

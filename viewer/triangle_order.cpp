@@ -137,8 +137,10 @@ double averageCacheMissRatio(const std::vector<uint32_t>& indices, size_t cacheS
     const uint32_t v = indices[k];
     if (cached[v]) continue;
     ++misses;
-    if (filled == cacheSize) cached[ring[next]] = 0;
-    else ++filled;
+    if (filled == cacheSize)
+      cached[ring[next]] = 0;
+    else
+      ++filled;
     ring[next] = v;
     cached[v] = 1;
     next = (next + 1) % cacheSize;

@@ -44,10 +44,16 @@ std::string vertexLighting(int lights) {
       "  float sf;\n";
   for (int i = 0; i < lights; ++i) {
     const std::string n = std::to_string(i);
-    s += "  df = max(0.0, dot(n, -lightDirectionVC" + n + "));\n"
-         "  diffuse += df * lightColor" + n + ";\n"
-         "  sf = sign(df) * pow(max(0.0, dot(reflect(lightDirectionVC" + n + ", n), toEye)), specularPowerUniform);\n"
-         "  specular += sf * lightColor" + n + ";\n";
+    s += "  df = max(0.0, dot(n, -lightDirectionVC" + n +
+         "));\n"
+         "  diffuse += df * lightColor" +
+         n +
+         ";\n"
+         "  sf = sign(df) * pow(max(0.0, dot(reflect(lightDirectionVC" +
+         n +
+         ", n), toEye)), specularPowerUniform);\n"
+         "  specular += sf * lightColor" +
+         n + ";\n";
   }
   s += "  hanimLitColor = ambientIntensity * ambientColorUniform + diffuse * (diffuseIntensity * diffuseColorUniform)\n"
        "    + specular * (specularIntensity * specularColorUniform);\n"

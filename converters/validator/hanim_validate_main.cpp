@@ -1,7 +1,7 @@
 // hanim-validate FILE... [--format text|json] [--loa N] [--werror] [--fix -o OUT.x3d [--force]]
 // (architecture.md §4; rules in docs/hanim-validate.md).
-#include "converters/validator/validator.h"
 #include "converters/validator/fix.h"
+#include "converters/validator/validator.h"
 #include "converters/x3d/scene.h"
 
 #include "core/atomic_file.h"

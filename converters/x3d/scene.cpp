@@ -8,9 +8,9 @@
 #include <climits>
 #include <cmath>
 #include <cstdlib>
-#include <limits>
 #include <cstring>
 #include <functional>
+#include <limits>
 
 namespace hanim::x3d {
 

@@ -102,9 +102,12 @@ void checkExpansion(const Scene& scene, const ExpansionLimits& limits) {
   const char* what = nullptr;
   uint64_t limit = 0;
   uint64_t Totals::*member = nullptr;
-  if (all.nodes > limits.maxNodes) what = "nodes", limit = limits.maxNodes, member = &Totals::nodes;
-  else if (all.joints > limits.maxJoints) what = "joints", limit = limits.maxJoints, member = &Totals::joints;
-  else if (all.vertices > limits.maxVertices) what = "vertices", limit = limits.maxVertices, member = &Totals::vertices;
+  if (all.nodes > limits.maxNodes)
+    what = "nodes", limit = limits.maxNodes, member = &Totals::nodes;
+  else if (all.joints > limits.maxJoints)
+    what = "joints", limit = limits.maxJoints, member = &Totals::joints;
+  else if (all.vertices > limits.maxVertices)
+    what = "vertices", limit = limits.maxVertices, member = &Totals::vertices;
   if (!what) return;
   // Walk down the largest subtree; the first USE on the way that alone crosses the limit is the
   // place to show.
@@ -121,7 +124,9 @@ void checkExpansion(const Scene& scene, const ExpansionLimits& limits) {
     }
     n = next;
   }
-  auto count = [](uint64_t v) { return v == UINT64_MAX ? std::string("more than 18446744073709551614") : std::to_string(v); };
+  auto count = [](uint64_t v) {
+    return v == UINT64_MAX ? std::string("more than 18446744073709551614") : std::to_string(v);
+  };
   if (culprit) {
     throw InputError(culprit->place.file, culprit->place.line, culprit->place.column,
                      "USE='" + culprit->use->def + "' repeats " + count(totals[culprit->use].*member) + " " + what +
@@ -131,8 +136,8 @@ void checkExpansion(const Scene& scene, const ExpansionLimits& limits) {
   }
   const Place& p = scene.root->place;
   throw InputError(p.file, p.line, p.column,
-                   "the scene has " + count(all.*member) + " " + what + " once DEF/USE are expanded, over the limit of " +
-                       std::to_string(limit),
+                   "the scene has " + count(all.*member) + " " + what +
+                       " once DEF/USE are expanded, over the limit of " + std::to_string(limit),
                    "limit");
 }
 

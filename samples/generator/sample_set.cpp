@@ -2,9 +2,9 @@
 
 #include "samples/generator/clip_library.h"
 #include "samples/generator/pha_programs.h"
+#include "samples/generator/sample_x3d.h"
 #include "samples/generator/segment_shapes.h"
 #include "samples/generator/skin_builder.h"
-#include "samples/generator/sample_x3d.h"
 
 #include <string>
 

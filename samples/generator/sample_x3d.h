@@ -11,9 +11,9 @@
 //   one weight per skinCoordIndex, and each vertex's weights sum to exactly 1 (in 1/1000 steps).
 #pragma once
 
+#include "core/x3d_writer.h"
 #include "samples/generator/body.h"
 #include "samples/generator/clip_authoring.h"
-#include "core/x3d_writer.h"
 
 #include <glm/glm.hpp>
 

@@ -79,8 +79,8 @@ TEST(Clip, SamplingHoldsEndsAndInterpolates) {
   k1.pose.translation = {2, 4, 0};
   k1.pose.rotation = quatFromAxisAngle(glm::vec3(0, 1, 0), kPi / 2);
   t.keys = {k0, k1};
-  expectNear(sampleTrack(t, 0.0f).translation, {0, 0, 0});  // hold before the first key
-  expectNear(sampleTrack(t, 5.0f).translation, {2, 4, 0});  // hold after the last
+  expectNear(sampleTrack(t, 0.0f).translation, {0, 0, 0});     // hold before the first key
+  expectNear(sampleTrack(t, 5.0f).translation, {2, 4, 0});     // hold after the last
   expectNear(sampleTrack(t, 2.5f).translation, {1.5f, 3, 0});  // 3/4 of the way
   // halfway in rotation: 45° by either interpolation
   EXPECT_NEAR(angleBetween(sampleTrack(t, 2.0f).rotation, glm::quat(1, 0, 0, 0)) * 180 / kPi, 45.0f, 1e-4f);
@@ -102,9 +102,9 @@ TEST(Clip, EqualKeyTimesMakeAStep) {
 }
 
 TEST(Weights, LimitKeepsFourStrongestAndRenormalises) {
-  std::vector<BoneAssignment> a = {{0, 1, 0.1f}, {0, 2, 0.3f}, {0, 3, 0.2f}, {0, 4, 0.2f}, {0, 5, 0.15f}, {0, 6, 0.05f},
-                                   {1, 0, 0.5f}, {1, 0, 0.25f},  // duplicate pair: merged to 0.75
-                                   {2, 1, 0.0f}};                // zero weight: dropped, vertex 2 unweighted
+  std::vector<BoneAssignment> a = {{0, 1, 0.1f},  {0, 2, 0.3f}, {0, 3, 0.2f},  {0, 4, 0.2f}, {0, 5, 0.15f},
+                                   {0, 6, 0.05f}, {1, 0, 0.5f}, {1, 0, 0.25f},  // duplicate pair: merged to 0.75
+                                   {2, 1, 0.0f}};  // zero weight: dropped, vertex 2 unweighted
   const WeightReport r = limitWeights(a, 3);
   EXPECT_EQ(r.verticesOverLimit, 1u);
   EXPECT_EQ(r.influencesDropped, 2u);

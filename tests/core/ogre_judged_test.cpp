@@ -42,7 +42,8 @@ std::unique_ptr<Written> writeAndConvert() {
 }
 
 std::vector<float> sampleTimes(const Clip& c) {
-  std::vector<float> t = {0.0f, 0.13f * c.length, 0.25f * c.length, 0.5f * c.length, 0.61f * c.length, 0.9f * c.length, c.length};
+  std::vector<float> t = {
+      0.0f, 0.13f * c.length, 0.25f * c.length, 0.5f * c.length, 0.61f * c.length, 0.9f * c.length, c.length};
   for (const Track& tr : c.tracks)
     for (const Key& k : tr.keys) t.push_back(k.time);
   return t;
@@ -68,7 +69,8 @@ TEST(OgreJudged, BindPoseEqualsCoreForwardKinematics) {
   for (size_t i = 0; i < bones.size(); ++i) {
     EXPECT_EQ(bones[i].name, w->skeleton.bones[i].name);
     EXPECT_NEAR(glm::distance(bones[i].position, glm::dvec3(model[i].translation)), 0.0, kPosTol) << bones[i].name;
-    EXPECT_LT(angleBetween(bones[i].orientation, glm::dquat(model[i].rotation)) * 180 / M_PI, kAngTolDeg) << bones[i].name;
+    EXPECT_LT(angleBetween(bones[i].orientation, glm::dquat(model[i].rotation)) * 180 / M_PI, kAngTolDeg)
+        << bones[i].name;
   }
 }
 
@@ -80,7 +82,8 @@ TEST(OgreJudged, EveryClipAtSeveralTimesEqualsCore) {
       const std::vector<OgreBone> bones = ogre.pose("model.skeleton", {{c.name, t, 1.0f}});
       const std::vector<Transform> model = w->skeleton.toModel(samplePose(c, w->skeleton, t));
       for (size_t i = 0; i < bones.size(); ++i) {
-        EXPECT_NEAR(glm::distance(bones[i].position, glm::dvec3(model[i].translation)), 0.0, kPosTol) << c.name << " t=" << t << " " << bones[i].name;
+        EXPECT_NEAR(glm::distance(bones[i].position, glm::dvec3(model[i].translation)), 0.0, kPosTol)
+            << c.name << " t=" << t << " " << bones[i].name;
         EXPECT_LT(angleBetween(bones[i].orientation, glm::dquat(model[i].rotation)) * 180 / M_PI, kAngTolDeg)
             << c.name << " t=" << t << " " << bones[i].name;
       }
@@ -104,7 +107,8 @@ TEST(OgreJudged, SkinnedVerticesEqualCoreSkinning) {
         const SkinnedVertices core = skin(sm.geometry, sm.assignments, bind, pose);
         ASSERT_EQ(core.positions.size(), ogreVerts[s].size());
         for (size_t v = 0; v < core.positions.size(); ++v)
-          EXPECT_NEAR(glm::distance(core.positions[v], ogreVerts[s][v]), 0.0, kPosTol) << c.name << " t=" << t << " submesh " << s << " vertex " << v;
+          EXPECT_NEAR(glm::distance(core.positions[v], ogreVerts[s][v]), 0.0, kPosTol)
+              << c.name << " t=" << t << " submesh " << s << " vertex " << v;
       }
     }
   }
@@ -144,7 +148,8 @@ TEST(OgreJudged, KeysAfterTheLengthReadAsOgrePlaysThemAtTheEnd) {
   // at t = 1 the delta rotation is nlerp(0.5 rad about X, identity, 1/3): angle
   // 2 atan2((2/3) sin 0.25, (2/3) cos 0.25 + 1/3) = 0.33596 rad. The reader keeps exactly that as a
   // key at 1 s; the file can then be written back.
-  const std::string src = std::string(HANIM_SOURCE_DIR) + "/tests/fuzz-regressions/ogre_xml/key-after-length.skeleton.xml";
+  const std::string src =
+      std::string(HANIM_SOURCE_DIR) + "/tests/fuzz-regressions/ogre_xml/key-after-length.skeleton.xml";
   const SkeletonFile f = readSkeletonXmlFile(src);
   ASSERT_EQ(f.clips.size(), 1u);
   const Track& hip = f.clips[0].tracks.at(0);

@@ -13,7 +13,9 @@ namespace {
 // q and -q are the same orientation; the reader makes tracks sign-continuous (R7.8)
 bool sameBits(const glm::quat& a, const glm::quat& b) { return a == b || a == -b; }
 
-SkeletonFile parseSkeleton(const std::string& xml) { return readSkeletonXml(XmlDocument::parseMemory(xml, "t.skeleton.xml")); }
+SkeletonFile parseSkeleton(const std::string& xml) {
+  return readSkeletonXml(XmlDocument::parseMemory(xml, "t.skeleton.xml"));
+}
 Mesh parseMesh(const std::string& xml) { return readMeshXml(XmlDocument::parseMemory(xml, "t.mesh.xml")); }
 
 // The line of the InputError raised by `f`, or -1 if none was raised.
@@ -44,7 +46,8 @@ TEST(OgreXmlWriter, FollowsTheChecklist) {
   EXPECT_NE(t.find("<keyframe time=\"0\">"), std::string::npos);
   EXPECT_NE(t.find("<keyframe time=\"2\">"), std::string::npos);
   // the bind pose of a bone with identity bind rotation writes angle 0 about X
-  EXPECT_NE(xml.find("<bone id=\"4\" name=\"l_elbow\">\n      <position x=\"0.300000012\" y=\"0\" z=\"0\"/>\n      <rotation angle=\"0\">\n        <axis x=\"1\" y=\"0\" z=\"0\"/>"),
+  EXPECT_NE(xml.find("<bone id=\"4\" name=\"l_elbow\">\n      <position x=\"0.300000012\" y=\"0\" z=\"0\"/>\n      "
+                     "<rotation angle=\"0\">\n        <axis x=\"1\" y=\"0\" z=\"0\"/>"),
             std::string::npos);
 }
 
@@ -120,7 +123,8 @@ TEST(OgreXmlRoundTrip, DeltaFromBindIsWhatTheFileHolds) {
   // translate delta (0.1, -0.05, 0.3)
   // the delta is computed in double from the floats 0.1, 0.95 - 1.0 and 0.32 - 0.02
   const double dx = double(0.1f), dy = double(1.0f - 0.05f) - 1.0, dz = double(0.02f + 0.3f) - double(0.02f);
-  const std::string expect = "<translate x=\"" + formatDouble(dx) + "\" y=\"" + formatDouble(dy) + "\" z=\"" + formatDouble(dz) + "\"/>";
+  const std::string expect =
+      "<translate x=\"" + formatDouble(dx) + "\" y=\"" + formatDouble(dy) + "\" z=\"" + formatDouble(dz) + "\"/>";
   EXPECT_NE(xml.find(expect, k), std::string::npos) << expect << "\n" << xml.substr(k, 300);
   const size_t a = xml.find("angle=\"", k) + 7;
   EXPECT_NEAR(std::stod(xml.substr(a)), 40.0 * 3.14159265358979 / 180.0, 1e-6);  // conjugation keeps the angle
@@ -192,21 +196,30 @@ TEST(OgreXmlWriter, RejectsWhatOgreWouldMangle) {
 
 TEST(OgreXmlReader, RejectsMissingBoneHierarchy) {
   std::string msg;
-  EXPECT_EQ(errorLine([] { parseSkeleton("<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n</bones>\n</skeleton>\n"); }, &msg), 1);
+  EXPECT_EQ(
+      errorLine([] { parseSkeleton("<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n</bones>\n</skeleton>\n"); },
+                &msg),
+      1);
   EXPECT_NE(msg.find("bonehierarchy"), std::string::npos);
 }
 
 TEST(OgreXmlReader, RejectsIdGapsAndDuplicates) {
   EXPECT_EQ(errorLine([] {
-              parseSkeleton("<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n<bone id=\"2\" name=\"b\"/>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
+              parseSkeleton(
+                  "<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n<bone id=\"2\" "
+                  "name=\"b\"/>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
             }),
             4);
   EXPECT_EQ(errorLine([] {
-              parseSkeleton("<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n<bone id=\"0\" name=\"b\"/>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
+              parseSkeleton(
+                  "<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n<bone id=\"0\" "
+                  "name=\"b\"/>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
             }),
             4);
   EXPECT_EQ(errorLine([] {
-              parseSkeleton("<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n<bone id=\"01\" name=\"b\"/>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
+              parseSkeleton(
+                  "<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n<bone id=\"01\" "
+                  "name=\"b\"/>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
             }),
             4)
       << "leading zero = octal in OGRE";
@@ -215,7 +228,8 @@ TEST(OgreXmlReader, RejectsIdGapsAndDuplicates) {
 TEST(OgreXmlReader, RejectsTwoTracksForOneBone) {
   const std::string xml =
       "<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\"/>\n</bones>\n<bonehierarchy/>\n<animations>\n"
-      "<animation name=\"x\" length=\"1\">\n<tracks>\n<track bone=\"a\"/>\n<track bone=\"a\"/>\n</tracks>\n</animation>\n</animations>\n</skeleton>\n";
+      "<animation name=\"x\" length=\"1\">\n<tracks>\n<track bone=\"a\"/>\n<track "
+      "bone=\"a\"/>\n</tracks>\n</animation>\n</animations>\n</skeleton>\n";
   std::string msg;
   EXPECT_EQ(errorLine([&] { parseSkeleton(xml); }, &msg), 10);
   EXPECT_NE(msg.find("two tracks"), std::string::npos);
@@ -224,20 +238,24 @@ TEST(OgreXmlReader, RejectsTwoTracksForOneBone) {
 TEST(OgreXmlReader, RejectsMissingWeightAndPartialScale) {
   const std::string mesh =
       "<mesh>\n<submeshes>\n<submesh material=\"m\" usesharedvertices=\"false\">\n<faces count=\"0\"/>\n"
-      "<geometry vertexcount=\"1\">\n<vertexbuffer positions=\"true\">\n<vertex><position x=\"0\" y=\"0\" z=\"0\"/></vertex>\n"
+      "<geometry vertexcount=\"1\">\n<vertexbuffer positions=\"true\">\n<vertex><position x=\"0\" y=\"0\" "
+      "z=\"0\"/></vertex>\n"
       "</vertexbuffer>\n</geometry>\n<boneassignments>\n<vertexboneassignment vertexindex=\"0\" boneindex=\"0\"/>\n"
       "</boneassignments>\n</submesh>\n</submeshes>\n</mesh>\n";
   std::string msg;
   EXPECT_EQ(errorLine([&] { parseMesh(mesh); }, &msg), 11);
   EXPECT_NE(msg.find("weight"), std::string::npos);
   const std::string sk =
-      "<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\">\n<scale x=\"2\"/>\n</bone>\n</bones>\n<bonehierarchy/>\n</skeleton>\n";
+      "<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\">\n<scale "
+      "x=\"2\"/>\n</bone>\n</bones>\n<bonehierarchy/>\n</skeleton>\n";
   EXPECT_EQ(errorLine([&] { parseSkeleton(sk); }), 4);
 }
 
 TEST(OgreXmlReader, RejectsBadNumbersAndBadXml) {
   EXPECT_EQ(errorLine([] {
-              parseSkeleton("<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\">\n<position x=\"nan\" y=\"0\" z=\"0\"/>\n</bone>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
+              parseSkeleton(
+                  "<skeleton>\n<bones>\n<bone id=\"0\" name=\"a\">\n<position x=\"nan\" y=\"0\" "
+                  "z=\"0\"/>\n</bone>\n</bones>\n<bonehierarchy/>\n</skeleton>\n");
             }),
             4);
   EXPECT_EQ(errorLine([] { parseSkeleton("<skeleton>\n<bones>\n</skeleton>\n"); }), 3);
@@ -247,12 +265,14 @@ TEST(OgreXmlReader, RejectsBadNumbersAndBadXml) {
 TEST(XmlDocument, RefusesEntityDeclarations) {
   // billion laughs and external entities never get expanded
   const std::string bomb =
-      "<?xml version=\"1.0\"?>\n<!DOCTYPE lolz [\n<!ENTITY lol \"lol\">\n<!ENTITY lol2 \"&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;\">\n]>\n"
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE lolz [\n<!ENTITY lol \"lol\">\n<!ENTITY lol2 "
+      "\"&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;\">\n]>\n"
       "<skeleton>&lol2;</skeleton>\n";
   std::string msg;
   EXPECT_EQ(errorLine([&] { XmlDocument::parseMemory(bomb, "bomb.xml"); }, &msg), 2);
   EXPECT_NE(msg.find("entit"), std::string::npos) << msg;
-  const std::string xxe = "<?xml version=\"1.0\"?>\n<!DOCTYPE x [<!ENTITY e SYSTEM \"file:///etc/passwd\">]>\n<x>&e;</x>\n";
+  const std::string xxe =
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE x [<!ENTITY e SYSTEM \"file:///etc/passwd\">]>\n<x>&e;</x>\n";
   EXPECT_EQ(errorLine([&] { XmlDocument::parseMemory(xxe, "xxe.xml"); }, &msg), 2);
 }
 

@@ -74,7 +74,8 @@ TEST(MemoryFiles, TheSection12ExampleLinksTheSameFromMemoryAsFromDisk) {
   EXPECT_EQ(p.modules.size(), 3u);  // Walks, basic_movements.Turns, More_Turns
   // 32.1 ticks (pha-spec §12) and identical instances, transitions, paths and call sites.
   EXPECT_DOUBLE_EQ(fromMemory->ticks, 32.1);
-  EXPECT_EQ(withoutRoot(timelineJson(*fromMemory), "/mem/programs/"), withoutRoot(timelineJson(*fromDisk), r.path() + "/"));
+  EXPECT_EQ(withoutRoot(timelineJson(*fromMemory), "/mem/programs/"),
+            withoutRoot(timelineJson(*fromDisk), r.path() + "/"));
 }
 
 TEST(MemoryFiles, MissingModulesAndClipFilesAreReportedAsOnDiskR4_4_R4_5) {

@@ -6,10 +6,15 @@ namespace hanim::test {
 
 namespace {
 constexpr float kDeg = 3.14159265358979f / 180.0f;
-glm::quat rot(float x, float y, float z, float degrees) { return quatFromAxisAngle(glm::vec3(x, y, z), degrees * kDeg); }
+glm::quat rot(float x, float y, float z, float degrees) {
+  return quatFromAxisAngle(glm::vec3(x, y, z), degrees * kDeg);
+}
 // products in double, rounded once: unit quaternions as the converters produce them
-glm::quat operator*(const glm::quat& a, const glm::quat& b) { return glm::quat(glm::normalize(glm::dquat(a) * glm::dquat(b))); }
-Bone bone(const char* name, int parent, glm::vec3 pos, glm::quat r = glm::quat(1, 0, 0, 0), glm::vec3 s = glm::vec3(1)) {
+glm::quat operator*(const glm::quat& a, const glm::quat& b) {
+  return glm::quat(glm::normalize(glm::dquat(a) * glm::dquat(b)));
+}
+Bone bone(const char* name, int parent, glm::vec3 pos, glm::quat r = glm::quat(1, 0, 0, 0),
+          glm::vec3 s = glm::vec3(1)) {
   Bone b;
   b.name = name;
   b.parent = parent;
@@ -58,7 +63,8 @@ std::vector<Clip> testClips() {
   {
     Track t;
     t.bone = "l_elbow";
-    t.keys = {key(0.0f, s.bones[4].bind.translation, rot(0, 0, 1, 0)), key(2.0f, s.bones[4].bind.translation, rot(0, 0, 1, 120))};
+    t.keys = {key(0.0f, s.bones[4].bind.translation, rot(0, 0, 1, 0)),
+              key(2.0f, s.bones[4].bind.translation, rot(0, 0, 1, 120))};
     wave.tracks.push_back(t);
   }
   {
@@ -87,7 +93,8 @@ std::vector<Clip> testClips() {
     Track t;
     t.bone = "r_shoulder";
     const glm::quat b = s.bones[1].bind.rotation;
-    t.keys = {key(0.25f, s.bones[1].bind.translation, b * rot(1, 0, 0, -60)), key(0.75f, s.bones[1].bind.translation, b * rot(1, 0, 0, 30))};
+    t.keys = {key(0.25f, s.bones[1].bind.translation, b * rot(1, 0, 0, -60)),
+              key(0.75f, s.bones[1].bind.translation, b * rot(1, 0, 0, 30))};
     spin.tracks.push_back(t);
   }
   clips.push_back(spin);

@@ -3,8 +3,8 @@
 #include "viewer/triangle_order.h"
 
 #include "core/ogre_xml.h"
-#include "viewer/mannequin.h"
 #include "tests/support/test_util.h"
+#include "viewer/mannequin.h"
 
 #include <gtest/gtest.h>
 
@@ -50,7 +50,7 @@ void expectPermutation(std::vector<uint32_t> order, size_t triangles) {
 // misses 1 more; a triangle whose vertices fell out of a 3-entry cache misses all 3 again.
 TEST(TriangleOrder, CacheMissRatioByHand) {
   EXPECT_DOUBLE_EQ(averageCacheMissRatio({0, 1, 2}, 32), 3.0);
-  EXPECT_DOUBLE_EQ(averageCacheMissRatio({0, 1, 2, 0, 2, 3}, 32), 2.0);      // 4 misses / 2
+  EXPECT_DOUBLE_EQ(averageCacheMissRatio({0, 1, 2, 0, 2, 3}, 32), 2.0);          // 4 misses / 2
   EXPECT_DOUBLE_EQ(averageCacheMissRatio({0, 1, 2, 3, 4, 5, 0, 1, 2}, 3), 3.0);  // 9 / 3
   EXPECT_DOUBLE_EQ(averageCacheMissRatio({}, 32), 0.0);
 }
@@ -109,7 +109,8 @@ TEST(TriangleOrder, TheBetterOrderIsDrawn) {
 TEST(TriangleOrder, MirasSkin) {
   const std::string mira = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Mira.x3d";
   const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
-  if (!hanim::test::fileExists(mira) || !hanim::test::fileExists(x3d2ogre)) GTEST_SKIP() << "samples or x3d2ogre missing";
+  if (!hanim::test::fileExists(mira) || !hanim::test::fileExists(x3d2ogre))
+    GTEST_SKIP() << "samples or x3d2ogre missing";
   hanim::test::TempDir dir;
   ASSERT_EQ(hanim::test::run({x3d2ogre, mira, "-o", dir.path()}).exitCode, 0);
   const Mesh mesh = readMeshXmlFile(dir.file("Mira.mesh.xml"));

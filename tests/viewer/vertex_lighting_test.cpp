@@ -95,8 +95,8 @@ TEST(VertexLighting, MiraWalkingLooksAsVtkLightsHerPerFragment) {
   for (double t : {0.0, 1.4, 3.2}) {
     const Comparison c = compareFigure(*vertex, *fragment, t);
     const std::string at = "t = " + std::to_string(t) + ": " + std::to_string(c.figurePixels) + " figure pixels, " +
-                           std::to_string(c.differing) + " differ by > 1, " + std::to_string(c.over8) + " by > 8, max " +
-                           std::to_string(c.maxChannel) + ", mean " + std::to_string(c.meanChannel);
+                           std::to_string(c.differing) + " differ by > 1, " + std::to_string(c.over8) +
+                           " by > 8, max " + std::to_string(c.maxChannel) + ", mean " + std::to_string(c.meanChannel);
     EXPECT_GT(c.figurePixels, 20000u) << at;
     EXPECT_GT(c.differing, 0u) << at << ": identical pictures; is the vertex lighting in use?";
     EXPECT_LT(c.meanChannel, 1.2) << at;

@@ -15,7 +15,7 @@ namespace {
 
 std::string tool() {
   for (const std::string& p : {std::string(HANIM_BINARY_DIR) + "/converters/hanim-validate",
-                              std::string(HANIM_BINARY_DIR) + "/hanim-validate"})
+                               std::string(HANIM_BINARY_DIR) + "/hanim-validate"})
     if (fileExists(p)) return p;
   return {};
 }

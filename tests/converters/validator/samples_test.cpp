@@ -18,15 +18,18 @@ void findX3d(const std::string& dir, std::vector<std::string>& out) {
   for (const std::string& n : names) {
     if (n == "." || n == "..") continue;
     const std::string p = dir + "/" + n;
-    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".x3d") == 0) out.push_back(p);
-    else findX3d(p, out);
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".x3d") == 0)
+      out.push_back(p);
+    else
+      findX3d(p, out);
   }
 }
 }  // namespace
 
 TEST(ValidatorSamples, ProjectHumanoidsHaveNoErrorsOrWarnings) {
   std::vector<std::string> files;
-  for (const char* dir : {"/samples/humanoids", "/samples/programs"}) findX3d(std::string(HANIM_SOURCE_DIR) + dir, files);
+  for (const char* dir : {"/samples/humanoids", "/samples/programs"})
+    findX3d(std::string(HANIM_SOURCE_DIR) + dir, files);
   if (files.empty()) GTEST_SKIP() << "no sample X3D files in samples/";
   for (const std::string& f : files) {
     const validate::FileReport r = validate::validateFile(f);

@@ -25,7 +25,8 @@ std::string humanoid(const std::string& segment, const std::string& joints = "",
                      const std::string& tail = "") {
   return "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n"
          "<HAnimHumanoid DEF=\"hanim_W\" name=\"W\" version=\"2.0\">\n"
-         "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" center=\"0 1 0\" containerField=\"skeleton\">\n"
+         "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" center=\"0 1 0\" "
+         "containerField=\"skeleton\">\n"
          "<HAnimSegment name=\"sacrum\">\n" +
          segment + "\n</HAnimSegment>\n" + joints +
          "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>\n" + jointUses +
@@ -48,7 +49,8 @@ std::string longAttributeLists(int n) {
 // n sibling Transforms, each USE-ing one DEF'd Shape.
 std::string manyUsedSiblings(int n) {
   std::string s = "<Shape DEF=\"Part\"><Box size=\"0.01 0.01 0.01\"/></Shape>\n";
-  for (int i = 0; i < n; ++i) s += "<Transform translation=\"" + std::to_string(i * 0.01) + " 1 0\"><Shape USE=\"Part\"/></Transform>\n";
+  for (int i = 0; i < n; ++i)
+    s += "<Transform translation=\"" + std::to_string(i * 0.01) + " 1 0\"><Shape USE=\"Part\"/></Transform>\n";
   return humanoid(s);
 }
 
@@ -57,11 +59,16 @@ std::string manyJointsAndRoutes(int n) {
   std::string joints, uses, tail = "<TimeSensor DEF=\"T\" cycleInterval=\"2\"/>\n";
   for (int i = 0; i < n; ++i) {
     const std::string j = "j" + std::to_string(i);
-    joints += "<HAnimJoint DEF=\"hanim_" + j + "\" name=\"" + j + "\" center=\"" + std::to_string(i * 0.01) + " 1 0\"/>\n";
+    joints +=
+        "<HAnimJoint DEF=\"hanim_" + j + "\" name=\"" + j + "\" center=\"" + std::to_string(i * 0.01) + " 1 0\"/>\n";
     uses += "<HAnimJoint USE=\"hanim_" + j + "\" containerField=\"joints\"/>\n";
-    tail += "<OrientationInterpolator DEF=\"R" + j + "\" key=\"0 0.5 1\" keyValue=\"1 0 0 0 1 0 0 0.5 1 0 0 0\"/>\n"
-            "<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R" + j + "\" toField=\"set_fraction\"/>\n"
-            "<ROUTE fromNode=\"R" + j + "\" fromField=\"value_changed\" toNode=\"hanim_" + j + "\" toField=\"set_rotation\"/>\n";
+    tail += "<OrientationInterpolator DEF=\"R" + j +
+            "\" key=\"0 0.5 1\" keyValue=\"1 0 0 0 1 0 0 0.5 1 0 0 0\"/>\n"
+            "<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R" +
+            j +
+            "\" toField=\"set_fraction\"/>\n"
+            "<ROUTE fromNode=\"R" +
+            j + "\" fromField=\"value_changed\" toNode=\"hanim_" + j + "\" toField=\"set_rotation\"/>\n";
   }
   return humanoid("<Shape><Box/></Shape>", joints, uses, tail);
 }
@@ -98,7 +105,8 @@ TEST(X3dWorstCase, ADefUseBombIsRefusedBeforeExpansion) {
   // subtree of g20 has 2^21 * 2 - 1 = 4,194,303 nodes (each level: the Group, its two USE nodes
   // standing for g_{i-1}; g0 = Group + Shape + Box = 3), so the first USE over the limit names g20.
   EXPECT_NE(r.err.find("error: USE='g"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("over the limit of 2000000 for the whole scene; nothing was expanded [limit]"), std::string::npos)
+  EXPECT_NE(r.err.find("over the limit of 2000000 for the whole scene; nothing was expanded [limit]"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fileExists(dir.path() + "/out/bomb.mesh.xml"));
   EXPECT_FALSE(fileExists(dir.path() + "/out/bomb.skeleton.xml"));
@@ -156,8 +164,9 @@ TEST(X3dWorstCase, ManyJointsAndRoutesCostLinearTime) {
 
 TEST(X3dWorstCase, PrimitivesCountAsTheVerticesTheyBecome) {
   // 3 Spheres (400 each, an upper bound of the 325 they tessellate to), USEd 4 times: 4,800.
-  const std::string text = humanoid("<Group DEF=\"S\"><Shape><Sphere/></Shape><Shape><Sphere/></Shape><Shape><Sphere/></Shape></Group>"
-                                    "<Group USE=\"S\"/><Group USE=\"S\"/><Group USE=\"S\"/>");
+  const std::string text = humanoid(
+      "<Group DEF=\"S\"><Shape><Sphere/></Shape><Shape><Sphere/></Shape><Shape><Sphere/></Shape></Group>"
+      "<Group USE=\"S\"/><Group USE=\"S\"/><Group USE=\"S\"/>");
   x3d::LoadOptions lo;
   lo.expansion.maxVertices = 4800;
   EXPECT_NO_THROW(x3d::Scene::loadMemory(text, "s.x3d", lo));
@@ -177,12 +186,15 @@ TEST(X3dWorstCase, AHugeRotationAngleAddsAHandfulOfKeys) {
   // ceil(pi / 0.1) = 32 keys, not 10^13.
   TempDir dir;
   const std::string path = dir.path() + "/angle.x3d";
-  writeText(path, humanoid("<Shape><Box/></Shape>", "<HAnimJoint DEF=\"hanim_l_hip\" name=\"l_hip\" center=\"0.1 0.9 0\"/>",
-                           "<HAnimJoint USE=\"hanim_l_hip\" containerField=\"joints\"/>",
-                           "<TimeSensor DEF=\"T\" cycleInterval=\"1e9\"/>\n"
-                           "<OrientationInterpolator DEF=\"R\" key=\"0 1\" keyValue=\"0 1 0 0 0 1 0 1e12\"/>\n"
-                           "<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R\" toField=\"set_fraction\"/>\n"
-                           "<ROUTE fromNode=\"R\" fromField=\"value_changed\" toNode=\"hanim_l_hip\" toField=\"set_rotation\"/>\n"));
+  writeText(
+      path,
+      humanoid(
+          "<Shape><Box/></Shape>", "<HAnimJoint DEF=\"hanim_l_hip\" name=\"l_hip\" center=\"0.1 0.9 0\"/>",
+          "<HAnimJoint USE=\"hanim_l_hip\" containerField=\"joints\"/>",
+          "<TimeSensor DEF=\"T\" cycleInterval=\"1e9\"/>\n"
+          "<OrientationInterpolator DEF=\"R\" key=\"0 1\" keyValue=\"0 1 0 0 0 1 0 1e12\"/>\n"
+          "<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R\" toField=\"set_fraction\"/>\n"
+          "<ROUTE fromNode=\"R\" fromField=\"value_changed\" toNode=\"hanim_l_hip\" toField=\"set_rotation\"/>\n"));
   Diagnostics d;
   const x3d::Conversion c = x3d::convertX3d(path, {}, d);
   ASSERT_EQ(c.summary.clips.size(), 1u) << d.format();

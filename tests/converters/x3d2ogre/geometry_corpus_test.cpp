@@ -2,8 +2,8 @@
 // converts: the mesh is well formed, each output vertex sits on its source coordinate, and the
 // triangle count and total area equal what an independent pass over coordIndex predicts (faces
 // with bad indices or zero area out, n - 2 triangles per polygon).
-#include "converters/x3d2ogre/geometry.h"
 #include "converters/x3d/scene.h"
+#include "converters/x3d2ogre/geometry.h"
 #include "tests/converters/x3d2ogre/geometry_test_support.h"
 #include "tests/support/test_util.h"
 

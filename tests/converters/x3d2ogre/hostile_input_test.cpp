@@ -39,7 +39,8 @@ std::string figure(const std::string& attrs, const std::string& tail = "") {
          "<HAnimJoint DEF=\"hanim_l_hip\" name=\"l_hip\" " +
          attrs +
          "/>\n"
-         "<HAnimSegment name=\"sacrum\"><Shape><IndexedFaceSet coordIndex=\"0 1 2 -1\"><Coordinate point=\"0 1 0 1 1 0 0 2 0\"/>"
+         "<HAnimSegment name=\"sacrum\"><Shape><IndexedFaceSet coordIndex=\"0 1 2 -1\"><Coordinate point=\"0 1 0 1 1 0 "
+         "0 2 0\"/>"
          "</IndexedFaceSet></Shape></HAnimSegment>\n"
          "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>"
          "<HAnimJoint USE=\"hanim_l_hip\" containerField=\"joints\"/>\n</HAnimHumanoid>\n" +
@@ -48,18 +49,22 @@ std::string figure(const std::string& attrs, const std::string& tail = "") {
 
 // A one-joint humanoid whose segment is one IndexedFaceSet over 3 points with this coordIndex.
 std::string oneFaceSet(const std::string& coordIndex) {
-  return "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n<HAnimHumanoid name=\"h\" version=\"2.0\">\n"
+  return "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n<HAnimHumanoid name=\"h\" "
+         "version=\"2.0\">\n"
          "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" containerField=\"skeleton\">\n"
          "<HAnimSegment name=\"sacrum\"><Shape><IndexedFaceSet coordIndex=\"" +
          coordIndex +
          "\"><Coordinate point=\"0 1 0 1 1 0 0 2 0\"/></IndexedFaceSet></Shape></HAnimSegment>\n"
-         "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
+         "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" "
+         "containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
 }
 
 std::string animated(const std::string& sensor, const std::string& interpolator) {
-  return figure("center=\"0.1 0.9 0\"", "<TimeSensor DEF=\"T\" " + sensor + "/>\n<OrientationInterpolator DEF=\"R\" " + interpolator +
-                                            "/>\n<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R\" toField=\"set_fraction\"/>\n"
-                                            "<ROUTE fromNode=\"R\" fromField=\"value_changed\" toNode=\"hanim_l_hip\" toField=\"set_rotation\"/>\n");
+  return figure(
+      "center=\"0.1 0.9 0\"",
+      "<TimeSensor DEF=\"T\" " + sensor + "/>\n<OrientationInterpolator DEF=\"R\" " + interpolator +
+          "/>\n<ROUTE fromNode=\"T\" fromField=\"fraction_changed\" toNode=\"R\" toField=\"set_fraction\"/>\n"
+          "<ROUTE fromNode=\"R\" fromField=\"value_changed\" toNode=\"hanim_l_hip\" toField=\"set_rotation\"/>\n");
 }
 
 }  // namespace
@@ -123,12 +128,17 @@ TEST(HostileInput, NanInfAndHugeNumbersInEveryFieldKind) {
     expectRefused("rotation", figure("center=\"0.1 0.9 0\" rotation=\"0 1 0 " + b + "\""), "[x3d.number]");
     expectRefused("scale", figure("center=\"0.1 0.9 0\" scale=\"1 " + b + " 1\""), "[x3d.number]");
     // MFVec3f (Coordinate point)
-    expectRefused("point", figure("center=\"0.1 0.9 0\"").replace(figure("center=\"0.1 0.9 0\"").find("0 2 0"), 5, "0 " + b + " 0"),
-                  "[x3d.number]");
+    expectRefused(
+        "point",
+        figure("center=\"0.1 0.9 0\"").replace(figure("center=\"0.1 0.9 0\"").find("0 2 0"), 5, "0 " + b + " 0"),
+        "[x3d.number]");
     // SFTime (cycleInterval), MFFloat (key), MFRotation (keyValue)
-    expectRefused("cycle", animated("cycleInterval=\"" + b + "\"", "key=\"0 1\" keyValue=\"1 0 0 0 1 0 0 1\""), "[x3d.number]");
-    expectRefused("key", animated("cycleInterval=\"1\"", "key=\"0 " + b + "\" keyValue=\"1 0 0 0 1 0 0 1\""), "[x3d.number]");
-    expectRefused("keyvalue", animated("cycleInterval=\"1\"", "key=\"0 1\" keyValue=\"1 0 0 0 1 0 0 " + b + "\""), "[x3d.number]");
+    expectRefused("cycle", animated("cycleInterval=\"" + b + "\"", "key=\"0 1\" keyValue=\"1 0 0 0 1 0 0 1\""),
+                  "[x3d.number]");
+    expectRefused("key", animated("cycleInterval=\"1\"", "key=\"0 " + b + "\" keyValue=\"1 0 0 0 1 0 0 1\""),
+                  "[x3d.number]");
+    expectRefused("keyvalue", animated("cycleInterval=\"1\"", "key=\"0 1\" keyValue=\"1 0 0 0 1 0 0 " + b + "\""),
+                  "[x3d.number]");
   }
 }
 
@@ -139,29 +149,41 @@ TEST(HostileInput, NothingOutsideTheInputsFolderIsRead) {
   const std::string in = dir.file("in"), out = dir.file("outside");
   ::mkdir(in.c_str(), 0755);
   ::mkdir(out.c_str(), 0755);
-  const std::string part = "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene><Shape DEF=\"Secret\"><Box/></Shape></Scene></X3D>\n";
+  const std::string part =
+      "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene><Shape "
+      "DEF=\"Secret\"><Box/></Shape></Scene></X3D>\n";
   writeText(out + "/part.x3d", part);
-  writeText(out + "/proto.x3d",
-            "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\"><Scene><ProtoDeclare name=\"J\"><ProtoBody><Group/></ProtoBody>"
-            "</ProtoDeclare></Scene></X3D>\n");
+  writeText(
+      out + "/proto.x3d",
+      "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\"><Scene><ProtoDeclare name=\"J\"><ProtoBody><Group/></ProtoBody>"
+      "</ProtoDeclare></Scene></X3D>\n");
   writeText(out + "/skin.png", "not really a png");
   ASSERT_EQ(::symlink((out + "/part.x3d").c_str(), (in + "/link.x3d").c_str()), 0);
   const std::string text =
       "<?xml version=\"1.0\"?>\n<X3D version=\"4.0\" profile=\"Full\"><Scene>\n"
-      "<ExternProtoDeclare name=\"J\" url='\"" + out + "/proto.x3d#J\"'/>\n"
+      "<ExternProtoDeclare name=\"J\" url='\"" +
+      out +
+      "/proto.x3d#J\"'/>\n"
       "<Inline url='\"../outside/part.x3d\"'/>\n<Inline url='\"link.x3d\"'/>\n<ProtoInstance name=\"J\"/>\n"
       "<HAnimHumanoid name=\"h\" version=\"2.0\">\n"
       "<HAnimJoint DEF=\"hanim_humanoid_root\" name=\"humanoid_root\" containerField=\"skeleton\">\n"
-      "<HAnimSegment name=\"sacrum\"><Shape><Appearance><Material/><ImageTexture url='\"../outside/skin.png\"'/></Appearance>"
-      "<IndexedFaceSet coordIndex=\"0 1 2 -1\"><Coordinate point=\"0 1 0 1 1 0 0 2 0\"/></IndexedFaceSet></Shape></HAnimSegment>\n"
-      "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
+      "<HAnimSegment name=\"sacrum\"><Shape><Appearance><Material/><ImageTexture "
+      "url='\"../outside/skin.png\"'/></Appearance>"
+      "<IndexedFaceSet coordIndex=\"0 1 2 -1\"><Coordinate point=\"0 1 0 1 1 0 0 2 "
+      "0\"/></IndexedFaceSet></Shape></HAnimSegment>\n"
+      "</HAnimJoint>\n<HAnimJoint USE=\"hanim_humanoid_root\" "
+      "containerField=\"joints\"/>\n</HAnimHumanoid>\n</Scene></X3D>\n";
   writeText(in + "/fig.x3d", text);
   const RunResult r = run({kTool, in + "/fig.x3d", "-o", dir.file("o")});
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.err.find("fig.x3d:3:1: warning: ExternProtoDeclare 'J': '" + out + "/proto.x3d' lies outside"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("fig.x3d:4:1: warning: Inline '" + in + "/../outside/part.x3d' lies outside"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fig.x3d:3:1: warning: ExternProtoDeclare 'J': '" + out + "/proto.x3d' lies outside"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("fig.x3d:4:1: warning: Inline '" + in + "/../outside/part.x3d' lies outside"), std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find("fig.x3d:5:1: warning: Inline '" + in + "/link.x3d' lies outside"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("ImageTexture '../outside/skin.png' lies outside the input's folder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ImageTexture '../outside/skin.png' lies outside the input's folder"), std::string::npos)
+      << r.err;
   EXPECT_EQ(r.err.find("Secret"), std::string::npos);
   EXPECT_EQ(readText(dir.file("o/fig.material")).find("texture "), std::string::npos);  // no texture unit
   // Inside the folder the same Inline is read.

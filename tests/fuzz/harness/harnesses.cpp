@@ -4,7 +4,7 @@ namespace hanim::fuzz {
 
 const std::vector<Harness>& harnesses() {
   static const std::vector<Harness> all = {
-      {"ogre_xml", ogreXml}, {"pha_parser", phaParser}, {"pha_link", phaLink},
+      {"ogre_xml", ogreXml},       {"pha_parser", phaParser}, {"pha_link", phaLink},
       {"x3d_convert", x3dConvert}, {"validator", validator},
   };
   return all;
