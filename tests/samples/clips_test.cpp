@@ -1,4 +1,4 @@
-// The clip library read back from the committed X3D files (issue 7; pha-spec R3.7, R3.8, §8).
+// The clip library read back from the committed X3D files (pha-spec R3.7, R3.8, §8).
 // Poses are computed with core's forward kinematics (Skeleton::toModel) from the file's joint
 // centres and interpolator keys, independently of the generator's own kinematics.
 #include "tests/samples/sample_x3d.h"

@@ -1,5 +1,5 @@
 // Every sample file validates with no errors and no warnings and converts to OGRE with no
-// warnings (issue 7). Runs once the converters library is there.
+// warnings (samples/README.md). Runs once the converters library is there.
 #if __has_include("converters/validator/validator.h") && __has_include("converters/x3d2ogre/conversion.h")
 #include "converters/x3d2ogre/conversion.h"
 #include "converters/validator/validator.h"

@@ -1,4 +1,4 @@
-// The sample generator: deterministic output that equals the committed files (issue 7).
+// The sample generator: deterministic output that equals the committed files (samples/README.md).
 #include "samples/generator/sample_set.h"
 #include "tests/support/test_util.h"
 

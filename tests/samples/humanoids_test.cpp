@@ -1,4 +1,4 @@
-// The sample humanoids read back from the committed X3D files (issue 7; pha-spec R3.1-R3.5,
+// The sample humanoids read back from the committed X3D files (pha-spec R3.1-R3.5,
 // hanim.md §5): sizes, weights, and how the skin holds up when joints bend 90 degrees, skinned
 // with core::skin (OGRE's linear blend skinning), not with generator code.
 #include "core/hanim_tables.h"
