@@ -15,7 +15,7 @@ class Skeleton;
 struct BoneAssignment {
   uint32_t vertex = 0;  ///< index into the owning geometry
   uint16_t bone = 0;    ///< bone index (OGRE bone id)
-  float weight = 0.0f;  ///< in (0, 1]; the weights of one vertex sum to 1 after Mesh::limitWeights
+  float weight = 0.0f;  ///< in (0, 1]; the weights of one vertex sum to 1 after limitWeights()
   bool operator==(const BoneAssignment& o) const { return vertex == o.vertex && bone == o.bone && weight == o.weight; }
 };
 
