@@ -6,5 +6,6 @@ add_library(hanim_x3d STATIC
   scene.cpp
   scene_limits.cpp
   skin_check.cpp
+  time_warp.cpp
 )
 target_link_libraries(hanim_x3d PUBLIC hanim_core)

@@ -1,6 +1,8 @@
 // TimeSensor -> interpolator -> joint clips (through ROUTEs and IS/connect), and HAnimMotion clips.
 #include "converters/x3d/animation.h"
 
+#include "converters/x3d/time_warp.h"
+
 #include "core/hanim_tables.h"
 #include "core/quaternion.h"
 
@@ -48,6 +50,13 @@ class EventGraph {
     static const std::vector<Endpoint> none;
     auto it = edges_.find(e);
     return it == edges_.end() ? none : it->second;
+  }
+  /// Every endpoint of `n` that events leave from.
+  std::vector<Endpoint> outputsOf(const Node* n) const {
+    std::vector<Endpoint> out;
+    for (auto it = edges_.lower_bound(Endpoint{n, std::string()}); it != edges_.end() && it->first.node == n; ++it)
+      out.push_back(it->first);
+    return out;
   }
 
  private:
@@ -140,6 +149,114 @@ double cycleIntervalOf(const Node& ts, Diagnostics& d) {
     cycle = 1.0;
   }
   return cycle;
+}
+
+/// Where a humanoid's joints (or the humanoid itself) sit: (humanoid, joint; -1 = the humanoid).
+struct Target {
+  int humanoid, joint;
+};
+
+/// The joint fields events leaving `n` reach through the graph (through interpolators and
+/// anything else), as "the rotation of joint 'l_hip'" phrases, sorted and unique.
+std::vector<std::string> jointFieldsReached(const EventGraph& graph, const Node* n,
+                                            const std::vector<Humanoid>& humanoids,
+                                            const std::map<const Node*, Target>& targetOf) {
+  std::set<std::string> found;
+  std::set<Endpoint> seen;
+  std::deque<Endpoint> queue;
+  for (const Endpoint& e : graph.outputsOf(n)) queue.push_back(e);
+  while (!queue.empty()) {
+    const Endpoint at = queue.front();
+    queue.pop_front();
+    if (!seen.insert(at).second) continue;
+    for (const Endpoint& e : graph.next(at)) {
+      auto t = targetOf.find(e.node);
+      if (t != targetOf.end() && (e.field == "rotation" || e.field == "translation" || e.field == "scale")) {
+        const Humanoid& h = humanoids[size_t(t->second.humanoid)];
+        found.insert("the " + e.field + " of " +
+                     (t->second.joint < 0 ? "humanoid '" + h.name + "'"
+                                          : "joint '" + h.joints[size_t(t->second.joint)].name + "'"));
+        continue;
+      }
+      // an interpolator passes its input on as its value
+      if (e.field == "fraction" && (isInterpolator(*e.node) || e.node->type == "ScalarInterpolator"))
+        queue.push_back({e.node, "value"});
+      else
+        queue.push_back(e);
+    }
+  }
+  return {found.begin(), found.end()};
+}
+
+/// The way a TimeSensor's fraction reaches a joint field: through these ScalarInterpolators (time
+/// warps, in order), then `interp` (an Orientation- or PositionInterpolator).
+struct EventPath {
+  std::vector<const Node*> warps;
+  const Node* interp = nullptr;
+  bool operator<(const EventPath& o) const { return interp != o.interp ? interp < o.interp : warps < o.warps; }
+  bool operator!=(const EventPath& o) const { return interp != o.interp || warps != o.warps; }
+};
+
+/// Interpolators read once (with their diagnostics once), as fractions (times = keys).
+struct Readers {
+  std::map<const Node*, Channel> values;
+  std::map<const Node*, ScalarCurve> warps;
+
+  const Channel& value(const Node& interp, Diagnostics& d) {
+    auto it = values.find(&interp);
+    if (it == values.end()) {
+      it = values.emplace(&interp, readInterpolator(interp, 1.0, d)).first;
+      if (it->second.times.empty()) warnAt(d, interp, label(interp) + " has no keys; ignored", "x3d.interpolator");
+    }
+    return it->second;
+  }
+  const ScalarCurve& warp(const Node& s, Diagnostics& d) {
+    auto it = warps.find(&s);
+    if (it == warps.end()) {
+      ScalarCurve c;
+      std::vector<double> values;
+      if (const Field* f = s.field("keyValue")) values = parseMFFloat(*f);
+      size_t n = 0;
+      c.keys = interpolatorKeys(s, n, values.size(), d);
+      c.values.assign(values.begin(), values.begin() + long(n));
+      if (c.keys.empty())
+        warnAt(d, s, label(s) + " has no keys; the fraction passes through it unchanged", "x3d.interpolator");
+      it = warps.emplace(&s, std::move(c)).first;
+    }
+    return it->second;
+  }
+};
+
+/// The channel a path gives, in seconds of a clip of `length`: the interpolator's keys, or with
+/// time warps the composed function sampled at every point where a stage crosses a key
+/// (time_warp.h), exact under linear interpolation of the channel.
+Channel channelOf(const EventPath& path, double length, Readers& r, Diagnostics& d) {
+  const Channel& values = r.value(*path.interp, d);
+  Channel c;
+  if (values.times.empty()) return c;
+  if (path.warps.empty()) {
+    c = values;
+    for (double& t : c.times) t *= length;
+    return c;
+  }
+  std::vector<ScalarCurve> warps;
+  for (const Node* w : path.warps)
+    if (!r.warp(*w, d).keys.empty()) warps.push_back(r.warp(*w, d));
+  const bool rotation = path.interp->type == "OrientationInterpolator";
+  for (const WarpPoint& p : warpPoints(warps, values.times)) {
+    c.times.push_back(p.x * length);
+    if (rotation) {
+      glm::dquat q = interpolate(values.times, values.rotations, p.u, p.late,
+                                 [](const glm::dquat& a, const glm::dquat& b, double t) { return slerp(a, b, t); });
+      if (!c.rotations.empty() && glm::dot(c.rotations.back(), q) < 0) q = -q;  // continuity (R7.8)
+      c.rotations.push_back(q);
+    } else {
+      c.vectors.push_back(
+          interpolate(values.times, values.vectors, p.u, p.late,
+                      [](const glm::dvec3& a, const glm::dvec3& b, double t) { return a + (b - a) * t; }));
+    }
+  }
+  return c;
 }
 
 // ---- HAnimMotion ------------------------------------------------------------------------------
@@ -292,9 +409,6 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
                                             Diagnostics& d) {
   std::vector<std::vector<X3dClip>> clips(humanoids.size());
   EventGraph graph(scene);
-  struct Target {
-    int humanoid, joint;  // joint -1: the humanoid node itself
-  };
   std::map<const Node*, Target> targetOf;
   std::vector<std::set<const Node*>> motions(humanoids.size());
   for (size_t hi = 0; hi < humanoids.size(); ++hi) {
@@ -304,6 +418,7 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
     motions[hi].insert(h.motions.begin(), h.motions.end());
   }
 
+  Readers readers;  // each interpolator read once, whatever it drives
   // Clips in document order of their TimeSensor / HAnimMotion.
   for (const Node* n : scene.allNodes()) {
     if (n->use) continue;
@@ -312,70 +427,81 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
         if (motions[hi].count(n) || motions[hi].empty()) readMotion(*n, humanoids[hi], clips[hi], d);
       continue;
     }
-    if (n->type == "Script") {
-      d.note(n->place.file, n->place.line, n->place.column,
-             "Script" + std::string(n->def.empty() ? "" : " '" + n->def + "'") + " ignored (scripts are not converted)",
-             "x3d.ignored");
+    const bool sensor = n->type.size() > 6 && n->type.compare(n->type.size() - 6, 6, "Sensor") == 0;
+    if (n->type == "Script" || (sensor && n->type != "TimeSensor")) {
+      // Not run: say so, and what it would have animated.
+      const std::string what = n->type == "Script" ? "scripts are not run" : "interactive sensors are not run";
+      const std::vector<std::string> lost = jointFieldsReached(graph, n, humanoids, targetOf);
+      if (lost.empty()) {
+        d.note(n->place.file, n->place.line, n->place.column, label(*n) + " ignored (" + what + ")", "x3d.ignored");
+      } else {
+        std::string list;
+        for (size_t i = 0; i < lost.size(); ++i) list += (i ? ", " : "") + lost[i];
+        warnAt(d, *n,
+               label(*n) + " ignored (" + what + "); it drives " + list +
+                   " through ROUTEs, so that animation is not converted",
+               "x3d.lost");
+      }
       continue;
     }
-    if (n->type != "TimeSensor") {
-      if (n->type.size() > 6 && n->type.compare(n->type.size() - 6, 6, "Sensor") == 0)
-        d.note(n->place.file, n->place.line, n->place.column,
-               label(*n) + " ignored (interactive sensors are not converted)", "x3d.ignored");
-      continue;
-    }
-    // Follow fraction_changed through the graph; state = (endpoint, the interpolator on the path).
+    if (n->type != "TimeSensor") continue;
+    // Follow fraction_changed through the graph: state = (endpoint, the ScalarInterpolators the
+    // fraction went through, the interpolator whose value travels).
     struct State {
       Endpoint at;
-      const Node* interp;
+      EventPath path;
     };
-    std::deque<State> queue{{{n, "fraction"}, nullptr}};
-    std::set<std::pair<Endpoint, const Node*>> seen;
-    // (humanoid, joint, field) -> interpolator
-    std::map<std::tuple<int, int, std::string>, const Node*> targets;
+    std::deque<State> queue{{{n, "fraction"}, {}}};
+    std::set<std::pair<Endpoint, EventPath>> seen;
+    std::map<std::tuple<int, int, std::string>, EventPath> targets;  // (humanoid, joint, field) -> path
     while (!queue.empty()) {
       State s = queue.front();
       queue.pop_front();
-      if (!seen.insert({s.at, s.interp}).second) continue;
+      if (!seen.insert({s.at, s.path}).second) continue;
       for (const Endpoint& e : graph.next(s.at)) {
-        if (isInterpolator(*e.node) && e.field == "fraction") {
-          queue.push_back({{e.node, "value"}, e.node});
+        if (e.field == "fraction" && !s.path.interp && e.node->type == "ScalarInterpolator") {
+          // a time warp; an event loop through one warp twice is cut, as browsers cut it
+          if (std::count(s.path.warps.begin(), s.path.warps.end(), e.node) || s.path.warps.size() >= 16) continue;
+          EventPath p = s.path;
+          p.warps.push_back(e.node);
+          queue.push_back({{e.node, "value"}, p});
+          continue;
+        }
+        if (e.field == "fraction" && !s.path.interp && isInterpolator(*e.node)) {
+          EventPath p = s.path;
+          p.interp = e.node;
+          queue.push_back({{e.node, "value"}, p});
           continue;
         }
         auto j = targetOf.find(e.node);
-        if (j != targetOf.end() && s.interp &&
+        if (j != targetOf.end() && s.path.interp &&
             (e.field == "rotation" || e.field == "translation" || e.field == "scale")) {
-          const bool isRot = s.interp->type == "OrientationInterpolator";
+          const Node* interp = s.path.interp;
+          const bool isRot = interp->type == "OrientationInterpolator";
           if (isRot != (e.field == "rotation")) {
-            warnAt(d, *s.interp, label(*s.interp) + " is routed to '" + e.field + "', which has another type; ignored",
+            warnAt(d, *interp, label(*interp) + " is routed to '" + e.field + "', which has another type; ignored",
                    "x3d.route.type");
             continue;
           }
           const auto key = std::make_tuple(j->second.humanoid, j->second.joint, e.field);
-          if (targets.count(key) && targets[key] != s.interp)
-            warnAt(d, *s.interp,
-                   label(*s.interp) +
+          if (targets.count(key) && targets[key] != s.path)
+            warnAt(d, *interp,
+                   label(*interp) +
                        " drives a joint field that another interpolator of the same TimeSensor drives too; the later "
                        "one is used",
                    "clip.conflict");
-          targets[key] = s.interp;
+          targets[key] = s.path;
           continue;
         }
-        queue.push_back({e, s.interp});
+        queue.push_back({e, s.path});
       }
     }
     if (targets.empty()) continue;
     const double length = cycleIntervalOf(*n, d);
-    std::map<const Node*, Channel> channels;  // each interpolator read once, whatever it drives
     std::vector<std::map<int, FieldTrack>> tracks(humanoids.size());
-    for (auto& [key, interp] : targets) {
+    for (auto& [key, path] : targets) {
       auto [hi, joint, field] = key;
-      auto ch = channels.find(interp);
-      if (ch == channels.end()) {
-        ch = channels.emplace(interp, readInterpolator(*interp, length, d)).first;
-        if (ch->second.times.empty()) warnAt(d, *interp, label(*interp) + " has no keys; ignored", "x3d.interpolator");
-      }
-      const Channel& c = ch->second;
+      const Channel c = channelOf(path, length, readers, d);
       if (c.times.empty()) continue;
       FieldTrack& t = tracks[size_t(hi)][joint];
       t.joint = joint;
