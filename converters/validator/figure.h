@@ -50,6 +50,10 @@ struct FigureSegment {
   Where where;
   std::string node;  ///< DEF or name
   int joint = -1;    ///< the joint it is in (-1: not in a joint)
+  /// The axis-aligned bounds of its shapes' points (coordinates, primitive extents) in humanoid
+  /// space, default pose; `hasGeometry` false when it has no shape with points.
+  bool hasGeometry = false;
+  glm::dvec3 lo{0.0}, hi{0.0};
 };
 
 struct Figure {

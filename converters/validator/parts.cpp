@@ -1,10 +1,12 @@
 // Segment and site names (H-Anim 2.0 segment and feature-point tables, the Schematron's HAnimSegment
-// and HAnimSite rules): standard or alias names, the _tip/_view/_pt site suffix, duplicates, and a
-// standard segment inside the joint that moves it.
+// and HAnimSite rules): standard or alias names, the _tip/_view/_pt site suffix, duplicates, a
+// standard segment inside the joint that moves it, and segment geometry near its joint.
 #include "converters/validator/figure.h"
 
 #include "core/hanim_tables.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <map>
 
 namespace hanim::validate {
@@ -32,6 +34,45 @@ bool endsWith(const std::string& s, const char* suffix) {
   return s.size() > x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
 }
 
+/// The figure's size: the largest extent of its joint positions (1.75 m, a standing adult, when
+/// the joints span less than 1 cm).
+double figureSize(const Figure& f) {
+  if (f.joints.empty()) return 1.75;
+  glm::dvec3 lo = f.joints[0].position, hi = lo;
+  for (const FigureJoint& j : f.joints) {
+    lo = glm::min(lo, j.position);
+    hi = glm::max(hi, j.position);
+  }
+  const glm::dvec3 d = hi - lo;
+  const double size = std::max({d.x, d.y, d.z});
+  return size < 0.01 ? 1.75 : size;
+}
+
+/// Distance from `p` to the box [lo, hi] (0 inside).
+double distanceToBox(const glm::dvec3& p, const glm::dvec3& lo, const glm::dvec3& hi) {
+  return glm::length(glm::max(glm::max(lo - p, p - hi), glm::dvec3(0.0)));
+}
+
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+/// A segment's geometry is drawn where its joint is: bounds farther from the joint center than a
+/// quarter of the figure's size (an arm a metre from the body) are reported with the distance.
+void checkSegmentPlace(const Figure& f, const FigureSegment& s) {
+  if (!s.hasGeometry || s.joint < 0) return;
+  const double size = figureSize(f);
+  const FigureJoint& j = f.joints[size_t(s.joint)];
+  const double d = distanceToBox(j.position, s.lo, s.hi);
+  if (d > 0.25 * size)
+    f.emit("segment.far", s.where,
+           "the geometry of segment '" + s.name + "' lies " + metres(d) + " from the center of joint '" + j.name +
+               "' (the figure is " + metres(size) + " tall or wide); check its coordinates and the joint's center",
+           s.node);
+}
+
 }  // namespace
 
 std::string segmentAlias(const std::string& name) {
@@ -45,6 +86,7 @@ void checkSegmentsAndSites(const Figure& f) {
   const SegmentTables& t = segmentTables();
   std::map<std::string, int> seen;
   for (const FigureSegment& s : f.segments) {
+    checkSegmentPlace(f, s);
     if (s.name.empty()) {
       f.emit("name.missing", s.where, "segment has no name; name it after the joint that moves it", s.node);
       continue;

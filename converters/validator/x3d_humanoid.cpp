@@ -110,6 +110,7 @@ class Builder {
 
   void build(const Node* h) {
     fig_.where = whereOf(h);
+    protoHumanoid_ = h->fromProto;
     const Trs ht = trsOf(h);
     humanoidMatrix_ = ht.matrix();
     humanoidRotation_ = rotationAngle(ht.rotation);
@@ -119,7 +120,7 @@ class Builder {
       const Node* r = c->resolved();
       if (cf == "skeleton" || cf == "humanoidBody") {
         if (isJoint(r))
-          walkJoint(r, -1, humanoidMatrix_, false);
+          walkJoint(r, -1, humanoidMatrix_);
         else if (isSite(r))
           addSite(r, -1, humanoidMatrix_);
       } else if (cf == "joints") {
@@ -143,7 +144,7 @@ class Builder {
     if (!skin_.hasCoord) skin_.coordPlace = skin_.humanoidPlace;
   }
 
-  void walkJoint(const Node* n, int parent, const glm::dmat4& parentMatrix, bool inSegment) {
+  void walkJoint(const Node* n, int parent, const glm::dmat4& parentMatrix) {
     if (!visited_.insert(n).second) return;  // a cycle through USE; reported where the USE is
     FigureJoint j;
     j.name = stringField(n, "name");
@@ -162,7 +163,6 @@ class Builder {
     const int index = static_cast<int>(fig_.joints.size());
     fig_.joints.push_back(j);
     jointIndex_[n] = index;
-    (void)inSegment;
 
     x3d::SkinJoint s{j.name, Figure::nodeOf(j), placeOf(j.where), {}, {}};
     const bool hasIndex = read(n->field("skinCoordIndex"), s.indices, x3d::parseMFInt32);
@@ -187,10 +187,12 @@ class Builder {
       if (isJoint(r)) {
         if (inSegment)
           fig_.emit("hierarchy.joint-in-segment", whereOf(r),
-                    "joint '" + stringField(r, "name") +
-                        "' is inside a segment; joints go directly inside their parent joint",
+                    "joint '" + stringField(r, "name") + "' is inside a segment of joint '" +
+                        fig_.joints[size_t(joint)].name +
+                        "'; joints go directly inside their parent joint (x3d2ogre takes it as a child of '" +
+                        fig_.joints[size_t(joint)].name + "')",
                     r->def.empty() ? stringField(r, "name") : r->def);
-        walkJoint(r, joint, m, inSegment);
+        walkJoint(r, joint, m);
       } else if (isSegment(r)) {
         if (inSegment)
           fig_.emit("hierarchy.segment-in-segment", whereOf(r),
@@ -201,6 +203,8 @@ class Builder {
         s.where = whereOf(r);
         s.node = r->def.empty() ? s.name : r->def;
         s.joint = joint;
+        std::set<const Node*> stack;
+        addBounds(r, m, s, stack);
         fig_.segments.push_back(s);
         walkChildren(r, joint, m, true);
       } else if (isSite(r)) {
@@ -214,6 +218,51 @@ class Builder {
                   r->def);
       }
     }
+  }
+
+  /// Grows `s`'s bounds by the points of the shapes below `n` (frame `m`): Coordinate points of a
+  /// geometry's `coord`, the corners of Box, Sphere, Cylinder and Cone; through Transforms and
+  /// grouping nodes, not into joints nor into sites (a site's children mark the feature point).
+  void addBounds(const Node* n, const glm::dmat4& m, FigureSegment& s, std::set<const Node*>& stack) {
+    n = n->resolved();
+    if (isJoint(n) || isSite(n) || !stack.insert(n).second) return;
+    const auto add = [&](const glm::dvec3& p) {
+      const glm::dvec3 q = glm::dvec3(m * glm::dvec4(p, 1.0));
+      s.lo = s.hasGeometry ? glm::min(s.lo, q) : q;
+      s.hi = s.hasGeometry ? glm::max(s.hi, q) : q;
+      s.hasGeometry = true;
+    };
+    const auto box = [&](const glm::dvec3& half) {
+      for (int c = 0; c < 8; ++c) add({c & 1 ? half.x : -half.x, c & 2 ? half.y : -half.y, c & 4 ? half.z : -half.z});
+    };
+    if (n->type == "Shape") {
+      for (const Node* g : n->childrenIn("geometry")) {
+        glm::dvec3 v(0.0);
+        double r = 1.0, h = 2.0;
+        if (g->type == "Box") {
+          v = glm::dvec3(2.0);
+          read(g->field("size"), v, x3d::parseSFVec3f);
+          box(v / 2.0);
+        } else if (g->type == "Sphere") {
+          read(g->field("radius"), r, x3d::parseSFFloat);
+          box(glm::dvec3(r));
+        } else if (g->type == "Cylinder" || g->type == "Cone") {
+          read(g->field(g->type == "Cone" ? "bottomRadius" : "radius"), r, x3d::parseSFFloat);
+          read(g->field("height"), h, x3d::parseSFFloat);
+          box({r, h / 2, r});
+        } else {
+          for (const Node* c : g->childrenIn("coord")) {
+            std::vector<glm::dvec3> pts;
+            if (read(c->field("point"), pts, x3d::parseMFVec3f))
+              for (const glm::dvec3& p : pts) add(p);
+          }
+        }
+      }
+    } else {
+      const glm::dmat4 inner = n->type == "Transform" ? m * trsOf(n).matrix() : m;
+      for (const Node* c : n->childrenIn("children")) addBounds(c, inner, s, stack);
+    }
+    stack.erase(n);
   }
 
   void addSite(const Node* n, int joint, const glm::dmat4& m) {
@@ -249,10 +298,16 @@ class Builder {
     }
     const bool skinned = !skin_.joints.empty() || hasSkinShapes_;
     if (listed_.empty()) {
+      const std::string none = "none of its " + std::to_string(fig_.joints.size()) + " joints is listed";
       if (skinned)
         fig_.emit("joints.empty", fig_.where,
-                  "the humanoid has a skin but no joints list; some browsers (X_ITE) skin only the listed joints: USE "
-                  "every joint in 'joints'",
+                  "the humanoid has a skin but no joints list (" + none +
+                      "); some browsers (X_ITE) skin only the listed joints: USE every joint in 'joints'",
+                  {});
+      else if (!fig_.joints.empty() && !protoHumanoid_)  // an H-Anim 1.1 prototype may lack the field
+        fig_.emit("joints.empty", fig_.where,
+                  "the humanoid has no joints list (" + none +
+                      "); tools find a humanoid's joints through it: USE every joint in 'joints'",
                   {});
       return;
     }
@@ -295,6 +350,7 @@ class Builder {
   std::set<const Node*> visited_;
   std::vector<const Node*> listed_;
   bool hasSkinShapes_ = false;
+  bool protoHumanoid_ = false;  ///< an expanded H-Anim 1.1 Humanoid ProtoInstance
 };
 
 }  // namespace

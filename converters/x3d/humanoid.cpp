@@ -149,7 +149,7 @@ class HumanoidBuilder {
     }
   }
 
-  void addJoint(const Node& jn, int parent) {
+  void addJoint(const Node& jn, int parent, std::vector<const Node*> via = {}) {
     if (!seen_.insert(&jn).second) {
       warn(
           jn,
@@ -162,19 +162,50 @@ class HumanoidBuilder {
     j.name = stringField(jn, "name");
     j.parent = parent;
     j.pose = readTransformFields(jn);
+    j.via = std::move(via);
     if (const Field* f = jn.field("skinCoordIndex")) j.skinCoordIndex = parseMFInt32(*f);
     if (const Field* f = jn.field("skinCoordWeight")) j.skinCoordWeight = parseMFFloat(*f);
     const int me = int(h_.joints.size());
     h_.joints.push_back(j);
     for (const Node* c : jn.childrenIn("children")) {
-      if (isJointNode(*c))
+      if (isJointNode(*c)) {
         addJoint(*c, me);
-      else if (isSegmentNode(*c))
-        h_.joints[size_t(me)].segments.push_back(c);
-      else if (isSiteNode(*c))
+      } else if (isSiteNode(*c)) {
         h_.sites.push_back({c, stringField(*c, "name"), me});
-      else
-        h_.joints[size_t(me)].otherChildren.push_back(c);
+      } else {
+        if (isSegmentNode(*c))
+          h_.joints[size_t(me)].segments.push_back(c);
+        else
+          h_.joints[size_t(me)].otherChildren.push_back(c);
+        addNestedJoints(*c, me, {c});
+      }
+    }
+  }
+
+  /// Joints below `n` (a segment or grouping node of joint `parent`, reached through `via`): they
+  /// join the skeleton under `parent`. Shapes and other leaves are the parent's geometry.
+  void addNestedJoints(const Node& n, int parent, std::vector<const Node*> via) {
+    if (via.size() > 64) return;  // far deeper than any figure; a USE cycle is cut by the loader
+    for (const Node* c : n.childrenIn("children")) {
+      if (isJointNode(*c)) {
+        // named after the node directly under the joint: the segment, or the grouping node
+        const Node& outer = *via.front();
+        std::string where = isSegmentNode(outer) ? "segment" : outer.type;
+        const std::string outerName = !stringField(outer, "name").empty() ? stringField(outer, "name") : outer.def;
+        if (!outerName.empty()) where += " '" + outerName + "'";
+        d_.warning(c->place.file, c->place.line, c->place.column,
+                   "joint '" + stringField(*c, "name") + "' is inside " + where + " of joint '" +
+                       h_.joints[size_t(parent)].name +
+                       "' (H-Anim puts joints in joints' children); it joins the skeleton under '" +
+                       h_.joints[size_t(parent)].name + "'",
+                   "hierarchy.joint-in-segment")
+            .node = c->def;
+        addJoint(*c, parent, via);
+      } else if (c->type != "Shape") {
+        std::vector<const Node*> deeper = via;
+        deeper.push_back(c);
+        addNestedJoints(*c, parent, deeper);
+      }
     }
   }
 };

@@ -41,6 +41,11 @@ struct HumanoidJoint {
   std::vector<double> skinCoordWeight;     ///< as written
   std::vector<const Node*> segments;       ///< Segment children
   std::vector<const Node*> otherChildren;  ///< non-H-Anim children (Shapes, Transforms...): rigid geometry
+  /// Empty for a joint in its parent joint's children. For a joint found below a segment or a
+  /// grouping node of its parent joint (legal X3D, drawn by browsers, not H-Anim): the nodes on the
+  /// way down from the parent joint, outermost first; their transforms (Transform, Site) lie between
+  /// the parent joint's frame and this joint's.
+  std::vector<const Node*> via;
 };
 
 struct HumanoidSite {
@@ -92,8 +97,10 @@ bool isSegmentNode(const Node& n);
 bool isSiteNode(const Node& n);
 
 /// Every humanoid of the scene (DEF'd nodes, not their USEs), in document order, including those in
-/// Inline'd files. Structural problems (a joint reached twice, a Joint under a Segment) are warnings
-/// in `diags`; malformed numbers throw InputError.
+/// Inline'd files. A joint below a segment or a grouping node of a joint joins the skeleton under
+/// that joint, with its shapes and sites (HumanoidJoint::via; a warning
+/// "hierarchy.joint-in-segment"). Structural problems (a joint reached twice) are warnings in
+/// `diags`; malformed numbers throw InputError.
 std::vector<Humanoid> findHumanoids(const Scene& scene, Diagnostics& diags);
 
 }  // namespace hanim::x3d

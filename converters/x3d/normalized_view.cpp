@@ -6,6 +6,7 @@
 
 #include <libxml/xmlsave.h>
 
+#include <algorithm>
 #include <set>
 
 namespace hanim::x3d {
@@ -138,6 +139,11 @@ void NormalizedView::addJoint(xmlNode* parent, const Humanoid& h, size_t joint) 
   fieldText(*j.node, "name", &named);
   if (named) setAttribute(e, "name", j.name);
   setAttribute(e, "index", std::to_string(joint), true);
+  if (!j.via.empty()) {
+    std::string via;
+    for (const Node* n : j.via) via += (via.empty() ? "" : " ") + std::to_string(refOf(n));
+    setAttribute(e, "via", via, true);
+  }
   if (const std::optional<std::string> standard = standardJointName(j.name)) {
     setAttribute(e, "standard", *standard, true);
     setAttribute(e, "loa", std::to_string(jointLoa(*standard)), true);
@@ -155,6 +161,7 @@ void NormalizedView::addJoint(xmlNode* parent, const Humanoid& h, size_t joint) 
     if (!done.insert(c).second) continue;
     if (auto k = childJoint.find(c); k != childJoint.end()) {
       addJoint(e, h, k->second);
+      childJoint.erase(k);
     } else if (segments.count(c)) {
       xmlNode* seg = addElement(e, "HAnimSegment", c);
       bool present = false;
@@ -165,6 +172,12 @@ void NormalizedView::addJoint(xmlNode* parent, const Humanoid& h, size_t joint) 
       if (!h.sites[s->second].name.empty()) setAttribute(st, "name", h.sites[s->second].name);
     }
   }
+  // Joints found below a segment or grouping node of this joint: they are its children in the
+  // skeleton (HumanoidJoint::via), listed after the others in joint order.
+  std::vector<size_t> nested;
+  for (const auto& [node, k] : childJoint) nested.push_back(k);
+  std::sort(nested.begin(), nested.end());
+  for (size_t k : nested) addJoint(e, h, k);
 }
 
 void NormalizedView::addClip(xmlNode* parent, const X3dClip& clip, size_t humanoid, size_t index) {

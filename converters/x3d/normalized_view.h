@@ -10,6 +10,9 @@
 //   h:index="I"       HAnimHumanoid: its position among the humanoids (0-based, document order);
 //                     HAnimJoint: its position in its humanoid's joint list (0-based, depth first,
 //                     every parent before its children; the converter's joint index)
+//   h:via="R1 R2"     HAnimJoint found below a segment or grouping node of its parent joint (not
+//                     H-Anim, but drawn by browsers): the h:refs of the nodes on the way down; it
+//                     is shown as a child of that joint, as it is in the skeleton
 //   h:standard="S"    HAnimJoint whose name is an H-Anim 2.0 name (S = the name) or a known 1.x /
 //                     alias name (S = its 2.0 name); absent for other names
 //   h:loa="L"         HAnimJoint with h:standard: the lowest LOA (0..4) that contains the joint

@@ -160,11 +160,25 @@ BindPose buildBindPose(const Humanoid& h, Diagnostics& d) {
       d.warning(p.file, p.line, p.column,
                 "joint '" + j.name + "': scaleOrientation with non-uniform scale cannot be expressed in OGRE; ignored",
                 "ogre.scale");
-    Trs rest = jointLocal(j.pose.translation, rr, j.pose.scale, j.pose.center, pc);
+    b.parentCenter.push_back(pc);
+    b.offset.push_back(std::nullopt);
+    if (!j.via.empty()) {
+      Trs m;
+      for (const Node* n : j.via) {
+        const TransformFields f = readTransformFields(*n);
+        if (f.scaleOrientation.w != 0.0 && f.scale != glm::dvec3(f.scale.x))
+          d.warning(n->place.file, n->place.line, n->place.column,
+                    "scaleOrientation with non-uniform scale cannot be expressed in OGRE; ignored", "ogre.scale")
+              .node = n->def;
+        m = compose(m, humanoidTrs(f, n->place));
+      }
+      b.offset.back() = m;
+    }
+    Trs rest = boneLocal(b, i, j.pose.translation, rr, j.pose.scale, j.pose.center);
     if (j.parent < 0) rest = compose(b.humanoid, rest);
     Trs bind = rest, model;
     if (b.skinBind && !bound) {
-      bind = jointLocal(glm::dvec3(0.0), glm::dquat(1, 0, 0, 0), glm::dvec3(1.0), j.pose.center, pc);
+      bind = boneLocal(b, i, glm::dvec3(0.0), glm::dquat(1, 0, 0, 0), glm::dvec3(1.0), j.pose.center);
       if (j.parent < 0) bind = compose(b.humanoid, bind);
       model = j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind;
     } else if (b.skinBind) {
@@ -175,7 +189,6 @@ BindPose buildBindPose(const Humanoid& h, Diagnostics& d) {
     } else {
       model = j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind;
     }
-    b.parentCenter.push_back(pc);
     b.restRotation.push_back(rr);
     b.restLocal.push_back(rest);
     b.bindLocal.push_back(bind);
@@ -187,6 +200,13 @@ BindPose buildBindPose(const Humanoid& h, Diagnostics& d) {
 
 bool differs(const Trs& a, const Trs& b) {
   return glm::length(a.t - b.t) > 1e-9 || angleBetween(a.r, b.r) > 1e-9 || glm::length(a.s - b.s) > 1e-9;
+}
+
+Trs boneLocal(const BindPose& b, size_t i, const glm::dvec3& translation, const glm::dquat& rotation,
+              const glm::dvec3& scale, const glm::dvec3& center) {
+  if (!b.offset[i]) return jointLocal(translation, rotation, scale, center, b.parentCenter[i]);
+  return compose(Trs{-b.parentCenter[i], glm::dquat(1, 0, 0, 0), glm::dvec3(1.0)},
+                 compose(*b.offset[i], Trs{translation + center, rotation, scale}));
 }
 
 std::vector<glm::dmat4> jointChildFrames(const Humanoid& h, const BindPose& bind) {

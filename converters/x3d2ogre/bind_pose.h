@@ -14,6 +14,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace hanim::x3d {
@@ -50,6 +51,10 @@ Trs jointLocal(const glm::dvec3& translation, const glm::dquat& rotation, const 
 
 /// The bind pose of one humanoid; every vector is indexed like Humanoid::joints.
 struct BindPose {
+  /// Per joint found below a segment or grouping node of its parent (HumanoidJoint::via): the
+  /// transform of those nodes, between the parent joint's frame and this joint's; nullopt for a
+  /// joint in its parent's children.
+  std::vector<std::optional<Trs>> offset;
   std::vector<Trs> bindLocal;            ///< bone local in the bind pose (relative to the parent bone)
   std::vector<Trs> restLocal;            ///< bone local in the file's default pose
   std::vector<Trs> bindModel;            ///< bone model-space transform in the bind pose
@@ -61,6 +66,13 @@ struct BindPose {
   /// bindLocal rounded to float: the bones' OGRE bind transforms.
   std::vector<Transform> bones;
 };
+
+/// Bone local transform of joint `i` with these field values (the joint's translation, rotation,
+/// scale and center): jointLocal() relative to its parent's center, with the joint's offset
+/// (BindPose::offset) in between when it has one: T(-parentCenter) · offset · T(translation +
+/// center) · R · S.
+Trs boneLocal(const BindPose& b, size_t i, const glm::dvec3& translation, const glm::dquat& rotation,
+              const glm::dvec3& scale, const glm::dvec3& center);
 
 /// The bind pose of `h`. Warnings (rules "ogre.scale", "hanim.binding") go to `diags`; malformed
 /// rotations throw InputError ("x3d.rotation").

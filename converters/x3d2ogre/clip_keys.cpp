@@ -87,7 +87,7 @@ JointClip buildClipKeys(const X3dClip& xc, const Humanoid& h, const BindPose& b,
       if (ft && !ft->rotationTimes.empty()) ro = rotAt(ft->rotationTimes, ft->rotations, t, occ);
       if (ft && !ft->translationTimes.empty()) tr = vecAt(ft->translationTimes, ft->translations, t, occ);
       if (ft && !ft->scaleTimes.empty()) sc = vecAt(ft->scaleTimes, ft->scales, t, occ);
-      Trs local = jointLocal(tr, ro, sc, j.pose.center, b.parentCenter[i]);
+      Trs local = boneLocal(b, i, tr, ro, sc, j.pose.center);
       if (root) {
         TransformFields hf = h.transform;
         if (ht && !ht->translationTimes.empty()) hf.translation = vecAt(ht->translationTimes, ht->translations, t, occ);

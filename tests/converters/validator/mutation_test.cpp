@@ -260,3 +260,71 @@ TEST_F(ValidatorMutation, LoaDeclaredAboveTheSkeletonOrRequestedBelowIt) {
   o.loa = 2;
   EXPECT_EQ(withRule(validateText(clean_, "mutant.x3d", o), "loa.exceeds").size(), 23u);
 }
+
+TEST_F(ValidatorMutation, NoJointsListAtAll) {
+  // Every <HAnimJoint USE=... containerField='joints'/> removed: one warning on the humanoid naming
+  // how many joints go unlisted, not 94 joints.missing.
+  static const std::regex listed("\\s*<HAnimJoint USE='[^']*' containerField='joints'/>");
+  const std::string m = std::regex_replace(clean_, listed, "");
+  ASSERT_EQ(m.find("containerField='joints'"), std::string::npos);
+  const auto r = validateText(m);
+  const auto empty = withRule(r, "joints.empty");
+  ASSERT_EQ(empty.size(), 1u) << dump(r);
+  EXPECT_EQ(empty[0].line, lineOf(m, "<HAnimHumanoid"));
+  EXPECT_EQ(empty[0].severity, Severity::Warning);
+  EXPECT_NE(empty[0].message.find("none of its 94 joints"), std::string::npos) << empty[0].message;
+  EXPECT_TRUE(withRule(r, "joints.missing").empty());
+}
+
+TEST_F(ValidatorMutation, SegmentGeometryNearItsJointIsFine) {
+  // An upper arm from the shoulder center (0.2029 1.4376 -0.0387) down to the elbow, as points and
+  // as a box in a Transform: both touch the shoulder's center.
+  std::string m = replaceOnce(
+      clean_, "name='l_upperarm'>",
+      "name='l_upperarm'><Shape><IndexedLineSet coordIndex='0 1'><Coordinate point='0.2 1.44 -0.04 0.2 1.14 -0.07'/>"
+      "</IndexedLineSet></Shape><Transform translation='0.2 1.3 -0.05'><Shape><Box size='0.1 0.3 0.1'/></Shape>"
+      "</Transform>");
+  const auto r = validateText(m);
+  EXPECT_TRUE(withRule(r, "segment.far").empty()) << dump(r);
+  EXPECT_EQ(countSeverity(r, Severity::Warning), 0u) << dump(r);
+}
+
+TEST_F(ValidatorMutation, SegmentGeometryFarFromItsJoint) {
+  // Points modelled at the origin: the box [0, 0.05] x [-0.3, 0] x [0, 0] lies
+  // sqrt(0.1529^2 + 1.4376^2 + 0.0387^2) = 1.446 from the shoulder center.
+  std::string points =
+      replaceOnce(clean_, "name='l_upperarm'>",
+                  "name='l_upperarm'><Shape><IndexedLineSet coordIndex='0 1'><Coordinate point='0 0 0 0.05 -0.3 0'/>"
+                  "</IndexedLineSet></Shape>");
+  auto far = withRule(validateText(points), "segment.far");
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].line, lineOf(points, "name='l_upperarm'"));
+  EXPECT_EQ(far[0].node, "hanim_l_upperarm");
+  EXPECT_NE(far[0].message.find("lies 1.45 from the center of joint 'l_shoulder'"), std::string::npos)
+      << far[0].message;
+  // A 0.1 m box translated to 0.2 0.3 -0.05: x and z cover the center, y ends at 0.35, so the
+  // distance is 1.4376 - 0.35 = 1.0876 (the Transform is applied).
+  std::string box = replaceOnce(clean_, "name='l_upperarm'>",
+                                "name='l_upperarm'><Transform translation='0.2 0.3 -0.05'><Shape><Box size='0.1 0.1 "
+                                "0.1'/></Shape></Transform>");
+  far = withRule(validateText(box), "segment.far");
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_NE(far[0].message.find("lies 1.09 from"), std::string::npos) << far[0].message;
+}
+
+TEST_F(ValidatorMutation, JointInsideASegmentIsAWarning) {
+  // Browsers draw a joint below a segment and x3d2ogre converts it: a warning, not an error.
+  std::string m =
+      replaceOnce(clean_, "name='l_upperarm'>",
+                  "name='l_upperarm'><HAnimJoint DEF='hanim_x_band' name='x_band' center='0.21 1.3 -0.05'/>");
+  m = replaceOnce(m, "<HAnimJoint USE='hanim_humanoid_root' containerField='joints'/>",
+                  "<HAnimJoint USE='hanim_humanoid_root' containerField='joints'/><HAnimJoint USE='hanim_x_band' "
+                  "containerField='joints'/>");
+  const auto r = validateText(m);
+  const auto nested = withRule(r, "hierarchy.joint-in-segment");
+  ASSERT_EQ(nested.size(), 1u) << dump(r);
+  EXPECT_EQ(nested[0].severity, Severity::Warning);
+  EXPECT_NE(nested[0].message.find("inside a segment of joint 'l_shoulder'"), std::string::npos) << nested[0].message;
+  EXPECT_EQ(countSeverity(r, Severity::Error), 0u) << dump(r);
+  EXPECT_EQ(countSeverity(r, Severity::Warning), 1u) << dump(r);
+}
