@@ -114,9 +114,21 @@ std::optional<Alias> jointAlias(std::string_view name) {
   return it->second;
 }
 
+std::optional<PrefixedName> prefixedJointName(std::string_view name) {
+  if (isStandardJoint(name) || jointAlias(name)) return std::nullopt;
+  for (size_t u = name.find('_'); u != std::string_view::npos && u + 1 < name.size(); u = name.find('_', u + 1)) {
+    const std::string_view prefix = name.substr(0, u + 1), plain = name.substr(u + 1);
+    if (prefix == "x_") continue;
+    if (isStandardJoint(plain)) return PrefixedName{std::string(prefix), std::string(plain), std::string(plain)};
+    if (auto a = jointAlias(plain)) return PrefixedName{std::string(prefix), std::string(plain), a->standard};
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> standardJointName(std::string_view name) {
   if (isStandardJoint(name)) return std::string(name);
   if (auto a = jointAlias(name)) return a->standard;
+  if (auto p = prefixedJointName(name)) return p->standard;
   return std::nullopt;
 }
 

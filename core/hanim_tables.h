@@ -79,7 +79,21 @@ struct Alias {
 /// The 2.0 name of a known joint alias, or nullopt (also for names that are already 2.0 names).
 std::optional<Alias> jointAlias(std::string_view name);
 
-/// The 2.0 name for any joint name: itself if standard, its alias target if known, else nullopt.
+/// A joint name with a DEF-style prefix written into it (`sarge_HumanoidRoot`, `hanim_l_hip`: the
+/// DEF convention of hanim.md §2.4 carried into the name, as older exporters do).
+struct PrefixedName {
+  std::string prefix;    ///< up to and including its last '_' ("sarge_")
+  std::string plain;     ///< the name after it, a 2.0 name or a known alias ("HumanoidRoot")
+  std::string standard;  ///< the 2.0 name of `plain` ("humanoid_root")
+};
+
+/// The prefix and plain name of a joint name that is neither a 2.0 name nor a known alias but
+/// whose part after some '_' is one (the longest such part; the non-standard marker "x_" is not a
+/// prefix). nullopt otherwise.
+std::optional<PrefixedName> prefixedJointName(std::string_view name);
+
+/// The 2.0 name for any joint name: itself if standard, its alias target if known, the 2.0 name of
+/// its plain part if it carries a DEF-style prefix (prefixedJointName), else nullopt.
 std::optional<std::string> standardJointName(std::string_view name);
 
 }  // namespace hanim

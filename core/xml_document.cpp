@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace hanim {
@@ -19,7 +20,8 @@ XmlDocument::XmlDocument(XmlDocument&& o) noexcept
       name_(std::move(o.name_)),
       text_(std::move(o.text_)),
       lineStarts_(std::move(o.lineStarts_)),
-      tagStarts_(std::move(o.tagStarts_)) {
+      tagStarts_(std::move(o.tagStarts_)),
+      marks_(std::move(o.marks_)) {
   o.doc_ = nullptr;
 }
 
@@ -32,6 +34,7 @@ XmlDocument& XmlDocument::operator=(XmlDocument&& o) noexcept {
     text_ = std::move(o.text_);
     lineStarts_ = std::move(o.lineStarts_);
     tagStarts_ = std::move(o.tagStarts_);
+    marks_ = std::move(o.marks_);
   }
   return *this;
 }
@@ -207,7 +210,34 @@ XmlDocument XmlDocument::parseFile(const std::string& path, const XmlLimits& lim
   return parseText(readInputFile(path, limits.maxFileBytes), path, limits);
 }
 
+XmlDocument XmlDocument::adopt(xmlDoc* doc, const std::string& name, std::string text, std::vector<SourceMark> marks) {
+  XmlDocument d;
+  d.doc_ = doc;
+  d.name_ = name;
+  d.text_ = std::move(text);
+  d.marks_ = std::move(marks);
+  std::sort(d.marks_.begin(), d.marks_.end(),
+            [](const SourceMark& a, const SourceMark& b) { return std::less<const void*>()(a.what, b.what); });
+  return d;
+}
+
+const SourceMark* XmlDocument::mark(const void* what) const {
+  auto it = std::lower_bound(marks_.begin(), marks_.end(), what,
+                             [](const SourceMark& m, const void* w) { return std::less<const void*>()(m.what, w); });
+  return it != marks_.end() && it->what == what ? &*it : nullptr;
+}
+
+int XmlDocument::lineAt(const xmlNode* n) const {
+  if (!marks_.empty())
+    if (const SourceMark* m = mark(n)) return m->line;
+  return lineOf(n);
+}
+
 int XmlDocument::columnOf(const xmlNode* n) const {
+  if (!marks_.empty()) {
+    const SourceMark* m = mark(n);
+    return m ? m->column : 0;
+  }
   const int line = lineOf(n);
   if (line <= 0 || !n->name) return 0;
   if (!tagStarts_.empty()) {

@@ -27,6 +27,17 @@ struct XmlLimits {
 /// read or is not a regular file, "limit" when it is larger than `maxBytes`.
 std::string readInputFile(const std::string& path, uint64_t maxBytes);
 
+/// Where a reader of another encoding (ClassicVRML, converters/x3d/vrml_reader.h) wrote an element
+/// or an attribute value of the tree it built: its line and column, and the span of the value's text
+/// in XmlDocument::text() (for an element: the node's first token; for an attribute: the value as
+/// written, without its quotes, when it is one token, else length 0).
+struct SourceMark {
+  const void* what = nullptr;  ///< the xmlNode (element) or xmlAttr (attribute value)
+  int line = 0, column = 0;
+  size_t offset = 0, length = 0;
+  bool exact = false;  ///< offset/length are exactly the value's text (an attribute of one token)
+};
+
 /// A parsed document; frees itself.
 class XmlDocument {
  public:
@@ -41,6 +52,11 @@ class XmlDocument {
   static XmlDocument parseFile(const std::string& path, const XmlLimits& limits = {});
   /// Parses a buffer; `name` is used in diagnostics.
   static XmlDocument parseMemory(std::string_view text, const std::string& name, const XmlLimits& limits = {});
+  /// parseMemory on text the document takes over (no copy).
+  static XmlDocument parseText(std::string text, const std::string& name, const XmlLimits& limits = {});
+  /// A document made by another encoding's reader: `doc` (taken over), the source `text` it was read
+  /// from, and the places of its elements and attribute values in that text.
+  static XmlDocument adopt(xmlDoc* doc, const std::string& name, std::string text, std::vector<SourceMark> marks);
 
   xmlDoc* get() const { return doc_; }
   /// Gives the parsed tree to the caller, who frees it (xmlFreeDoc, or a libxslt stylesheet that
@@ -61,17 +77,23 @@ class XmlDocument {
   /// (xmlGetLineNo, lineOf) to the line of its '<' (below 65535 lines; beyond, libxml2's line is
   /// kept and the column is 0 for such tags), and records the '<' offset. Documents in another
   /// encoding than UTF-8/ASCII (transcoded by libxml2) fall back to searching the line's text.
+  /// For an adopted document, the element's column in text(); otherwise as above.
   int columnOf(const xmlNode* n) const;
+  /// 1-based line of the element: its mark for an adopted document, else lineOf(n).
+  int lineAt(const xmlNode* n) const;
+  /// The mark of an element or attribute value of an adopted document (nullptr otherwise).
+  const SourceMark* mark(const void* elementOrAttribute) const;
+  /// True for a document made by adopt().
+  bool adopted() const { return !marks_.empty(); }
 
  private:
-  /// parseMemory's work on text it owns (parseFile's buffer is moved in, not copied).
-  static XmlDocument parseText(std::string text, const std::string& name, const XmlLimits& limits);
   xmlDoc* doc_ = nullptr;
   std::string name_;
   std::string text_;
   mutable std::vector<size_t> lineStarts_;
   /// Start tag '<' offsets in text_, by element, sorted by node address (filled while parsing).
   std::vector<std::pair<const xmlNode*, size_t>> tagStarts_;
+  std::vector<SourceMark> marks_;  ///< adopted documents: sorted by `what`
 };
 
 // Small accessors over libxml2 nodes.

@@ -11,8 +11,8 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ogre-1.12-tools libogre-1.12-dev
   xvfb xauth clang-format
-  libpng-dev
-  view3dscene
+  libpng-dev zlib1g-dev
+  view3dscene            # tovrmlx3d: the tests translate between X3D encodings with it
   clang libclang-rt-14-dev
 )
 

@@ -1,5 +1,6 @@
 // The fixer edits attribute values in the original text (located through libxml2's element
-// lines), so comments, formatting, quoting and attribute order survive. Only nodes of the main
+// lines; in a ClassicVRML/VRML97 file, the value tokens the reader marked), so comments,
+// formatting, quoting and attribute order survive, and the file keeps its encoding. Only nodes of the main
 // file's own scope are edited (not Inline'd files, not ProtoBody contents).
 #include "converters/validator/fix.h"
 
@@ -27,11 +28,18 @@ struct Span {
 
 class TextEditor {
  public:
-  explicit TextEditor(const XmlDocument& doc) : locator_(doc), text_(doc.text()) {}
+  explicit TextEditor(const XmlDocument& doc) : doc_(doc), locator_(doc), text_(doc.text()) {}
 
-  /// The value span of attribute `attr` in the start tag of `e`.
+  /// The value span of attribute `attr` in the start tag of `e`; for a document read from VRML, the
+  /// value's token as the reader marked it (a name, a DEF or USE name, a string's inside).
   Span attributeSpan(const xmlNode* e, const std::string& attr) const {
     Span s;
+    if (doc_.adopted()) {
+      const xmlAttr* a = xmlHasProp(e, reinterpret_cast<const xmlChar*>(attr.c_str()));
+      const SourceMark* m = a ? doc_.mark(a) : nullptr;
+      if (m && m->exact) s = Span{m->offset, m->offset + m->length, true};
+      return s;
+    }
     const size_t tag = startTag(e);
     if (tag == std::string::npos) return s;
     size_t p = tag + 1 + std::string(reinterpret_cast<const char*>(e->name)).size();
@@ -82,6 +90,7 @@ class TextEditor {
 
   size_t startTag(const xmlNode* e) const { return locator_.startTag(e); }
 
+  const XmlDocument& doc_;
   SourceLocator locator_;
   const std::string& text_;
   std::vector<Edit> edits_;
@@ -187,19 +196,24 @@ FixResult fixScene(const x3d::Scene& scene) {
     for (const Node* j : joints) {
       const std::string n = nameOf(j);
       finalName[j] = n;
-      auto a = jointAlias(n);
-      if (!a) continue;
+      // An alias, or a name with a DEF-style prefix, becomes its 2.0 name.
+      std::optional<std::string> target;
+      if (auto a = jointAlias(n))
+        target = a->standard;
+      else if (auto p = prefixedJointName(n))
+        target = p->standard;
+      if (!target) continue;
       bool taken = false;
-      for (const Node* o : joints) taken |= o != j && nameOf(o) == a->standard;
+      for (const Node* o : joints) taken |= o != j && nameOf(o) == *target;
       if (taken) {
-        note("fix.skipped", j, "'" + n + "' not renamed to '" + a->standard + "': another joint already has that name");
+        note("fix.skipped", j, "'" + n + "' not renamed to '" + *target + "': another joint already has that name");
         continue;
       }
       if (!editable(j)) {
         note("fix.skipped", j, "'" + n + "' not renamed: the joint is not written in this file's own scope");
         continue;
       }
-      finalName[j] = a->standard;
+      finalName[j] = *target;
     }
     Figure fig;  // only for the shared prefix rule
     for (const Node* j : joints) {

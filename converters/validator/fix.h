@@ -1,5 +1,6 @@
 // hanim-validate --fix: a corrected copy of an X3D file where fixing is mechanical — joint and segment aliases
-// renamed to their 2.0 names (with their DEFs and every USE and ROUTE naming those DEFs), and joint
+// and joint names carrying a DEF-style prefix renamed to their 2.0 names (with their DEFs and every
+// USE and ROUTE naming those DEFs), and joint
 // DEF prefixes made the humanoid's common prefix (R3.4). Everything else stays byte for byte: the
 // edits replace attribute values in the source text, nothing is re-serialised.
 #pragma once
@@ -21,7 +22,8 @@ struct FixResult {
   Diagnostics notes;  ///< fix.applied / fix.skipped notes, with places in the input
 };
 
-/// Computes the corrected text of the scene's main file. Never touches any file.
+/// Computes the corrected text of the scene's main file, in the encoding it was read in (XML,
+/// ClassicVRML or VRML97; not gzipped). Never touches any file.
 FixResult fixScene(const x3d::Scene& scene);
 
 }  // namespace hanim::validate

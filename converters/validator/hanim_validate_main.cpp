@@ -1,4 +1,4 @@
-// hanim-validate FILE... [--format text|json] [--loa N] [--werror] [--fix -o OUT.x3d [--force]]
+// hanim-validate FILE... [--format text|json] [--loa N] [--werror] [--fix -o OUT [--force]]
 // (architecture.md §4; rules in docs/hanim-validate.md).
 #include "converters/validator/fix.h"
 #include "converters/validator/validator.h"
@@ -18,13 +18,15 @@ namespace {
 
 const char* kUsage =
     "usage: hanim-validate FILE... [--format text|json] [--loa N] [--werror]\n"
-    "       hanim-validate FILE.x3d --fix -o OUT.x3d [--force]\n"
+    "       hanim-validate FILE --fix -o OUT [--force]\n"
     "Checks H-Anim naming, hierarchy, LOA, default pose, skin and version of X3D humanoids\n"
-    "(.x3d, XML encoding) and OGRE skeletons (.skeleton.xml).\n"
+    "(.x3d, .x3dv, .wrl: XML, ClassicVRML or VRML97, gzipped or not, told by the content) and\n"
+    "OGRE skeletons (.skeleton.xml).\n"
     "  --format text|json  diagnostics as GCC-style lines on stderr (default) or JSON on stdout\n"
     "  --loa N             check completeness against LOA N (0..4) instead of the declared loa\n"
     "  --werror            exit 1 on warnings too\n"
-    "  --fix -o OUT.x3d    write a corrected copy (aliases -> 2.0 names, DEF prefixes); never in place\n"
+    "  --fix -o OUT        write a corrected copy in the input's encoding (aliases -> 2.0 names, DEF\n"
+    "                      prefixes); never in place\n"
     "  --force             replace an existing OUT\n"
     "Exit status: 0 clean, 1 errors (or warnings with --werror), 2 usage error or unreadable file.\n";
 
@@ -104,7 +106,7 @@ int main(int argc, char** argv) {
     try {
       std::unique_ptr<x3d::Scene> scene = x3d::Scene::load(files[0]);
       validate::FixResult r = validate::fixScene(*scene);
-      writeFileAtomic(out, r.text, force);
+      writeFileAtomic(out, scene->gzipped ? x3d::gzip(r.text) : r.text, force);  // as it was read
       fixNotes = r.notes;
       fixNotes.note(out, 0, 0,
                     "wrote " + out + ": " + std::to_string(r.renamed) + " name(s) renamed, " +

@@ -123,6 +123,12 @@ void checkJointNames(const Figure& f) {
              "'" + j.name + "' is " + aliasKindText(a->kind) + " of '" + a->standard + "'; rename it to '" +
                  a->standard + "'",
              node, a->standard);
+    } else if (auto p = prefixedJointName(j.name)) {
+      f.emit("name.prefix", j.where,
+             "'" + j.name + "' carries the prefix '" + p->prefix +
+                 "' (the DEF convention written into the name); it is taken as '" + p->standard + "'; name it '" +
+                 p->plain + "'" + (p->plain != p->standard ? " (the 2.0 name is '" + p->standard + "')" : ""),
+             node, p->plain);
     } else if (!isStandardJoint(j.name) && j.standard.empty()) {
       const bool marked = j.name.rfind("x_", 0) == 0;
       if (!marked) {

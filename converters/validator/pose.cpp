@@ -73,18 +73,24 @@ void checkPose(const Figure& f) {
                  "; the default pose has identity rotations (0 0 1 0): apply the rotation to the centers and skin, or "
                  "move it into a clip",
              node);
-    if (j.checkTranslation && !root && glm::length(j.restTranslation) > 1e-7 * H)
+    // Older files give a joint's offset from its parent in translation and no center: browsers
+    // draw it the same, so it is one finding (this one), not also a missing center.
+    const bool translated = j.checkTranslation && !root && glm::length(j.restTranslation) > 1e-7 * H;
+    const bool offsetInTranslation = translated && (!j.hasCenter || j.center == glm::dvec3(0.0));
+    if (translated)
       f.emit("pose.translation", j.where,
-             "joint '" + j.name + "' has translation '" + vec(j.restTranslation) +
-                 "' in the default pose; only humanoid_root may be translated: put the offset into 'center' and set "
-                 "translation to 0 0 0",
+             "joint '" + j.name + "' has translation '" + vec(j.restTranslation) + "' in the default pose" +
+                 (offsetInTranslation ? ", its offset written as translation instead of center (browsers draw it the "
+                                        "same)"
+                                      : "") +
+                 "; only humanoid_root may be translated: put the offset into 'center' and set translation to 0 0 0",
              node);
     if (std::abs(j.restScale.x - 1) > 1e-6 || std::abs(j.restScale.y - 1) > 1e-6 || std::abs(j.restScale.z - 1) > 1e-6)
       f.emit("pose.scale", j.where,
              std::string(what) + " '" + j.name + "' has scale '" + vec(j.restScale) +
                  "'; the default pose has scale 1 1 1 (scale the whole humanoid instead)",
              node);
-    if (!f.ogre && !root && (!j.hasCenter || j.center == glm::dvec3(0.0)))
+    if (!f.ogre && !root && !offsetInTranslation && (!j.hasCenter || j.center == glm::dvec3(0.0)))
       f.emit("pose.center", j.where,
              "joint '" + (j.name.empty() ? node : j.name) + "' has " + (j.hasCenter ? "center 0 0 0" : "no center") +
                  "; give it the position of the real joint in the default pose (R3.3)",

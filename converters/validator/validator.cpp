@@ -1,4 +1,5 @@
-// Entry points: one file (X3D or OGRE skeleton, told apart by the root element), the exit status.
+// Entry points: one file (X3D in any encoding, or an OGRE skeleton, told apart by the content), the
+// exit status.
 #include "converters/validator/validator.h"
 
 #include "converters/validator/x3d_humanoid.h"
@@ -67,7 +68,11 @@ FileReport validateScene(const x3d::Scene& scene, const Options& options) {
 FileReport validateFile(const std::string& path, const Options& options) {
   std::string root;
   try {
-    XmlDocument doc = XmlDocument::parseFile(path);
+    // The encoding is told by the content (gzip, XML, ClassicVRML, VRML97; x3d/scene_input.h); an
+    // XML file is an X3D scene or an OGRE skeleton, told by its root element.
+    x3d::SceneInput input = x3d::readSceneInput(path);
+    if (input.encoding != x3d::Encoding::Xml) return validateScene(*x3d::Scene::load(path), options);
+    XmlDocument doc = XmlDocument::parseText(std::move(input.text), path);
     root = doc.root() ? std::string(nodeName(doc.root())) : std::string();
     if (root == "skeleton") {
       FileReport r = validateSkeletonDocument(doc, path, options);

@@ -1,6 +1,8 @@
 // Builds the H-Anim view (humanoids, joints, segments, sites, skin) from the generic scene graph.
 #include "converters/x3d/humanoid.h"
 
+#include "core/hanim_tables.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -163,6 +165,13 @@ class HumanoidBuilder {
     j.parent = parent;
     j.pose = readTransformFields(jn);
     j.via = std::move(via);
+    if (auto p = prefixedJointName(j.name))
+      warn(jn,
+           "joint '" + j.name + "' carries the prefix '" + p->prefix +
+               "' (the DEF convention written into the name); "
+               "it is taken as '" +
+               p->standard + "'; name it '" + p->plain + "'",
+           "name.prefix");
     if (const Field* f = jn.field("skinCoordIndex")) j.skinCoordIndex = parseMFInt32(*f);
     if (const Field* f = jn.field("skinCoordWeight")) j.skinCoordWeight = parseMFFloat(*f);
     const int me = int(h_.joints.size());

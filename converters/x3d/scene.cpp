@@ -1,6 +1,9 @@
-// X3D (XML encoding) scene loading: DEF/USE, ProtoDeclare/ProtoInstance expansion (fieldValue,
-// IS/connect), ExternProtoDeclare to local files, Inline of local files, ROUTEs, typed fields.
+// X3D scene loading from the XML encoding's tree (parsed, or built from ClassicVRML/VRML97 by
+// vrml_reader.h): DEF/USE, ProtoDeclare/ProtoInstance expansion (fieldValue, IS/connect),
+// ExternProtoDeclare to local files, Inline of local files, ROUTEs, typed fields.
 #include "converters/x3d/scene.h"
+
+#include "converters/x3d/scene_input.h"
 
 #include <sys/stat.h>
 #include <algorithm>
@@ -299,10 +302,6 @@ bool isRegularFile(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-bool endsWith(std::string_view s, std::string_view suffix) {
-  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
-}
-
 /// A URL the loader may open: no scheme (or file:), relative to the including file's folder.
 std::optional<std::string> localPath(const std::string& url, const std::string& baseDir) {
   std::string u = url;
@@ -382,7 +381,8 @@ class SceneLoader {
           s_.components.emplace_back(attribute(c, "name").value_or(""), level);
         }
     const xmlNode* sceneEl = child(x3d, "Scene");
-    if (!sceneEl) throw InputError(name, lineOf(x3d), s_.document.columnOf(x3d), "X3D file has no <Scene>", "x3d");
+    if (!sceneEl)
+      throw InputError(name, s_.document.lineAt(x3d), s_.document.columnOf(x3d), "X3D file has no <Scene>", "x3d");
     s_.root = s_.make();
     s_.root->type = "Scene";
     s_.root->element = sceneEl;
@@ -406,7 +406,7 @@ class SceneLoader {
   std::vector<std::shared_ptr<ProtoMap>> protoMaps_;  // every ProtoMap made, emptied on destruction
 
   static Place placeOf(const xmlNode* e, const std::string& file, const XmlDocument* doc) {
-    return Place{file, lineOf(e), doc ? doc->columnOf(e) : 0};
+    return Place{file, doc ? doc->lineAt(e) : lineOf(e), doc ? doc->columnOf(e) : 0};
   }
 
   Diagnostics& diags() { return s_.diagnostics; }
@@ -465,7 +465,10 @@ class SceneLoader {
       if (an == "DEF" || an == "USE" || an == "containerField") continue;
       if (a->ns) continue;  // xsd:noNamespaceSchemaLocation and other namespaced attributes
       xmlChar* v = xmlNodeGetContent(reinterpret_cast<const xmlNode*>(a));
-      n->fields.push_back(Field{an, v ? reinterpret_cast<const char*>(v) : "", n->place, false});
+      Place fp = n->place;  // the element's; a VRML field's own place where the reader kept it
+      if (scope.doc && scope.doc->adopted())
+        if (const SourceMark* m = scope.doc->mark(a)) fp.line = m->line, fp.column = m->column;
+      n->fields.push_back(Field{an, v ? reinterpret_cast<const char*>(v) : "", fp, false});
       xmlFree(v);
     }
     if (auto def = attribute(c, "DEF")) {
@@ -567,7 +570,6 @@ class SceneLoader {
       const std::string protoName = hash == std::string::npos ? d.name : url.substr(hash + 1);
       auto path = localPath(file, dirOf(d.file));
       if (!path) continue;
-      if (!endsWith(*path, ".x3d") && !endsWith(*path, ".xml")) continue;  // ClassicVRML is not read (yet)
       if (!isRegularFile(*path)) {
         tried.push_back(*path);
         continue;
@@ -630,13 +632,13 @@ class SceneLoader {
       }
       return;
     }
-    std::string msg = "ExternProtoDeclare '" + d.name + "': no url names a local X3D file that exists";
+    std::string msg = "ExternProtoDeclare '" + d.name + "': no url names a local X3D or VRML file that exists";
     if (!tried.empty()) msg += " (tried " + tried.front() + ")";
     warn(d.place, msg + "; instances stay unexpanded", "x3d.externproto");
   }
 
   const XmlDocument* openDocument(const std::string& path) {
-    XmlDocument doc = XmlDocument::parseFile(path, opt_.limits);
+    XmlDocument doc = openSceneDocument(path, opt_.limits);
     s_.inlined_.push_back(std::make_unique<XmlDocument>(std::move(doc)));
     return s_.inlined_.back().get();
   }
@@ -766,11 +768,6 @@ class SceneLoader {
              "x3d.path");
         return;
       }
-      if (!endsWith(*path, ".x3d") && !endsWith(*path, ".xml")) {
-        warn(n->place, "Inline '" + *path + "' is not in the XML encoding (only .x3d is read); not loaded",
-             "x3d.inline");
-        return;
-      }
       const XmlDocument* doc = nullptr;
       try {
         doc = openDocument(*path);
@@ -818,20 +815,24 @@ class SceneLoader {
   }
 };
 
-std::unique_ptr<Scene> Scene::loadMemory(std::string_view text, const std::string& name, const LoadOptions& options) {
+namespace {
+std::unique_ptr<Scene> loadInput(SceneInput in, const std::string& name, const LoadOptions& options) {
   auto scene = std::make_unique<Scene>();
+  scene->encoding = in.encoding;
+  scene->gzipped = in.gzipped;
   SceneLoader loader(*scene, options);
-  loader.loadMain(XmlDocument::parseMemory(text, name, options.limits), name);
+  loader.loadMain(parseSceneDocument(std::move(in), name, options.limits), name);
   checkExpansion(*scene, options.expansion);
   return scene;
 }
+}  // namespace
+
+std::unique_ptr<Scene> Scene::loadMemory(std::string_view text, const std::string& name, const LoadOptions& options) {
+  return loadInput(sceneInputFromMemory(text, name, options.limits), name, options);
+}
 
 std::unique_ptr<Scene> Scene::load(const std::string& path, const LoadOptions& options) {
-  auto scene = std::make_unique<Scene>();
-  SceneLoader loader(*scene, options);
-  loader.loadMain(XmlDocument::parseFile(path, options.limits), path);
-  checkExpansion(*scene, options.expansion);
-  return scene;
+  return loadInput(readSceneInput(path, options.limits), path, options);
 }
 
 }  // namespace hanim::x3d

@@ -1,13 +1,17 @@
-// The X3D scene as read from a file (XML encoding): a generic node tree with DEF/USE resolved,
+// The X3D scene as read from a file (XML, ClassicVRML or VRML97 encoding, gzipped or not: the
+// encoding is told by the content, scene_input.h): a generic node tree with DEF/USE resolved,
 // ProtoInstances expanded into nodes of the proto's name, Inlines of local files loaded, ROUTEs
 // collected, and the source place (file, line, column) of every node and field kept for
 // diagnostics. Shared by the converter (x3d2ogre) and the validator (hanim-validate); the
 // H-Anim view (humanoids, joints, segments, sites, skin, clips) is built on top of it
 // (x3d_humanoid.h).
 //
-// Parsing is safe (core/xml_document.h: no network, no DTD or external entities).
+// Parsing is safe (core/xml_document.h: no network, no DTD or external entities). A ClassicVRML or
+// VRML97 file is read into the tree its XML encoding would give (vrml_reader.h), so every node and
+// field below is the same whatever the encoding; places are then lines and columns in the VRML text.
 #pragma once
 
+#include "converters/x3d/scene_input.h"
 #include "converters/x3d/scene_limits.h"
 #include "core/diagnostics.h"
 #include "core/xml_document.h"
@@ -60,7 +64,7 @@ struct Node {
   bool fromProto = false;       ///< created by expanding a ProtoInstance
   std::string protoName;        ///< the ProtoDeclare/ExternProtoDeclare name when fromProto
   Place place;
-  const xmlNode* element = nullptr;  ///< the source element (for byte-preserving edits)
+  const xmlNode* element = nullptr;  ///< the source element (for byte-preserving edits; for VRML, the built one)
   /// IS/connect statements of this node when it lies in an expanded ProtoBody (else empty).
   std::vector<IsConnect> connects;
   /// 0 for the main file's scene; each ProtoBody expansion and each Inline'd file gets its own
@@ -111,22 +115,25 @@ bool insideFolder(const std::string& path, const std::string& folder);
 /// A loaded scene. Owns every node (including those of Inline'd files).
 class Scene {
  public:
-  /// Loads an X3D (XML encoding) file. Throws InputError for files that cannot be read or are not
-  /// XML/X3D at all (rule "io", "xml", "x3d"); recoverable problems (unknown USE, missing Inline,
+  /// Loads an X3D file in any encoding (XML, ClassicVRML, VRML97; gzipped or not, told by the
+  /// content). Throws InputError for files that cannot be read or are not X3D at all (rule "io",
+  /// "xml", "vrml", "format", "x3d", "limit"); recoverable problems (unknown USE, missing Inline,
   /// bad ROUTE) go to `diagnostics` as warnings/errors with their place.
   static std::unique_ptr<Scene> load(const std::string& path, const LoadOptions& options = {});
   static std::unique_ptr<Scene> loadMemory(std::string_view text, const std::string& name,
                                            const LoadOptions& options = {});
 
   const std::string& file() const { return file_; }
-  std::string version;                                  ///< <X3D version>
+  Encoding encoding = Encoding::Xml;                    ///< of the main file
+  bool gzipped = false;                                 ///< the main file was gzip
+  std::string version;                                  ///< <X3D version> ("" for VRML97)
   std::string profile;                                  ///< <X3D profile>
   std::vector<std::pair<std::string, int>> components;  ///< <component name level>
   Node* root = nullptr;                                 ///< the <Scene> element's node
   std::vector<Route> routes;
   std::map<std::string, Node*> defs;  ///< DEF name -> node (scope: the main file; Inline/proto scopes are separate)
   Diagnostics diagnostics;
-  XmlDocument document;  ///< the main file's DOM
+  XmlDocument document;  ///< the main file's tree (XML encoding; built from the text for VRML, text() is the VRML)
 
   /// Every node in document order (depth first, USE nodes included, each expanded proto once).
   std::vector<const Node*> allNodes() const;

@@ -31,7 +31,10 @@ SkinWeights checkSkin(const SkinInput& skin, SkinUse use, Diagnostics& d) {
                       const char* rule) -> Diagnostic& {
     return d.add(convert ? convertSeverity : validateSeverity, p.file, p.line, p.column, message, rule);
   };
-  SkinWeights weights(skin.hasCoord ? skin.coordCount : 0);
+  // A skinCoord without points is an absent skin: indices into it are warned about once and ignored
+  // (older exporters write an empty placeholder), not an index-range error per joint.
+  const bool usable = skin.hasCoord && skin.coordCount > 0;
+  SkinWeights weights(usable ? skin.coordCount : 0);
   std::vector<double> sum(weights.size(), 0.0);
   std::vector<int> refs(weights.size(), 0);
   size_t jointsWithIndices = 0;
@@ -50,7 +53,7 @@ SkinWeights checkSkin(const SkinInput& skin, SkinUse use, Diagnostics& d) {
     size_t outOfRange = 0, badWeights = 0;
     int32_t firstBad = 0;
     double firstBadWeight = 0;
-    for (size_t k = 0; k < s.indices.size() && skin.hasCoord; ++k) {
+    for (size_t k = 0; k < s.indices.size() && usable; ++k) {
       const int32_t idx = s.indices[k];
       if (idx < 0 || size_t(idx) >= skin.coordCount) {
         if (!outOfRange++) firstBad = idx;
@@ -81,15 +84,15 @@ SkinWeights checkSkin(const SkinInput& skin, SkinUse use, Diagnostics& d) {
          "skin.weight-range")
           .node = s.node;
   }
-  if (jointsWithIndices && !skin.hasCoord) {
-    at(Severity::Error, Severity::Warning, skin.humanoidPlace,
-       std::to_string(jointsWithIndices) +
-           " joint(s) carry skinCoordIndex but the humanoid has no skinCoord Coordinate to index" +
+  if (jointsWithIndices && !usable) {
+    at(Severity::Error, Severity::Warning, skin.hasCoord ? skin.coordPlace : skin.humanoidPlace,
+       std::to_string(jointsWithIndices) + " joint(s) carry skinCoordIndex but the humanoid has " +
+           (skin.hasCoord ? "an empty skinCoord (no points)" : "no skinCoord Coordinate") + " to index" +
            (convert ? "; they are ignored" : ""),
        "skin.no-coord");
     return weights;
   }
-  if (!skin.hasCoord || !jointsWithIndices) return weights;
+  if (!usable || !jointsWithIndices) return weights;
   std::vector<size_t> unreferenced, badSum;
   for (size_t v = 0; v < skin.coordCount; ++v) {
     if (!refs[v])

@@ -32,15 +32,7 @@ std::string defaultXsltDir() {
 
 namespace {
 
-std::string stemOf(const std::string& path) {
-  std::string base = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
-  for (const char* ext : {".x3d", ".X3D", ".xml"})
-    if (base.size() > std::strlen(ext) && base.compare(base.size() - std::strlen(ext), std::strlen(ext), ext) == 0) {
-      base = base.substr(0, base.size() - std::strlen(ext));
-      break;
-    }
-  return base;
-}
+std::string stemOf(const std::string& path) { return sceneStem(path); }
 
 // ---- pass 1: the scene, its humanoids and clips -------------------------------------------------
 

@@ -36,9 +36,11 @@ constexpr const char* kVersion = "x3d2ogre 0.1.0 (hanim_pha)";
 
 const char* kHelp = R"(Usage: x3d2ogre INPUT... [options]
 
-Converts X3D (XML encoding) H-Anim humanoids and their animations to OGRE 1.12 XML.
-For Foo.x3d it writes DIR/Foo.mesh.xml, DIR/Foo.skeleton.xml and DIR/Foo.material (--gltf: and Foo.glb).
-INPUT may be a folder: every *.x3d file in it is converted.
+Converts X3D H-Anim humanoids and their animations to OGRE 1.12 XML. X3D in the XML or ClassicVRML
+encoding and VRML97, gzipped or not, are read (told by the content, not the name).
+For Foo.x3d (Foo.x3dv, Foo.wrl, Foo.wrl.gz...) it writes DIR/Foo.mesh.xml, DIR/Foo.skeleton.xml and
+DIR/Foo.material (--gltf: and Foo.glb).
+INPUT may be a folder: every *.x3d, *.x3dv, *.wrl (and .gz, .x3dz) file in it is converted.
 
 Options:
   -o DIR            output folder (default: the current folder; created if missing)
@@ -141,7 +143,7 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-/// Expands folders into their *.x3d files (sorted, not recursive).
+/// Expands folders into their scene files (*.x3d, *.x3dv, *.wrl, gzipped ones; sorted, not recursive).
 std::vector<std::string> expandInputs(const std::vector<std::string>& in) {
   std::vector<std::string> out;
   for (const std::string& p : in) {
@@ -153,23 +155,18 @@ std::vector<std::string> expandInputs(const std::vector<std::string>& in) {
     if (DIR* d = opendir(p.c_str())) {
       while (dirent* e = readdir(d)) {
         std::string n = e->d_name;
-        if (n.size() > 4 && n.compare(n.size() - 4, 4, ".x3d") == 0)
-          files.push_back(p + (p.back() == '/' ? "" : "/") + n);
+        if (hasSceneExtension(n)) files.push_back(p + (p.back() == '/' ? "" : "/") + n);
       }
       closedir(d);
     }
     std::sort(files.begin(), files.end());
-    if (files.empty()) usage("folder '" + p + "' holds no .x3d file");
+    if (files.empty()) usage("folder '" + p + "' holds no .x3d, .x3dv or .wrl file");
     out.insert(out.end(), files.begin(), files.end());
   }
   return out;
 }
 
-std::string stem(const std::string& path) {
-  std::string b = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
-  if (b.size() > 4 && b.compare(b.size() - 4, 4, ".x3d") == 0) b = b.substr(0, b.size() - 4);
-  return b;
-}
+std::string stem(const std::string& path) { return sceneStem(path); }
 
 /// Runs a program without a shell; returns its exit status (127 when it cannot be started).
 int runProgram(const std::vector<std::string>& argv) {

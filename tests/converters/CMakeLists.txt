@@ -4,3 +4,6 @@ hanim_test(converters_tests ${CONVERTERS_TESTS})
 target_link_libraries(converters_tests PRIVATE hanim_x3d2ogre hanim_validator)
 # the CLI tests run the real programs
 add_dependencies(converters_tests x3d2ogre hanim-validate)
+# the gzip tests make their own gzip streams
+find_package(ZLIB REQUIRED)
+target_link_libraries(converters_tests PRIVATE ZLIB::ZLIB)

@@ -219,7 +219,7 @@ TEST(X3d2OgreCli, BadInputNeverCrashesAndWritesNothing) {
     int exit;
   };
   std::vector<Case> cases = {
-      {"notxml", "this is not XML at all", "[xml]", 1},
+      {"notxml", "this is not XML at all", "[format]", 1},  // neither XML nor VRML: what it is not, not an XML error
       {"notx3d", "<?xml version='1.0'?><html><body/></html>", "[x3d]", 1},
       {"truncated", figure.substr(0, figure.size() / 2), "[xml]", 1},
       {"bomb",

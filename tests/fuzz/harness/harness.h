@@ -23,6 +23,11 @@ void phaLink(std::string_view bytes);
 void x3dConvert(std::string_view bytes);
 /// hanim-validate on an X3D scene or an OGRE skeleton.
 void validator(std::string_view bytes);
+/// The ClassicVRML / VRML97 reader into the scene, the H-Anim view and --fix (an X3D 4 header is
+/// put before a text that has none).
+void vrmlReader(std::string_view bytes);
+/// gzip input told by its content (inflating with the size limit), then the encoding's reader.
+void gzipInput(std::string_view bytes);
 
 struct Harness {
   const char* name;  ///< the libFuzzer target is <name>_fuzz; regressions live in tests/fuzz-regressions/<name>/
