@@ -1,8 +1,8 @@
 // The encoding by content (converters/x3d/scene_input.h): gzip under any name (.wrl.gz, .x3dv.gz,
 // .x3dz, a plain .x3d), a gzip bomb refused while inflating, broken gzip, and files of other
 // formats named for what they look like.
-#include "converters/x3d/scene.h"
 #include "converters/x3d/scene_input.h"
+#include "converters/x3d/scene.h"
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
