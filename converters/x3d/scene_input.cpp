@@ -151,9 +151,9 @@ SceneInput sceneInputFromMemory(std::string_view bytes, const std::string& name,
     const std::string like = lookalike(t);
     throw InputError(name, 1, 1,
                      std::string("not an X3D or VRML file") +
-                         (!like.empty()   ? " (looks like " + like + (in.gzipped ? ", inside gzip)" : ")")
-                          : in.gzipped ? " (inside gzip)"
-                                       : "") +
+                         (!like.empty() ? " (looks like " + like + (in.gzipped ? ", inside gzip)" : ")")
+                          : in.gzipped  ? " (inside gzip)"
+                                        : "") +
                          "; expected the X3D XML encoding ('<'), ClassicVRML ('#X3D V3.x utf8' / '#X3D V4.x utf8') "
                          "or VRML97 ('#VRML V2.0 utf8'), optionally gzipped",
                      "format");
