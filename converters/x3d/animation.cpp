@@ -179,8 +179,8 @@ std::vector<std::string> jointFieldsReached(const EventGraph& graph, const Node*
         continue;
       }
       // an interpolator passes its input on as its value
-      if (e.field == "fraction" && (isInterpolator(*e.node) || e.node->type == "ScalarInterpolator"))
-        queue.push_back({e.node, "value"});
+      if (e.field == "fraction" && isInterpolatorNode(*e.node))
+        queue.push_back({e.node, e.node->type == "EaseInEaseOut" ? "modifiedFraction" : "value"});
       else
         queue.push_back(e);
     }
@@ -405,6 +405,11 @@ void readMotion(const Node& m, const Humanoid& h, std::vector<X3dClip>& out, Dia
 
 }  // namespace
 
+bool isInterpolatorNode(const Node& n) {
+  return (n.type.size() > 12 && n.type.compare(n.type.size() - 12, 12, "Interpolator") == 0) ||
+         n.type == "EaseInEaseOut";
+}
+
 std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vector<Humanoid>& humanoids,
                                             Diagnostics& d) {
   std::vector<std::vector<X3dClip>> clips(humanoids.size());
@@ -418,11 +423,19 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
     motions[hi].insert(h.motions.begin(), h.motions.end());
   }
 
-  Readers readers;  // each interpolator read once, whatever it drives
+  Readers readers;                  // each interpolator read once, whatever it drives
+  std::set<const Node*> reached;    // nodes a TimeSensor's events reach
+  std::set<const Node*> accounted;  // in a clip's sources, or named in a diagnostic here
+  std::set<const Node*> keyless;    // TimeSensors whose joint interpolators have no keys
+  const auto joinList = [](const std::vector<std::string>& v) {
+    std::string list;
+    for (size_t i = 0; i < v.size(); ++i) list += (i ? ", " : "") + v[i];
+    return list;
+  };
   // Clips in document order of their TimeSensor / HAnimMotion.
   for (const Node* n : scene.allNodes()) {
     if (n->use) continue;
-    if (n->type == "HAnimMotion" || n->type == "Motion") {
+    if (isMotionNode(*n)) {
       for (size_t hi = 0; hi < humanoids.size(); ++hi)
         if (motions[hi].count(n) || motions[hi].empty()) readMotion(*n, humanoids[hi], clips[hi], d);
       continue;
@@ -432,16 +445,13 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
       // Not run: say so, and what it would have animated.
       const std::string what = n->type == "Script" ? "scripts are not run" : "interactive sensors are not run";
       const std::vector<std::string> lost = jointFieldsReached(graph, n, humanoids, targetOf);
-      if (lost.empty()) {
+      if (lost.empty())
         d.note(n->place.file, n->place.line, n->place.column, label(*n) + " ignored (" + what + ")", "x3d.ignored");
-      } else {
-        std::string list;
-        for (size_t i = 0; i < lost.size(); ++i) list += (i ? ", " : "") + lost[i];
+      else
         warnAt(d, *n,
-               label(*n) + " ignored (" + what + "); it drives " + list +
+               label(*n) + " ignored (" + what + "); it drives " + joinList(lost) +
                    " through ROUTEs, so that animation is not converted",
                "x3d.lost");
-      }
       continue;
     }
     if (n->type != "TimeSensor") continue;
@@ -454,10 +464,12 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
     std::deque<State> queue{{{n, "fraction"}, {}}};
     std::set<std::pair<Endpoint, EventPath>> seen;
     std::map<std::tuple<int, int, std::string>, EventPath> targets;  // (humanoid, joint, field) -> path
+    std::vector<const Node*> otherStages;                            // interpolators of types clips are not made of
     while (!queue.empty()) {
       State s = queue.front();
       queue.pop_front();
       if (!seen.insert({s.at, s.path}).second) continue;
+      reached.insert(s.at.node);
       for (const Endpoint& e : graph.next(s.at)) {
         if (e.field == "fraction" && !s.path.interp && e.node->type == "ScalarInterpolator") {
           // a time warp; an event loop through one warp twice is cut, as browsers cut it
@@ -473,6 +485,12 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
           queue.push_back({{e.node, "value"}, p});
           continue;
         }
+        if (e.field == "fraction" && isInterpolatorNode(*e.node)) {
+          reached.insert(e.node);
+          if (std::find(otherStages.begin(), otherStages.end(), e.node) == otherStages.end())
+            otherStages.push_back(e.node);
+          continue;
+        }
         auto j = targetOf.find(e.node);
         if (j != targetOf.end() && s.path.interp &&
             (e.field == "rotation" || e.field == "translation" || e.field == "scale")) {
@@ -481,28 +499,52 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
           if (isRot != (e.field == "rotation")) {
             warnAt(d, *interp, label(*interp) + " is routed to '" + e.field + "', which has another type; ignored",
                    "x3d.route.type");
+            accounted.insert(interp);
             continue;
           }
           const auto key = std::make_tuple(j->second.humanoid, j->second.joint, e.field);
-          if (targets.count(key) && targets[key] != s.path)
-            warnAt(d, *interp,
-                   label(*interp) +
-                       " drives a joint field that another interpolator of the same TimeSensor drives too; the later "
-                       "one is used",
+          auto prev = targets.find(key);
+          if (prev != targets.end() && prev->second != s.path) {
+            const Node* dropped = prev->second.interp;
+            warnAt(d, *dropped,
+                   label(*dropped) + " is not converted: " + label(*interp) +
+                       " of the same TimeSensor drives the same joint field (the " + e.field + " of " +
+                       (j->second.joint < 0
+                            ? std::string("the humanoid")
+                            : "joint '" + humanoids[size_t(j->second.humanoid)].joints[size_t(j->second.joint)].name +
+                                  "'") +
+                       "), and the later one is used",
                    "clip.conflict");
+            accounted.insert(dropped);
+          }
           targets[key] = s.path;
           continue;
         }
         queue.push_back({e, s.path});
       }
     }
+    for (const Node* o : otherStages) {
+      const std::vector<std::string> lost = jointFieldsReached(graph, o, humanoids, targetOf);
+      if (lost.empty()) continue;  // noted below with what it animates
+      warnAt(d, *o,
+             label(*o) +
+                 " is not converted (clips follow Orientation-, Position- and ScalarInterpolators); it drives " +
+                 joinList(lost) + ", so that animation is not converted",
+             "x3d.lost");
+      accounted.insert(o);
+    }
     if (targets.empty()) continue;
     const double length = cycleIntervalOf(*n, d);
     std::vector<std::map<int, FieldTrack>> tracks(humanoids.size());
+    std::vector<std::set<const Node*>> sources(humanoids.size());
     for (auto& [key, path] : targets) {
       auto [hi, joint, field] = key;
       const Channel c = channelOf(path, length, readers, d);
+      accounted.insert(path.interp);  // in a track, or warned about (no keys)
+      accounted.insert(path.warps.begin(), path.warps.end());
       if (c.times.empty()) continue;
+      sources[size_t(hi)].insert(path.interp);
+      sources[size_t(hi)].insert(path.warps.begin(), path.warps.end());
       FieldTrack& t = tracks[size_t(hi)][joint];
       t.joint = joint;
       if (field == "rotation")
@@ -521,8 +563,35 @@ std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vecto
       clip.length = length;
       for (auto& [j, t] : tracks[hi])
         if (!t.rotationTimes.empty() || !t.translationTimes.empty() || !t.scaleTimes.empty()) clip.tracks.push_back(t);
-      if (!clip.tracks.empty()) clips[hi].push_back(std::move(clip));
+      clip.sources.assign(sources[hi].begin(), sources[hi].end());
+      std::sort(clip.sources.begin(), clip.sources.end(), [](const Node* a, const Node* b) {
+        return std::tie(a->place.file, a->place.line, a->place.column) <
+               std::tie(b->place.file, b->place.line, b->place.column);
+      });
+      if (!clip.tracks.empty()) {
+        clips[hi].push_back(std::move(clip));
+        accounted.insert(n);
+      }
     }
+    if (!accounted.count(n)) keyless.insert(n);
+  }
+  // What animates something else, or is never started: named, so nothing goes silently.
+  for (const Node* n : scene.allNodes()) {
+    if (n->use || accounted.count(n) || (n->type != "TimeSensor" && !isInterpolatorNode(*n))) continue;
+    std::set<std::string> drives;
+    for (const Endpoint& out : graph.outputsOf(n))
+      for (const Endpoint& e : graph.next(out)) drives.insert("the " + e.field + " of " + label(*e.node));
+    std::string why;
+    if (keyless.count(n))
+      why = "the interpolators it drives into joint fields have no keys";
+    else if (n->type != "TimeSensor" && !reached.count(n))
+      why = "no TimeSensor drives it";
+    else if (drives.empty())
+      why = "it drives nothing";
+    else
+      why = "it drives no joint field (" + joinList({drives.begin(), drives.end()}) + ")";
+    d.note(n->place.file, n->place.line, n->place.column, label(*n) + " is not converted: " + why, "x3d.unused").node =
+        n->def;
   }
   return clips;
 }

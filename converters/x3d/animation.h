@@ -39,15 +39,25 @@ struct X3dClip {
   std::vector<FieldTrack> tracks;  ///< at most one per joint
   Place place;                     ///< the TimeSensor / HAnimMotion
   std::string source;              ///< "TimeSensor" or "HAnimMotion"
+  /// The interpolators whose values are in `tracks` and the ScalarInterpolators (time warps) on
+  /// their way from the TimeSensor, in document order (empty for an HAnimMotion).
+  std::vector<const Node*> sources;
 };
+
+/// Any X3D interpolator (names ending in "Interpolator", and EaseInEaseOut): what clips are made
+/// of, or what is named when it is not converted.
+bool isInterpolatorNode(const Node& n);
 
 /// The clips of each humanoid (indexed like `humanoids`), in document order of their TimeSensor or
 /// HAnimMotion. A TimeSensor that drives joints of several humanoids gives each of them a clip; one
 /// that reaches no joint gives none. A humanoid's HAnimMotions are those of its `motions` field,
 /// or every HAnimMotion of the scene when that field is empty. Bad key data (key/keyValue length
 /// mismatch, keys outside [0,1] or decreasing, zero rotation axes) is repaired with one warning per
-/// interpolator; Scripts and other sensors are ignored with one note each. Malformed numbers throw
-/// InputError.
+/// interpolator. What is not converted is named: Scripts and other sensors (a note, or a warning
+/// "x3d.lost" when they drive joint fields), interpolators of other types that drive joint fields
+/// ("x3d.lost"), the one of two interpolators on one joint field that is not used
+/// ("clip.conflict"), and TimeSensors and interpolators that drive no joint field or that no
+/// TimeSensor drives (a note "x3d.unused"). Malformed numbers throw InputError.
 std::vector<std::vector<X3dClip>> findClips(const Scene& scene, const std::vector<Humanoid>& humanoids,
                                             Diagnostics& diags);
 

@@ -32,6 +32,8 @@ bool isHumanoidNode(const Node& n) { return typeIs(n, "Humanoid"); }
 bool isJointNode(const Node& n) { return typeIs(n, "Joint"); }
 bool isSegmentNode(const Node& n) { return typeIs(n, "Segment"); }
 bool isSiteNode(const Node& n) { return typeIs(n, "Site"); }
+bool isDisplacerNode(const Node& n) { return typeIs(n, "Displacer"); }
+bool isMotionNode(const Node& n) { return typeIs(n, "Motion"); }
 
 glm::dmat4 transformMatrix(const TransformFields& t, const Place& where) {
   const glm::dmat4 T = glm::translate(glm::dmat4(1.0), t.translation);
@@ -66,8 +68,6 @@ bool Humanoid::skinned() const {
   return false;
 }
 
-namespace {
-
 std::string stringField(const Node& n, const char* name) {
   const Field* f = n.field(name);
   if (!f) return {};
@@ -76,6 +76,10 @@ std::string stringField(const Node& n, const char* name) {
   if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
   return v;
 }
+
+std::string nodeLabel(const Node& n) { return !n.def.empty() ? n.def : stringField(n, "name"); }
+
+namespace {
 
 class HumanoidBuilder {
  public:

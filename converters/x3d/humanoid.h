@@ -90,11 +90,18 @@ struct Humanoid {
   bool skinned() const;
 };
 
+/// An SFString field's text ("" when absent; a quoted value is unquoted).
+std::string stringField(const Node& n, const char* name);
+/// What diagnostics call a node: its DEF, else its `name` field, else "".
+std::string nodeLabel(const Node& n);
+
 /// True for HAnimHumanoid / Humanoid (and likewise for the others), X3D prefix or 1.1 proto name.
 bool isHumanoidNode(const Node& n);
 bool isJointNode(const Node& n);
 bool isSegmentNode(const Node& n);
 bool isSiteNode(const Node& n);
+bool isDisplacerNode(const Node& n);
+bool isMotionNode(const Node& n);
 
 /// Every humanoid of the scene (DEF'd nodes, not their USEs), in document order, including those in
 /// Inline'd files. A joint below a segment or a grouping node of a joint joins the skeleton under

@@ -3,6 +3,7 @@ add_library(hanim_x3d2ogre STATIC
   bind_pose.cpp
   clip_keys.cpp
   conversion.cpp
+  coverage.cpp
   ear_clip.cpp
   geometry.cpp
   geometry_builder.cpp

@@ -399,6 +399,19 @@ Conversion convert(const std::string& path, const std::string_view* text, const 
     out.materialScript = writeMaterialScript(out.materials);
   }
   out.summary.height = ymax > ymin ? ymax - ymin : 0.0;
+
+  CoverageInput cov;
+  cov.scene = p.input.scene.get();
+  cov.humanoids = &p.input.humanoids;
+  cov.clips = &p.input.clips;
+  cov.chosen = d.skeleton.humanoid;
+  cov.skeleton = &d.skeleton;
+  if (m.mesh) {
+    cov.mesh = &*m.mesh;
+    cov.submeshMaterials = d.mesh ? d.mesh->materials : std::vector<std::string>(m.mesh->mesh.submeshes.size());
+  }
+  cov.skeletonName = out.baseName;
+  out.summary.coverage = accountFor(cov, diags);
   promoteBrokenReferences(diags);
   diags.sortByPlace(path);
   return out;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "converters/x3d/scene.h"
+#include "converters/x3d2ogre/coverage.h"
 #include "core/diagnostics.h"
 #include "core/material.h"
 #include "core/mesh.h"
@@ -55,6 +56,8 @@ struct ConversionSummary {
   size_t submeshes = 0;
   double height = 0;  ///< model-space extent of the bind-pose joints and vertices along Y, metres
   std::vector<ClipSummary> clips;
+  /// Every H-Anim and animation node of the input and where it went (coverage.h).
+  std::vector<CoverageEntry> coverage;
 };
 
 struct Conversion {

@@ -390,23 +390,35 @@ MeshBuild buildHumanoidMesh(const Humanoid& h, const BindFrames& frames, const M
   // Pass 3: triangulate each shape into the part of its material.
   std::map<std::string, size_t> partOf;  // material key -> part
   std::vector<Part> parts;
-  std::set<std::string> ignoredTypes;
+  std::set<std::pair<const Node*, std::string>> ignoredTypes;  // (owner, geometry type) noted
   std::set<const Node*> warnedTextures;  // one warning per texture node, however often it is USE'd
   for (const ShapeRef& s : shapes) {
     const Node* geom = firstChild(s.shape, "geometry");
-    if (!geom) continue;
+    if (!geom) {
+      out.skipped.push_back({s.owner, s.shape, ""});
+      continue;
+    }
     bool textured = false;
     std::string textureFile;
     const Material mat = materialOf(s.shape, opt.confineTo, d, textured, warnedTextures, textureFile);
     if (!textureFile.empty()) out.textureFiles.emplace(mat.texture, textureFile);
     TriangleMesh tm;
     if (!triangulate(*geom, textured, opt, binding, tm, d)) {
-      if (ignoredTypes.insert(geom->type).second)
+      if (ignoredTypes.insert({s.owner, geom->type}).second) {
+        const std::string ownerName = nodeLabel(*s.owner);
         d.note(geom->place.file, geom->place.line, geom->place.column,
-               geom->type + " is not a surface; not converted (noted once per type)", "mesh.ignored");
+               geom->type + " is not a surface; not converted (noted once per type in " + s.owner->type +
+                   (ownerName.empty() ? "" : " '" + ownerName + "'") + ")",
+               "mesh.ignored")
+            .node = s.owner->def;
+      }
+      out.skipped.push_back({s.owner, s.shape, "mesh.ignored"});
       continue;
     }
-    if (tm.indices.empty()) continue;
+    if (tm.indices.empty()) {
+      out.skipped.push_back({s.owner, s.shape, ""});
+      continue;
+    }
     const bool skinned = s.bone < 0 && h.skinCoord && firstChild(geom, "coord") == h.skinCoord;
     if (s.bone < 0 && !skinned)
       d.warning(s.shape->place.file, s.shape->place.line, s.shape->place.column,

@@ -33,10 +33,19 @@ struct ShapeUse {
   size_t submesh = 0;
 };
 
+/// A Shape that gave no triangles: `rule` names the diagnostic that says why ("mesh.ignored": not
+/// a surface), "" when there was nothing to convert (no geometry, or geometry without faces).
+struct SkippedShape {
+  const Node* owner = nullptr;
+  const Node* shape = nullptr;
+  std::string rule;
+};
+
 struct MeshBuild {
-  Mesh mesh;                        ///< assignments name joints; submesh materials are empty
-  std::vector<Material> materials;  ///< one per submesh, same order, names empty
-  std::vector<ShapeUse> shapes;     ///< every Shape that gave triangles, in the order they were read
+  Mesh mesh;                          ///< assignments name joints; submesh materials are empty
+  std::vector<Material> materials;    ///< one per submesh, same order, names empty
+  std::vector<ShapeUse> shapes;       ///< every Shape that gave triangles, in the order they were read
+  std::vector<SkippedShape> skipped;  ///< every Shape that gave none
   /// Per submesh: what limiting each vertex to 4 weights did (for the rule "skin.limit").
   std::vector<WeightReport> weightLimits;
   /// Material::texture (a bare file name) -> the image file's path as found next to the X3D file;

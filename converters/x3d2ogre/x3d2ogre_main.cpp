@@ -326,6 +326,19 @@ nlohmann::json toJson(const Result& r) {
       clips.push_back(
           {{"name", c.name}, {"length", c.length}, {"tracks", c.tracks}, {"keys", c.keys}, {"source", c.source}});
     f["clips"] = clips;
+    nlohmann::json nodes = nlohmann::json::array();
+    std::map<std::string, size_t> counts;
+    for (const CoverageEntry& e : r.summary.coverage) {
+      nlohmann::json j{
+          {"type", e.type}, {"node", e.node}, {"line", e.place.line}, {"column", e.place.column}, {"in", e.in}};
+      if (!e.name.empty()) j[e.in == "diagnostic" ? "rule" : "name"] = e.name;
+      if (e.place.file != r.input) j["file"] = e.place.file;
+      nodes.push_back(std::move(j));
+      ++counts[e.in == "diagnostic" ? "diagnosed" : e.in == "empty" || e.in == "skipped" ? e.in : "converted"];
+    }
+    f["coverage"] = {{"nodes", r.summary.coverage.size()}, {"converted", counts["converted"]},
+                     {"diagnosed", counts["diagnosed"]},   {"empty", counts["empty"]},
+                     {"skipped", counts["skipped"]},       {"entries", nodes}};
   }
   nlohmann::json ds = nlohmann::json::array();
   for (const Diagnostic& d : r.diags.items) {
