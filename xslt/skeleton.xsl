@@ -7,13 +7,16 @@
     - which humanoid: the first (the others are skipped with a warning [hanim.multiple]);
     - bone names: the joint's name; a known H-Anim 1.x or alias name becomes its 2.0 name
       (h:standard; a note [name.alias]) unless the parameter keep-names is 'true'; a joint without
-      a name takes its DEF, else joint_N (N = its h:index) [name.missing]; a repeated name gets _2,
-      _3, ... [name.duplicate];
+      a name is unnamed_DEF, else unnamed_N (N = its h:index) [name.missing]; a repeated name gets
+      _2, _3, ... [name.duplicate]; hanim-validate reads both markers back on the skeleton as the
+      defects they stand for;
     - bone ids: the joint order (h:index), parents before children; the bone hierarchy is the
       joint tree;
     - which clips: every clip of the humanoid, in document order; names: the TimeSensor's DEF, or
       the HAnimMotion's name, else its DEF, else clipN (N = its position among the humanoid's
-      clips, from 1); a repeated name gets _2, _3, ... [clip.duplicate].
+      clips, from 1); a repeated name gets _2, _3, ... [clip.duplicate]; a skinned humanoid's
+      default pose (h:clip pose="default") is the animation default_pose unless a clip of the file
+      has that name.
   The numbers are C++ (docs/x3d2ogre.md): each bone's bind pose comes from h:bind-pose, and an
   animation's tracks are written by the converter for
   every bone its clip moves, in place of <h:tracks clip="C"/>. What this stylesheet writes is read
@@ -46,8 +49,8 @@
         <xsl:if test="parent::HAnimJoint"><xsl:attribute name="parent"><xsl:value-of select="../@h:index"/></xsl:attribute></xsl:if>
         <xsl:attribute name="base">
           <xsl:choose>
-            <xsl:when test="string(@name) = '' and string(@DEF) != ''"><xsl:value-of select="@DEF"/></xsl:when>
-            <xsl:when test="string(@name) = ''"><xsl:value-of select="concat('joint_', @h:index)"/></xsl:when>
+            <xsl:when test="string(@name) = '' and string(@DEF) != ''"><xsl:value-of select="concat('unnamed_', @DEF)"/></xsl:when>
+            <xsl:when test="string(@name) = ''"><xsl:value-of select="concat('unnamed_', @h:index)"/></xsl:when>
             <xsl:when test="$keep-names != 'true' and @h:standard and @h:standard != @name">
               <xsl:value-of select="@h:standard"/>
             </xsl:when>
@@ -135,15 +138,20 @@
         <xsl:sort select="@index" data-type="number"/>
         <xsl:variable name="base">
           <xsl:choose>
+            <xsl:when test="@pose = 'default'">default_pose</xsl:when>
             <xsl:when test="parent::HAnimMotion and string(../@name) != ''"><xsl:value-of select="../@name"/></xsl:when>
             <xsl:when test="string(../@DEF) != ''"><xsl:value-of select="../@DEF"/></xsl:when>
             <xsl:otherwise><xsl:value-of select="concat('clip', @index + 1)"/></xsl:otherwise>
           </xsl:choose>
         </xsl:variable>
-        <c index="{@index}" length="{@length}" ref="{../@h:ref}" base="{$base}"/>
+        <c index="{@index}" length="{@length}" ref="{../@h:ref}" base="{$base}">
+          <xsl:copy-of select="@pose"/>
+        </c>
       </xsl:for-each>
     </xsl:variable>
-    <xsl:variable name="clips" select="exsl:node-set($clip-list)/c"/>
+    <!-- The default pose gives way to a clip of the file named default_pose. -->
+    <xsl:variable name="clips"
+                  select="exsl:node-set($clip-list)/c[not(@pose = 'default' and ../c[not(@pose)]/@base = 'default_pose')]"/>
     <xsl:if test="$clips">
       <animations>
         <xsl:for-each select="$clips">

@@ -22,8 +22,11 @@ struct Where {
 struct FigureJoint {
   std::string name;      ///< `name` as written ("" when missing)
   std::string standard;  ///< the 2.0 name: the name itself, its alias target, or "" (non-standard)
-  std::string def;       ///< DEF ("" when none; OGRE: "")
-  int parent = -1;       ///< index of the parent joint in Figure::joints; -1 for a top joint
+  std::string def;       ///< DEF ("" when none; OGRE: the DEF an x3d2ogre `unnamed_DEF` bone keeps)
+  /// OGRE: the bone name when it is one of x3d2ogre's markers for a defect of the source
+  /// (`unnamed_...` for a joint without a name, `NAME_2` for a repeated name); else "".
+  std::string placeholder;
+  int parent = -1;  ///< index of the parent joint in Figure::joints; -1 for a top joint
   Where where;
   bool hasCenter = false;           ///< X3D: center written (not a default); OGRE: always true
   glm::dvec3 center{0.0};           ///< X3D: the center field as written (file units)
@@ -68,7 +71,9 @@ struct Figure {
   Diagnostic& emit(const char* ruleId, Where where, std::string message, std::string node = {},
                    std::string suggestion = {}) const;
   /// DEF, else name: what a diagnostic's "node" names.
-  static std::string nodeOf(const FigureJoint& j) { return j.def.empty() ? j.name : j.def; }
+  static std::string nodeOf(const FigureJoint& j) {
+    return !j.placeholder.empty() ? j.placeholder : j.def.empty() ? j.name : j.def;
+  }
 };
 
 // Checks on a figure (each in its own file).

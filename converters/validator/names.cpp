@@ -95,7 +95,11 @@ void checkJointNames(const Figure& f) {
     const FigureJoint& j = f.joints[i];
     const std::string node = Figure::nodeOf(j);
     if (j.name.empty()) {
-      std::string msg = f.ogre ? "a bone has an empty name" : "joint has no name; give it its standard H-Anim name";
+      std::string msg = !j.placeholder.empty()
+                            ? "bone '" + j.placeholder +
+                                  "' stands for a joint without a name (x3d2ogre's unnamed_ marker); name the joint"
+                        : f.ogre ? "a bone has an empty name"
+                                 : "joint has no name; give it its standard H-Anim name";
       std::string suggestion;
       if (!j.def.empty()) {
         // A DEF like hanim_l_sternoclavicular tells which joint was meant.
@@ -146,7 +150,13 @@ void checkJointNames(const Figure& f) {
     }
     if (!j.standard.empty()) {
       auto [st, freshStd] = firstByStandard.emplace(j.standard, static_cast<int>(i));
-      if (!freshStd)
+      if (!freshStd && !j.placeholder.empty())
+        f.emit("name.duplicate", j.where,
+               "bone '" + j.name + "' is x3d2ogre's name for a second joint named '" + f.joints[st->second].name +
+                   "' (line " + std::to_string(f.joints[st->second].where.line) +
+                   "); each joint of a humanoid needs its own name",
+               node);
+      else if (!freshStd)
         f.emit("name.duplicate", j.where,
                "'" + j.name + "' and '" + f.joints[st->second].name + "' (line " +
                    std::to_string(f.joints[st->second].where.line) + ") both name the standard joint '" + j.standard +

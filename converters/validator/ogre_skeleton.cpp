@@ -59,6 +59,32 @@ std::string baseName(const std::string& path) {
   return b;
 }
 
+/// x3d2ogre's two renames (xslt/skeleton.xsl), read back as the defects they stand for, so a
+/// skeleton reports what its X3D source reports: `unnamed_DEF` / `unnamed_N` is a joint without a
+/// name (DEF kept for the suggestion), `NAME_N` (N >= 2) beside a bone NAME is a second joint of
+/// that name.
+void readConverterMarkers(const Skeleton& sk, const std::string& bone, FigureJoint& j) {
+  if (bone.rfind("unnamed_", 0) == 0) {
+    j.placeholder = bone;
+    j.name.clear();
+    j.standard.clear();
+    const std::string rest = bone.substr(8);
+    if (!rest.empty() && rest.find_first_not_of("0123456789") != std::string::npos) j.def = rest;
+    return;
+  }
+  if (!j.standard.empty()) return;
+  const size_t u = bone.rfind('_');
+  if (u == std::string::npos || u + 1 >= bone.size() ||
+      bone.find_first_not_of("0123456789", u + 1) != std::string::npos)
+    return;
+  const std::string base = bone.substr(0, u);
+  if (std::stoul(bone.substr(u + 1, 9)) < 2 || sk.find(base) < 0) return;
+  if (auto std = standardJointName(base)) {
+    j.standard = *std;
+    j.placeholder = bone;
+  }
+}
+
 }  // namespace
 
 FileReport validateSkeletonDocument(const XmlDocument& doc, const std::string& file, const Options& options) {
@@ -89,11 +115,14 @@ FileReport validateSkeletonDocument(const XmlDocument& doc, const std::string& f
     FigureJoint j;
     j.name = b.name;
     j.standard = standardJointName(b.name).value_or("");
+    readConverterMarkers(sk.skeleton, b.name, j);
     j.parent = b.parent;
     auto w = places.bones.find(b.name);
     if (w != places.bones.end()) j.where = w->second;
-    j.hasCenter = true;
     j.position = glm::dvec3(model[i].translation);
+    // A bone exactly at the origin stands for a joint without a center (what x3d2ogre makes of
+    // one): left out of the figure's measures and reported, as the X3D validator does.
+    j.hasCenter = j.standard == "humanoid_root" || b.parent < 0 || j.position != glm::dvec3(0.0);
     const double cw = std::min(1.0, std::abs(static_cast<double>(b.bind.rotation.w)));
     j.restAngle = 2.0 * std::acos(cw);
     j.checkTranslation = false;

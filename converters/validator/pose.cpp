@@ -84,7 +84,13 @@ void checkPose(const Figure& f) {
              std::string(what) + " '" + j.name + "' has scale '" + vec(j.restScale) +
                  "'; the default pose has scale 1 1 1 (scale the whole humanoid instead)",
              node);
-    if (!f.ogre && !root && (!j.hasCenter || j.center == glm::dvec3(0.0)))
+    if (f.ogre && !j.hasCenter)
+      f.emit("pose.center", j.where,
+             "bone '" + j.name +
+                 "' is at the origin in the bind pose, as a joint without a center is; give it the position of the "
+                 "real joint in the default pose (R3.3)",
+             node);
+    else if (!f.ogre && !root && (!j.hasCenter || j.center == glm::dvec3(0.0)))
       f.emit("pose.center", j.where,
              "joint '" + (j.name.empty() ? node : j.name) + "' has " + (j.hasCenter ? "center 0 0 0" : "no center") +
                  "; give it the position of the real joint in the default pose (R3.3)",

@@ -40,7 +40,8 @@ NormalizedView::NormalizedView(const Scene& scene, const std::vector<Humanoid>& 
   setAttribute(meta, "name", "source");
   setAttribute(meta, "content", scene.file());
   xmlNode* sceneElement = addElement(root, "Scene");
-  for (size_t i = 0; i < humanoids.size(); ++i) addHumanoid(sceneElement, humanoids[i], i);
+  for (size_t i = 0; i < humanoids.size(); ++i)
+    addHumanoid(sceneElement, humanoids[i], i, i < clips.size() ? clips[i].size() : 0);
 
   // Motions sit in their humanoid (X3D's `motions` field); TimeSensors at scene level, in
   // document order. Each carries the clips it gives each humanoid.
@@ -111,7 +112,7 @@ void NormalizedView::setAttribute(xmlNode* element, const char* name, const std:
     xmlSetProp(element, x(name), x(value.c_str()));
 }
 
-void NormalizedView::addHumanoid(xmlNode* scene, const Humanoid& h, size_t index) {
+void NormalizedView::addHumanoid(xmlNode* scene, const Humanoid& h, size_t index, size_t clipCount) {
   xmlNode* e = addElement(scene, "HAnimHumanoid", h.node);
   humanoids_.push_back(e);
   for (const char* f : {"name", "version", "loa", "skeletalConfiguration"}) {
@@ -121,6 +122,14 @@ void NormalizedView::addHumanoid(xmlNode* scene, const Humanoid& h, size_t index
   }
   setAttribute(e, "index", std::to_string(index), true);
   setAttribute(e, "skinned", h.skinned() ? "true" : "false", true);
+  if (h.skinned()) {
+    // The converter's clip of the default pose, after the humanoid's X3D clips.
+    xmlNode* c = addElement(e, "clip", nullptr, true);
+    setAttribute(c, "humanoid", std::to_string(index));
+    setAttribute(c, "index", std::to_string(clipCount));
+    setAttribute(c, "length", "1");
+    setAttribute(c, "pose", "default");
+  }
   for (size_t j = 0; j < h.joints.size(); ++j)
     if (h.joints[j].parent < 0) addJoint(e, h, j);
   for (const HumanoidSite& s : h.sites)

@@ -22,6 +22,9 @@
 //                     (0-based) of that humanoid's clips in document order; length as a 32-bit
 //                     float (cycleInterval, or (frames - 1) * frameDuration). A TimeSensor that
 //                     drives no joint has no h:clip.
+//   <h:clip humanoid="I" index="C" length="1" pose="default"/>
+//                     inside a skinned HAnimHumanoid (bound in its binding pose): the converter's
+//                     clip of the X3D default pose, after the humanoid's X3D clips
 //   <h:drives joint="J" fields="rotation translation scale"/>
 //                     inside h:clip: a joint (h:index; -1 = the humanoid itself) and the fields
 //                     the clip animates
@@ -90,7 +93,7 @@ class NormalizedView {
   std::map<const Node*, std::vector<xmlNode*>> elements_;
   std::vector<xmlNode*> humanoids_;
 
-  void addHumanoid(xmlNode* scene, const Humanoid& h, size_t index);
+  void addHumanoid(xmlNode* scene, const Humanoid& h, size_t index, size_t clipCount);
   void addJoint(xmlNode* parent, const Humanoid& h, size_t joint);
   void addClip(xmlNode* parent, const X3dClip& clip, size_t humanoid, size_t index);
 };

@@ -133,10 +133,18 @@ std::vector<Trs> bindingTransforms(const Humanoid& h, bool skinned, Diagnostics&
 
 }  // namespace
 
-BindPose buildBindPose(const Humanoid& h, Diagnostics& d) {
+BindPose buildBindPose(const Humanoid& h, Diagnostics& d, bool scaleAnimated) {
   BindPose b;
   const Place& hp = h.node->place;
   b.humanoid = humanoidTrs(h.transform, hp);
+  // A uniform scale commutes with every rotation and scale of the skeleton, so S(s) can be moved
+  // from the humanoid to the end of every bone's chain, scaling each translation on the way; the
+  // trailing S(s) cancels in skinning (bone model times its inverse bind model) and does not move
+  // joint positions.
+  const glm::dvec3& hs = h.transform.scale;
+  if (!scaleAnimated && hs.x == hs.y && hs.y == hs.z && hs.x > 0) b.unitScale = hs.x;
+  b.placement = b.humanoid;
+  b.placement.s /= b.unitScale;
   if (h.transform.scaleOrientation.w != 0.0 && h.transform.scale != glm::dvec3(h.transform.scale.x))
     d.warning(hp.file, hp.line, hp.column,
               "humanoid scaleOrientation with non-uniform scale cannot be expressed in OGRE; ignored", "ogre.scale");
@@ -175,16 +183,18 @@ BindPose buildBindPose(const Humanoid& h, Diagnostics& d) {
       b.offset.back() = m;
     }
     Trs rest = boneLocal(b, i, j.pose.translation, rr, j.pose.scale, j.pose.center);
-    if (j.parent < 0) rest = compose(b.humanoid, rest);
+    if (j.parent < 0) rest = compose(b.placement, rest);
     Trs bind = rest, model;
     if (b.skinBind && !bound) {
       bind = boneLocal(b, i, glm::dvec3(0.0), glm::dquat(1, 0, 0, 0), glm::dvec3(1.0), j.pose.center);
-      if (j.parent < 0) bind = compose(b.humanoid, bind);
+      if (j.parent < 0) bind = compose(b.placement, bind);
       model = j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind;
     } else if (b.skinBind) {
       // Model space first (H B^-1 T(c)), then relative to the parent bone's bind model.
       const Trs pivot{j.pose.center, glm::dquat(1, 0, 0, 0), glm::dvec3(1.0)};
-      model = compose(b.humanoid, compose(inverse(binding[i]), pivot));
+      Trs inHumanoid = compose(inverse(binding[i]), pivot);
+      inHumanoid.t *= b.unitScale;
+      model = compose(b.placement, inHumanoid);
       bind = j.parent >= 0 ? compose(inverse(b.bindModel[size_t(j.parent)]), model) : model;
     } else {
       model = j.parent >= 0 ? compose(b.bindModel[size_t(j.parent)], bind) : bind;
@@ -204,16 +214,19 @@ bool differs(const Trs& a, const Trs& b) {
 
 Trs boneLocal(const BindPose& b, size_t i, const glm::dvec3& translation, const glm::dquat& rotation,
               const glm::dvec3& scale, const glm::dvec3& center) {
-  if (!b.offset[i]) return jointLocal(translation, rotation, scale, center, b.parentCenter[i]);
-  return compose(Trs{-b.parentCenter[i], glm::dquat(1, 0, 0, 0), glm::dvec3(1.0)},
-                 compose(*b.offset[i], Trs{translation + center, rotation, scale}));
+  Trs local = b.offset[i] ? compose(Trs{-b.parentCenter[i], glm::dquat(1, 0, 0, 0), glm::dvec3(1.0)},
+                                    compose(*b.offset[i], Trs{translation + center, rotation, scale}))
+                          : jointLocal(translation, rotation, scale, center, b.parentCenter[i]);
+  local.t *= b.unitScale;
+  return local;
 }
 
 std::vector<glm::dmat4> jointChildFrames(const Humanoid& h, const BindPose& bind) {
   std::vector<glm::dmat4> out;
   out.reserve(h.joints.size());
   for (size_t i = 0; i < h.joints.size(); ++i)
-    out.push_back(matrixOf(bind.bindModel[i]) * glm::translate(glm::dmat4(1.0), -h.joints[i].pose.center));
+    out.push_back(matrixOf(bind.bindModel[i]) * glm::scale(glm::dmat4(1.0), glm::dvec3(bind.unitScale)) *
+                  glm::translate(glm::dmat4(1.0), -h.joints[i].pose.center));
   return out;
 }
 

@@ -61,6 +61,13 @@ struct BindPose {
   std::vector<glm::dvec3> parentCenter;  ///< the parent joint's center (0 for top-level joints)
   std::vector<glm::dquat> restRotation;  ///< the joint's rotation field as a quaternion
   Trs humanoid;                          ///< the humanoid's own transform in the default pose
+  /// The humanoid's uniform scale, baked into every bone translation of the bind pose and the
+  /// clips so that no bone carries a scale the source's joints do not have (docs/x3d2ogre.md
+  /// "Humanoid scale"); 1 when that scale is not uniform or is animated: then the top-level bones
+  /// carry it.
+  double unitScale = 1.0;
+  /// `humanoid` without the baked scale: what top-level bones compose with.
+  Trs placement;
   /// The bind pose is the skin's binding pose (a skinned humanoid), not the default pose.
   bool skinBind = false;
   /// bindLocal rounded to float: the bones' OGRE bind transforms.
@@ -70,16 +77,17 @@ struct BindPose {
 /// Bone local transform of joint `i` with these field values (the joint's translation, rotation,
 /// scale and center): jointLocal() relative to its parent's center, with the joint's offset
 /// (BindPose::offset) in between when it has one: T(-parentCenter) · offset · T(translation +
-/// center) · R · S.
+/// center) · R · S; its translation times BindPose::unitScale.
 Trs boneLocal(const BindPose& b, size_t i, const glm::dvec3& translation, const glm::dquat& rotation,
               const glm::dvec3& scale, const glm::dvec3& center);
 
-/// The bind pose of `h`. Warnings (rules "ogre.scale", "hanim.binding") go to `diags`; malformed
-/// rotations throw InputError ("x3d.rotation").
-BindPose buildBindPose(const Humanoid& h, Diagnostics& diags);
+/// The bind pose of `h`; `scaleAnimated`: a clip animates the humanoid's own scale (then it is not
+/// baked). Warnings (rules "ogre.scale", "hanim.binding") go to `diags`; malformed rotations throw
+/// InputError ("x3d.rotation").
+BindPose buildBindPose(const Humanoid& h, Diagnostics& diags, bool scaleAnimated = false);
 
 /// Per joint, the model-space matrix of its children's frame in the bind pose (the frame its
-/// Segment shapes are written in): the bone's bind model transform times T(-center).
+/// Segment shapes are written in): the bone's bind model transform times S(unitScale) T(-center).
 std::vector<glm::dmat4> jointChildFrames(const Humanoid& h, const BindPose& bind);
 
 }  // namespace hanim::x3d

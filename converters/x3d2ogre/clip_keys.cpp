@@ -97,6 +97,7 @@ JointClip buildClipKeys(const X3dClip& xc, const Humanoid& h, const BindPose& b,
           H.r = rotAt(ht->rotationTimes, ht->rotations, t, occ);
           H.t = hf.translation + hf.center - H.r * (hf.scale * hf.center);
         }
+        H.s /= b.unitScale;  // baked into the translations (BindPose::unitScale)
         local = compose(H, local);
       }
       return local;
@@ -129,6 +130,15 @@ JointClip buildClipKeys(const X3dClip& xc, const Humanoid& h, const BindPose& b,
       track.keys.push_back(Key{clip.length, toFloat(poseAt(double(clip.length), keys.back().second))});
     clip.tracks.push_back(std::move(track));
   }
+  return clip;
+}
+
+JointClip buildDefaultPose(const Humanoid& h, const BindPose& b) {
+  JointClip clip;
+  clip.length = kDefaultPoseLength;
+  for (size_t i = 0; i < h.joints.size(); ++i)
+    if (h.joints[i].parent < 0 || differs(b.restLocal[i], b.bindLocal[i]))
+      clip.tracks.push_back({int(i), {Key{0.0f, toFloat(b.restLocal[i])}}});
   return clip;
 }
 

@@ -19,7 +19,7 @@ namespace hanim::x3d {
 /// The keys of one joint (index into Humanoid::joints), sorted by time; equal times are a step.
 struct JointTrack {
   int joint = 0;
-  std::vector<Key> keys;  ///< at least two: one at 0, one at the clip length
+  std::vector<Key> keys;  ///< at least two: one at 0, one at the clip length (the default pose: one)
 };
 
 /// One clip's tracks, in joint order.
@@ -30,5 +30,14 @@ struct JointClip {
 
 /// The keys of `clip` on humanoid `h` with bind pose `bind`. `maxRotationStep` in radians (> 0).
 JointClip buildClipKeys(const X3dClip& clip, const Humanoid& h, const BindPose& bind, double maxRotationStep);
+
+/// Length of the default-pose clip, seconds: its one key holds whatever the time.
+inline constexpr float kDefaultPoseLength = 1.0f;
+
+/// The X3D default pose as a clip of one key per track (at time 0, length kDefaultPoseLength): a
+/// track for every top-level bone and every bone whose default pose differs from its bind pose,
+/// so that playing it shows a skinned humanoid as the file poses it (docs/x3d2ogre.md
+/// "default_pose").
+JointClip buildDefaultPose(const Humanoid& h, const BindPose& bind);
 
 }  // namespace hanim::x3d

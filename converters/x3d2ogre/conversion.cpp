@@ -115,8 +115,15 @@ HumanoidModel modelHumanoid(const Humanoid& h, const std::vector<X3dClip>& clips
                        "humanoid '" + h.name + "' has no joints (its skeleton is empty); nothing to convert",
                        "hanim.nojoints");
     if (h.joints.size() > 65535) throw InputError(hp.file, hp.line, hp.column, "more than 65535 joints", "limit");
-    m.bind = buildBindPose(h, m.diags);
+    const bool scaleAnimated = std::any_of(clips.begin(), clips.end(), [](const X3dClip& c) {
+      return std::any_of(c.tracks.begin(), c.tracks.end(),
+                         [](const FieldTrack& t) { return t.joint < 0 && !t.scaleTimes.empty(); });
+    });
+    m.bind = buildBindPose(h, m.diags, scaleAnimated);
     for (const X3dClip& c : clips) m.clips.push_back(buildClipKeys(c, h, m.bind, opt.maxRotationStep));
+    // Skinned humanoids are bound in the binding pose: their default pose is a clip of its own,
+    // after the X3D clips (the normalised document lists it as <h:clip pose="default">).
+    if (m.bind.skinBind) m.clips.push_back(buildDefaultPose(h, m.bind));
     requireFinite(h, m);
     if (!opt.clipsOnly) {
       BindFrames frames;
@@ -355,7 +362,9 @@ Conversion convert(const std::string& path, const std::string_view* text, const 
     cs.length = c.length;
     cs.tracks = c.tracks.size();
     for (const Track& t : c.tracks) cs.keys += t.keys.size();
-    cs.source = p.input.clips[d.skeleton.humanoid][d.skeleton.animations[i].clip].source;
+    const std::vector<X3dClip>& x3dClips = p.input.clips[d.skeleton.humanoid];
+    const size_t ci = d.skeleton.animations[i].clip;
+    cs.source = ci < x3dClips.size() ? x3dClips[ci].source : "default pose";
     out.summary.clips.push_back(cs);
   }
   double ymin = 1e300, ymax = -1e300;

@@ -41,6 +41,7 @@ class Accounting {
     }
     // the written clips and the interpolators in them
     for (const SkeletonMapping::Animation& a : in.skeleton->animations) {
+      if (a.clip >= (*in.clips)[in.chosen].size()) continue;  // the default pose: no node of the input
       const X3dClip& c = (*in.clips)[in.chosen][a.clip];
       clipName_[c.node] = a.name;
       for (const Node* s : c.sources) trackOf_.emplace(s, a.name);

@@ -108,6 +108,19 @@ TEST_P(Corpus, ConvertsAndOgreAgreesWithTheIndependentEvaluator) {
                             << (firstBad >= 0 ? x3d.joints()[size_t(firstBad)].name : std::string());
     }
   }
+  if (c.skinned) {
+    // Skinned files are bound in the binding pose; the animation default_pose shows the file's
+    // default pose (one key: the same at any time).
+    ASSERT_NE(std::find(anims.begin(), anims.end(), "default_pose"), anims.end()) << c.file;
+    ++checkedClips;
+    const auto expect = x3d.jointPositions(-1, 0);
+    for (float t : {0.0f, 0.7f}) {
+      const auto bones = ogre.pose(skeleton, {{"default_pose", t, 1.0f}});
+      for (size_t j = 0; j < bones.size(); ++j)
+        EXPECT_NEAR(glm::length(bones[j].position - expect[j]), 0.0, tol)
+            << c.file << " default_pose joint " << x3d.joints()[j].name;
+    }
+  }
   EXPECT_EQ(checkedClips, anims.size()) << "OGRE has clips the evaluator does not know";
 
   if (!c.skinned) return;
@@ -135,18 +148,18 @@ TEST_P(Corpus, ConvertsAndOgreAgreesWithTheIndependentEvaluator) {
     match.push_back(m);
   }
   ASSERT_GT(comparable, skinRest.size() / 3) << c.file << ": too few comparable skin vertices";
-  for (size_t ci = 0; ci < x3d.clips().size(); ++ci) {
-    const auto& clip = x3d.clips()[ci];
-    for (double t : times(clip.length)) {
-      auto skinned = ogre.skinnedPositions(std::string(c.file) + ".mesh", {{clip.name, float(t), 1.0f}});
-      auto expect = x3d.skinPositions(int(ci), t);
+  for (int ci = -1; ci < int(x3d.clips().size()); ++ci) {  // -1: the default pose
+    const std::string name = ci < 0 ? "default_pose" : x3d.clips()[size_t(ci)].name;
+    for (double t : ci < 0 ? std::vector<double>{0.0} : times(x3d.clips()[size_t(ci)].length)) {
+      auto skinned = ogre.skinnedPositions(std::string(c.file) + ".mesh", {{name, float(t), 1.0f}});
+      auto expect = x3d.skinPositions(ci, t);
       ASSERT_EQ(skinned.size(), match.size());
       double worst = 0;
       for (size_t s = 0; s < skinned.size(); ++s)
         for (size_t v = 0; v < skinned[s].size(); ++v)
           if (match[s][v] >= 0)
             worst = std::max(worst, glm::length(glm::dvec3(skinned[s][v]) - expect[size_t(match[s][v])]));
-      EXPECT_LE(worst, tol) << c.file << " clip " << clip.name << " t=" << t;
+      EXPECT_LE(worst, tol) << c.file << " clip " << name << " t=" << t;
     }
   }
 }

@@ -85,10 +85,25 @@ TEST(X3d2OgreFeatures, HumanoidScaleRestRotationAndTranslationOffsets) {
   expectNear(bindPos(f, "l_hip"), {-1, 4, 0});
   // vl5: offset in translation, centre 0: H * T(0.5,0,0) * 0 = H * (0.5,0,0) = (1, 1, 0)
   expectNear(bindPos(f, "vl5"), {1, 1, 0});
-  // The rest rotation is the bind rotation: Rz(90°) in model space, scale 2 inherited.
+  // The rest rotation is the bind rotation: Rz(90°) in model space. The humanoid's uniform scale is
+  // baked into the translations (docs/x3d2ogre.md "Humanoid scale"): no bone carries a scale.
   const Transform sac = f.skeleton.bindModel()[size_t(f.skeleton.find("sacroiliac"))];
   EXPECT_NEAR(angleBetween(glm::dquat(sac.rotation), quatFromAxisAngle(glm::dvec3(0, 0, 1), M_PI / 2)), 0.0, 1e-6);
-  EXPECT_NEAR(sac.scale.x, 2.0, 1e-6);
+  for (const Bone& b : f.skeleton.bones) expectNear(glm::dvec3(b.bind.scale), {1, 1, 1});
+  // l_hip's local translation: (c_B - c_A) = (0, 0.5, 0) in sacroiliac's frame, times 2.
+  expectNear(glm::dvec3(f.skeleton.bones[size_t(f.skeleton.find("l_hip"))].bind.translation), {0, 1, 0});
+}
+
+// A non-uniform humanoid scale cannot be moved past rotations: the top-level bone keeps it.
+TEST(X3d2OgreFeatures, NonUniformHumanoidScaleStaysOnTheRootBone) {
+  auto r = convert(doc(R"(<HAnimHumanoid name='t' scale='1 2 1'>
+  <HAnimJoint containerField='skeleton' name='humanoid_root' center='0 1 0'>
+    <HAnimJoint name='sacroiliac' center='0 1.5 0'/>
+  </HAnimJoint>
+</HAnimHumanoid>)"));
+  const SkeletonFile& f = r->c.skeleton;
+  expectNear(glm::dvec3(f.skeleton.bones[size_t(f.skeleton.find("humanoid_root"))].bind.scale), {1, 2, 1});
+  expectNear(bindPos(f, "sacroiliac"), {0, 3, 0});  // (0, 1.5, 0) scaled by 2 in y
 }
 
 // Rotation (keys 0, 1) and translation (keys 0, .5, 1) of one joint merge to common times; long
@@ -368,7 +383,7 @@ TEST(X3d2OgreFeatures, HAnimMotionDegreesAndChannelOrder) {
   EXPECT_NEAR(angleBetween(glm::dquat(hip.rotation), expect), 0.0, 1e-6);
 }
 
-// Names: an empty name takes the DEF, a duplicate gets _2, both with warnings; the clip's tracks
+// Names: an empty name becomes unnamed_DEF, a duplicate gets _2, both with warnings; the clip's tracks
 // follow the renaming. Clip names: TimeSensor DEF, else clipN in document order.
 TEST(X3d2OgreFeatures, NamesAndClipNames) {
   auto r = convert(doc(R"(<HAnimHumanoid name='t'>
@@ -382,7 +397,7 @@ TEST(X3d2OgreFeatures, NamesAndClipNames) {
 <ROUTE fromNode='O' fromField='value_changed' toNode='B' toField='rotation'/>
 <TimeSensor DEF='Named'/>)"));
   const Skeleton& s = r->c.skeleton.skeleton;
-  EXPECT_GE(s.find("Joe_x"), 0);
+  EXPECT_GE(s.find("unnamed_Joe_x"), 0);
   EXPECT_GE(s.find("l_hip_2"), 0);
   EXPECT_TRUE(hasRule(r->d, "name.missing", Severity::Warning));
   EXPECT_TRUE(hasRule(r->d, "name.duplicate", Severity::Warning));
