@@ -5,6 +5,7 @@ add_library(hanim_core STATIC
   gltf_writer.cpp
   hanim_tables.cpp
   material.cpp
+  material_library.cpp
   mesh.cpp
   ogre_xml_keys.cpp
   ogre_xml_reader.cpp

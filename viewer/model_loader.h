@@ -3,9 +3,9 @@
 #pragma once
 
 #include "core/diagnostics.h"
+#include "core/material_library.h"
 #include "core/mesh.h"
 #include "core/ogre_xml.h"
-#include "viewer/material_library.h"
 
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "viewer/material_library.h"
+#include "core/material_library.h"
 
 #include "core/atomic_file.h"
 
@@ -8,7 +8,7 @@
 
 namespace fs = std::filesystem;
 
-namespace hanim::viewer {
+namespace hanim {
 
 void MaterialLibrary::loadScript(const std::string& path, Diagnostics& report) {
   std::error_code ec;
@@ -51,4 +51,4 @@ const ScriptMaterial* MaterialLibrary::find(const std::string& name) const {
   return it == materials_.end() ? nullptr : &it->second;
 }
 
-}  // namespace hanim::viewer
+}  // namespace hanim

@@ -1,7 +1,7 @@
-// viewer/material_library: the materials of a model's scripts by name, with OGRE's defaults, each
+// core/material_library: the materials of a model's scripts by name, with OGRE's defaults, each
 // script read once, the first of two same-named materials kept (the parsing itself is core's,
 // tests/core/material_test.cpp).
-#include "viewer/material_library.h"
+#include "core/material_library.h"
 
 #include "tests/support/test_util.h"
 
@@ -9,7 +9,7 @@
 
 #include <filesystem>
 
-namespace hanim::viewer {
+namespace hanim {
 namespace {
 
 using hanim::test::TempDir;
@@ -151,4 +151,4 @@ TEST(MaterialLibrary, ScriptsInMemoryAndUnreadableFiles) {
 }
 
 }  // namespace
-}  // namespace hanim::viewer
+}  // namespace hanim

@@ -1,6 +1,7 @@
-// The materials a model's submeshes name, by name: every .material script beside the model and
-// in the resource folders, read by core's reader (core/material.h) with OGRE's pass defaults, and
-// the folder of each script, against which its textures are resolved.
+// The materials a model's submeshes name, by name: every .material script beside the model (and,
+// for the viewer, in the resource folders), read by core's reader (core/material.h) with OGRE's
+// pass defaults, and the folder of each script, against which its textures are resolved. Used by
+// pha-view (drawing) and pha bake (the materials of X3D and glTF bakes).
 #pragma once
 
 #include "core/diagnostics.h"
@@ -11,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-namespace hanim::viewer {
+namespace hanim {
 
 /// A material of the library and where it was read.
 struct ScriptMaterial {
@@ -44,4 +45,4 @@ class MaterialLibrary {
   std::set<std::string> scriptsRead_;  // canonical paths
 };
 
-}  // namespace hanim::viewer
+}  // namespace hanim
