@@ -1,5 +1,6 @@
 #include "core/gltf_writer.h"
 
+#include "core/atomic_file.h"
 #include "core/quaternion.h"
 #include "core/transform.h"
 
@@ -231,6 +232,31 @@ std::string gltfImageMimeType(const std::string& b) {
       static_cast<unsigned char>(b[2]) == 0xFF)
     return "image/jpeg";
   return "";
+}
+
+std::map<std::string, GltfImage> loadGltfImages(const std::map<std::string, std::string>& textureFiles,
+                                                Diagnostics& diags) {
+  std::map<std::string, GltfImage> images;
+  for (const auto& [name, path] : textureFiles) {
+    std::string bytes;
+    try {
+      bytes = readFile(path);
+    } catch (const std::exception& e) {
+      diags.warning(path, 0, 0, std::string("cannot read the texture for the glTF output: ") + e.what(),
+                    "gltf.texture");
+      continue;
+    }
+    const std::string mime = gltfImageMimeType(bytes);
+    if (mime.empty()) {
+      diags.warning(path, 0, 0,
+                    "texture is neither PNG nor JPEG (the image types glTF 2.0 allows); the glTF material has no "
+                    "texture",
+                    "gltf.texture");
+      continue;
+    }
+    images[name] = GltfImage{std::move(bytes), mime};
+  }
+  return images;
 }
 
 std::string writeGlb(const GltfModel& model) {

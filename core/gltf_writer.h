@@ -29,6 +29,7 @@
 #pragma once
 
 #include "core/clip.h"
+#include "core/diagnostics.h"
 #include "core/material.h"
 #include "core/mesh.h"
 #include "core/skeleton.h"
@@ -59,6 +60,13 @@ struct GltfModel {
 
 /// "image/png" or "image/jpeg" from the file's first bytes (magic numbers); "" for any other type.
 std::string gltfImageMimeType(const std::string& bytes);
+
+/// GltfModel::images for the textures of a model's materials: `textureFiles` maps a texture name
+/// (Material::texture) to the file to read. A file that cannot be read, or that is neither PNG nor
+/// JPEG, is left out with a warning "gltf.texture" at that file in `diags` (its glTF material then
+/// has no texture).
+std::map<std::string, GltfImage> loadGltfImages(const std::map<std::string, std::string>& textureFiles,
+                                                Diagnostics& diags);
 
 /// The .glb bytes (deterministic: same model, same bytes). Throws std::invalid_argument when the
 /// skeleton is missing, empty or invalid, a bone index is out of range, or an attribute array's
