@@ -2,7 +2,10 @@
 
 #include "core/quaternion.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,6 +21,27 @@ std::string formatDecimal(double v, int decimals) {
   }
   if (s == "-0") s = "0";
   return s;
+}
+
+std::vector<X3dInfluence> quantiseSkinWeights(const std::vector<X3dInfluence>& in) {
+  double sum = 0.0;
+  for (const auto& i : in) sum += i.weight;
+  if (in.empty() || !(sum > 0.0)) throw std::invalid_argument("X3D writer: a skin vertex without weights");
+  std::vector<X3dInfluence> sorted = in;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const X3dInfluence& a, const X3dInfluence& b) {
+    return a.weight > b.weight || (a.weight == b.weight && a.joint < b.joint);
+  });
+  std::vector<X3dInfluence> out;
+  int total = 0;
+  for (size_t k = 1; k < sorted.size(); ++k) {
+    const int q = int(std::lround(sorted[k].weight / sum * 1000.0));
+    if (q <= 0) continue;
+    out.push_back({sorted[k].joint, q / 1000.0});
+    total += q;
+  }
+  out.insert(out.begin(), {sorted[0].joint, (1000 - total) / 1000.0});
+  std::sort(out.begin(), out.end(), [](const X3dInfluence& a, const X3dInfluence& b) { return a.joint < b.joint; });
+  return out;
 }
 
 namespace {
@@ -75,6 +99,23 @@ class Writer {
         if (!s_.skin || v >= s_.skin->positions.size())
           throw std::invalid_argument("X3D writer: joint '" + s_.joints[j].name + "': a skin index outside the skin");
     }
+    if (s_.skin) {
+      const X3dSkin& m = *s_.skin;
+      const size_t n = m.positions.size();
+      if (m.parts.empty()) throw std::invalid_argument("X3D writer: a skin without parts");
+      if ((!m.normals.empty() && m.normals.size() != n) || (!m.texCoords.empty() && m.texCoords.size() != n))
+        throw std::invalid_argument("X3D writer: skin normals and texture coordinates are one per point");
+      for (const X3dSkinPart& p : m.parts) {
+        for (uint32_t v : p.triangles)
+          if (v >= n) throw std::invalid_argument("X3D writer: a skin triangle index outside the skin");
+        if (!p.textureUrls.empty() && m.texCoords.empty())
+          throw std::invalid_argument("X3D writer: a textured skin part without texture coordinates");
+      }
+    }
+    if (const auto& f = s_.followViewpoint)
+      if (f->clip < 0 || size_t(f->clip) >= s_.clips.size() ||
+          f->positions.size() != s_.clips[size_t(f->clip)].fractions.size())
+        throw std::invalid_argument("X3D writer: the follow viewpoint needs a clip and one position per key");
     for (const X3dClip& c : s_.clips) {
       if (c.fractions.size() < 2) throw std::invalid_argument("X3D writer: clip " + c.name + " needs two keys");
       for (const X3dTrack& t : c.tracks)
@@ -116,31 +157,97 @@ class Writer {
     o << ind << "</HAnimJoint>\n";
   }
 
+  void material(std::ostringstream& o, const X3dMaterial& m, std::set<std::string>& defs) const {
+    if (!m.def.empty() && defs.count(m.def)) {
+      o << "          <Material USE='" << m.def << "'/>\n";
+      return;
+    }
+    o << "          <Material ";
+    if (!m.def.empty()) {
+      o << "DEF='" << m.def << "' ";
+      defs.insert(m.def);
+    }
+    o << "diffuseColor='" << vec(m.diffuse, 3) << "' specularColor='" << vec(m.specular, 3) << "' shininess='"
+      << formatDecimal(m.shininess, 3) << "'";
+    if (formatDecimal(m.ambientIntensity, 3) != "0.2")
+      o << " ambientIntensity='" << formatDecimal(m.ambientIntensity, 3) << "'";
+    if (vec(m.emissive, 3) != "0 0 0") o << " emissiveColor='" << vec(m.emissive, 3) << "'";
+    if (formatDecimal(m.transparency, 3) != "0") o << " transparency='" << formatDecimal(m.transparency, 3) << "'";
+    o << "/>\n";
+  }
+
   void skin(std::ostringstream& o) const {
     const X3dSkin& m = *s_.skin;
     o << "      <Coordinate DEF='SkinCoord' containerField='skinCoord' point='";
     for (size_t i = 0; i < m.positions.size(); ++i) o << (i ? " " : "") << pos(m.positions[i]);
-    o << "'/>\n      <Normal DEF='SkinNormal' containerField='skinNormal' vector='";
-    for (size_t i = 0; i < m.normals.size(); ++i) o << (i ? " " : "") << vec(m.normals[i], 3);
     o << "'/>\n";
-    o << "      <Shape containerField='skin'>\n        <Appearance>\n          <Material DEF='SkinMaterial' "
-         "diffuseColor='"
-      << vec(m.material.diffuse, 3) << "' specularColor='" << vec(m.material.specular, 3) << "' shininess='"
-      << formatDecimal(m.material.shininess, 3) << "'/>\n        </Appearance>\n";
-    o << "        <IndexedFaceSet solid='true' ccw='true' coordIndex='";
-    for (size_t t = 0; t + 2 < m.triangles.size(); t += 3)
-      o << (t ? " " : "") << m.triangles[t] << " " << m.triangles[t + 1] << " " << m.triangles[t + 2] << " -1";
-    o << "'>\n          <Coordinate USE='SkinCoord'/>\n          <Normal USE='SkinNormal'/>\n";
-    o << "        </IndexedFaceSet>\n      </Shape>\n";
+    if (!m.normals.empty()) {
+      o << "      <Normal DEF='SkinNormal' containerField='skinNormal' vector='";
+      for (size_t i = 0; i < m.normals.size(); ++i) o << (i ? " " : "") << vec(m.normals[i], 3);
+      o << "'/>\n";
+    }
+    std::set<std::string> defs;
+    bool texCoordWritten = false;
+    for (const X3dSkinPart& p : m.parts) {
+      o << "      <Shape containerField='skin'>\n        <Appearance>\n";
+      material(o, p.material, defs);
+      if (!p.textureUrls.empty()) {
+        o << "          <ImageTexture url='";
+        for (size_t i = 0; i < p.textureUrls.size(); ++i)
+          o << (i ? " " : "") << "\"" << escape(p.textureUrls[i]) << "\"";
+        o << "'/>\n";
+      }
+      o << "        </Appearance>\n";
+      o << "        <IndexedFaceSet solid='true' ccw='true' coordIndex='";
+      for (size_t t = 0; t + 2 < p.triangles.size(); t += 3)
+        o << (t ? " " : "") << p.triangles[t] << " " << p.triangles[t + 1] << " " << p.triangles[t + 2] << " -1";
+      o << "'>\n          <Coordinate USE='SkinCoord'/>\n";
+      if (!m.normals.empty()) o << "          <Normal USE='SkinNormal'/>\n";
+      if (!p.textureUrls.empty()) {
+        // one (s, t) per skin point: texCoordIndex is left out, so coordIndex indexes them too
+        if (texCoordWritten) {
+          o << "          <TextureCoordinate USE='SkinTexCoord'/>\n";
+        } else {
+          o << "          <TextureCoordinate DEF='SkinTexCoord' point='";
+          for (size_t i = 0; i < m.texCoords.size(); ++i)
+            o << (i ? " " : "") << formatDecimal(m.texCoords[i].x, 5) << " " << formatDecimal(m.texCoords[i].y, 5);
+          o << "'/>\n";
+          texCoordWritten = true;
+        }
+      }
+      o << "        </IndexedFaceSet>\n      </Shape>\n";
+    }
+  }
+
+  void followViewpoint(std::ostringstream& o) const {
+    const X3dFollowViewpoint& f = *s_.followViewpoint;
+    o << "    <Viewpoint DEF='FollowView' description='" << escape(f.description) << "' position='"
+      << pos(f.positions.front()) << "' orientation='" << rotation(f.orientation) << "' centerOfRotation='"
+      << pos(f.centerOfRotation) << "'/>\n";
+  }
+
+  void followPath(std::ostringstream& o, const X3dClip& c) const {
+    const X3dFollowViewpoint& f = *s_.followViewpoint;
+    const std::string def = c.name + "_FollowView_position";
+    o << "    <PositionInterpolator DEF='" << def << "' key='" << keys(c) << "'\n      keyValue='";
+    for (size_t i = 0; i < f.positions.size(); ++i) o << (i ? ", " : "") << pos(f.positions[i]);
+    o << "'/>\n";
+    o << "    <ROUTE fromNode='" << c.name << "' fromField='fraction_changed' toNode='" << def
+      << "' toField='set_fraction'/>\n";
+    o << "    <ROUTE fromNode='" << def << "' fromField='value_changed' toNode='FollowView' toField='position'/>\n";
+  }
+
+  std::string keys(const X3dClip& c) const {
+    std::string k;
+    for (size_t i = 0; i < c.fractions.size(); ++i) k += (i ? " " : "") + formatDecimal(c.fractions[i], s_.keyDecimals);
+    return k;
   }
 
   void clip(std::ostringstream& o, const X3dClip& c) const {
     if (!c.description.empty()) o << "    <!-- " << escape(c.description) << " -->\n";
     o << "    <TimeSensor DEF='" << c.name << "' cycleInterval='" << formatDecimal(c.cycleInterval, 4) << "' loop='"
       << (c.loop ? "true" : "false") << "'/>\n";
-    std::string keys;
-    for (size_t i = 0; i < c.fractions.size(); ++i)
-      keys += (i ? " " : "") + formatDecimal(c.fractions[i], s_.keyDecimals);
+    const std::string keys = this->keys(c);
     std::vector<std::pair<std::string, std::string>> routes;  // interpolator DEF -> joint DEF + field
     for (const X3dTrack& t : c.tracks) {
       if (t.translations.empty()) continue;
@@ -188,6 +295,7 @@ std::string writeX3dHumanoid(const X3dHumanoidScene& s) {
   o << "  </head>\n";
   o << "  <Scene>\n    <WorldInfo title='" << escape(s.title) << "'/>\n";
   o << "    <NavigationInfo type='\"EXAMINE\" \"ANY\"'/>\n";
+  if (s.followViewpoint) w.followViewpoint(o);
   const std::string height = formatDecimal(s.joints[0].center.y, 3);
   o << "    <Viewpoint description='Front' position='0 " << height << " 4.2' centerOfRotation='0 " << height
     << " 0'/>\n";
@@ -208,7 +316,10 @@ std::string writeX3dHumanoid(const X3dHumanoidScene& s) {
     if (site.joint >= 0 && !s.joints[size_t(site.joint)].segment.empty())
       o << "      <HAnimSite USE='hanim_" << site.name << "' containerField='sites'/>\n";
   o << "    </HAnimHumanoid>\n";
-  for (const X3dClip& c : s.clips) w.clip(o, c);
+  for (size_t c = 0; c < s.clips.size(); ++c) {
+    w.clip(o, s.clips[c]);
+    if (s.followViewpoint && s.followViewpoint->clip == int(c)) w.followPath(o, s.clips[c]);
+  }
   o << "  </Scene>\n</X3D>\n";
   return o.str();
 }

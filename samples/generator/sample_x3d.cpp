@@ -47,27 +47,6 @@ X3dClip x3dClip(const HumanoidDoc& h, const ClipDef& c, bool loop) {
 
 }  // namespace
 
-std::vector<Influence> quantiseWeights(const std::vector<Influence>& in) {
-  double sum = 0.0;
-  for (const auto& i : in) sum += i.weight;
-  if (in.empty() || sum <= 0.0) throw std::logic_error("a skin vertex without weights");
-  std::vector<Influence> sorted = in;
-  std::stable_sort(sorted.begin(), sorted.end(), [](const Influence& a, const Influence& b) {
-    return a.weight > b.weight || (a.weight == b.weight && a.joint < b.joint);
-  });
-  std::vector<Influence> out;
-  int total = 0;
-  for (size_t k = 1; k < sorted.size(); ++k) {
-    const int q = int(std::lround(sorted[k].weight / sum * 1000.0));
-    if (q <= 0) continue;
-    out.push_back({sorted[k].joint, q / 1000.0});
-    total += q;
-  }
-  out.insert(out.begin(), {sorted[0].joint, (1000 - total) / 1000.0});
-  std::sort(out.begin(), out.end(), [](const Influence& a, const Influence& b) { return a.joint < b.joint; });
-  return out;
-}
-
 std::string writeX3d(const HumanoidDoc& h, const std::vector<ClipDef>& clips, const std::string& title,
                      const std::string& description) {
   X3dHumanoidScene s;
@@ -92,13 +71,18 @@ std::string writeX3d(const HumanoidDoc& h, const std::vector<ClipDef>& clips, co
   if (h.hasSkin) {
     // per joint the vertices it moves, with weights in thousandths that sum to 1 per vertex
     for (size_t v = 0; v < h.skin.influences.size(); ++v)
-      for (const Influence& inf : quantiseWeights(h.skin.influences[v])) {
+      for (const Influence& inf : quantiseSkinWeights(h.skin.influences[v])) {
         X3dJoint& j = s.joints[size_t(inf.joint)];
         j.skinIndex.push_back(uint32_t(v));
         j.skinWeight.push_back(std::lround(inf.weight * 1000.0) / 1000.0);
       }
-    s.skin = X3dSkin{h.skin.positions, h.skin.normals, h.skin.triangles,
-                     X3dMaterial{h.skinMaterial.diffuse, h.skinMaterial.specular, h.skinMaterial.shininess}};
+    X3dSkinPart part;
+    part.triangles = h.skin.triangles;
+    part.material.def = "SkinMaterial";
+    part.material.diffuse = h.skinMaterial.diffuse;
+    part.material.specular = h.skinMaterial.specular;
+    part.material.shininess = h.skinMaterial.shininess;
+    s.skin = X3dSkin{h.skin.positions, h.skin.normals, {}, {part}};
   }
   for (size_t i = 0; i < clips.size(); ++i) s.clips.push_back(x3dClip(h, clips[i], i == 0));
   return writeX3dHumanoid(s);

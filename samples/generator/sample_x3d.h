@@ -24,11 +24,8 @@
 
 namespace hanim::samples {
 
-/// One joint's influence on a skin vertex.
-struct Influence {
-  int joint = 0;        ///< index into HumanoidDoc::joints
-  double weight = 0.0;  ///< in (0, 1]; a vertex's influences sum to 1
-};
+/// One joint's influence on a skin vertex (joint: index into HumanoidDoc::joints).
+using Influence = X3dInfluence;
 
 /// A skinned surface in humanoid coordinates, default pose.
 struct SkinMesh {
@@ -67,9 +64,5 @@ std::string writeX3d(const HumanoidDoc& humanoid, const std::vector<ClipDef>& cl
 
 /// Decimal text of `v` with at most `decimals` fractional digits (core's formatDecimal).
 inline std::string formatNumber(double v, int decimals) { return formatDecimal(v, decimals); }
-
-/// The weights of one vertex rounded to 1/1000 so that they still sum to exactly 1 (the largest
-/// absorbs the rounding); influences that round to 0 are dropped.
-std::vector<Influence> quantiseWeights(const std::vector<Influence>& in);
 
 }  // namespace hanim::samples

@@ -444,7 +444,7 @@ SkinMesh buildSkin(const std::vector<JointDef>& joints, const BodyProportions& p
     double sum = 0.0;
     for (const auto& i : inf) sum += i.weight;
     for (auto& i : inf) i.weight /= sum;
-    m.influences[v] = quantiseWeights(inf);
+    m.influences[v] = quantiseSkinWeights(inf);
   }
   return m;
 }
