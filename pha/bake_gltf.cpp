@@ -4,14 +4,15 @@
 
 namespace hanim::pha {
 
-std::string bakeGlb(const Skeleton& skeleton, const Clip& baked, const Mesh* mesh) {
-  // The model writer shared with `x3d2ogre --gltf` (core/gltf_writer.h): no materials here, the
-  // baked mesh comes from OGRE XML without its material script.
+std::string bakeGlb(const Skeleton& skeleton, const Clip& baked, const Mesh* mesh,
+                    const std::vector<Material>* materials, std::map<std::string, GltfImage> images) {
   const std::vector<Clip> clips{baked};
   GltfModel model;
   model.skeleton = &skeleton;
   model.clips = &clips;
   model.mesh = mesh;
+  model.materials = materials;
+  model.images = std::move(images);
   model.generator = "hanim pha bake";
   return writeGlb(model);
 }
