@@ -225,8 +225,9 @@ const std::vector<Rule>& rules() {
       {"version.motion", Severity::Error, "hanim-validate", "Schematron (HAnimMotion)",
        "HAnimMotion in a file older than X3D 4.0", "hanim-validate.md#rules"},
       // Animation
-      {"anim.translation", Severity::Warning, "hanim-validate", "R3.7",
-       "an animation that translates a joint other than humanoid_root", "hanim-validate.md#rules"},
+      {"anim.translation", Severity::Warning, "hanim-validate, pha", "R3.7",
+       "an animation that translates a joint other than humanoid_root (pha bake --format x3d: left out of the X3D)",
+       "hanim-validate.md#rules"},
       {"clip.none", Severity::Note, "x3d2ogre", "project", "a humanoid whose skeleton gets no clip",
        "x3d2ogre.md#clips"},
       {"clip.duplicate", Severity::Warning, "x3d2ogre", "project (xslt/skeleton.xsl)",
@@ -302,18 +303,19 @@ const std::vector<Rule>& rules() {
        "pha-language.md"},
       {"D4.11", Severity::Error, "pha, pha-view", "pha-spec.md D4.11",
        "a name in a procedure that is not called resolves to nothing", "pha-language.md"},
-      // Viewer (pha-view)
-      {"material.read", Severity::Warning, "pha-view", "project", "a .material file that cannot be read",
+      // Materials of a model (pha-view, pha bake)
+      {"material.read", Severity::Warning, "pha-view, pha", "project", "a .material file that cannot be read",
        "viewer.md#decisions-where-the-spec-is-silent"},
-      {"material.syntax", Severity::Warning, "pha-view", "OGRE 1.12 material scripts",
+      {"material.syntax", Severity::Warning, "pha-view, pha", "OGRE 1.12 material scripts",
        "a .material script with unbalanced braces or a malformed number",
        "viewer.md#decisions-where-the-spec-is-silent"},
-      {"material.duplicate", Severity::Warning, "pha-view", "OGRE 1.12 material scripts",
+      {"material.duplicate", Severity::Warning, "pha-view, pha", "OGRE 1.12 material scripts",
        "a material defined twice (the first is used, as OGRE does)", "viewer.md#decisions-where-the-spec-is-silent"},
-      {"material.missing", Severity::Warning, "pha-view", "project",
+      {"material.missing", Severity::Warning, "pha-view, pha", "project",
        "a submesh whose material is in no .material file (drawn grey)", "viewer.md#decisions-where-the-spec-is-silent"},
-      {"material.texture", Severity::Warning, "pha-view", "project",
+      {"material.texture", Severity::Warning, "pha-view, pha", "project",
        "a texture file that cannot be read (drawn without it)", "viewer.md#decisions-where-the-spec-is-silent"},
+      // Viewer (pha-view)
       {"mannequin.skeleton", Severity::Warning, "pha-view", "project", "a skeleton the mannequin cannot be built from",
        "viewer.md#decisions-where-the-spec-is-silent"},
   };
