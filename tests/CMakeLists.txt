@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 pkg_check_modules(OGRE REQUIRED IMPORTED_TARGET OGRE)
+find_package(PNG REQUIRED)
 include(GoogleTest)
 
 # The folder with the shared reference material (corpus, data); tests skip cleanly without it.
@@ -8,13 +9,16 @@ add_compile_definitions(
   HANIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HANIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-# Test support: temporary folders, running tools, and OGRE itself as the judge (ogre-xml.md §7).
+# Test support: temporary folders, running tools, OGRE itself as the judge (ogre-xml.md §7), and
+# PNG pictures.
 add_library(hanim_test_support STATIC
   support/growth.cpp
   support/ogre_oracle.cpp
+  support/png_image.cpp
   support/test_model.cpp
   support/test_util.cpp)
-target_link_libraries(hanim_test_support PUBLIC hanim_core PkgConfig::OGRE GTest::gtest)
+# libpng (scripts/install-deps.sh: libpng-dev): support/png_image.cpp
+target_link_libraries(hanim_test_support PUBLIC hanim_core PkgConfig::OGRE GTest::gtest PRIVATE PNG::PNG)
 # OGRE's headers are not -Wextra clean.
 target_compile_options(hanim_test_support PRIVATE -Wno-deprecated-copy -Wno-unused-parameter)
 
