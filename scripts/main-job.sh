@@ -4,7 +4,7 @@
 #      OgreXMLConverter), and the clip libraries with --clips-only;
 #   2. validate the humanoids and the converted skeletons with hanim-validate;
 #   3. link the original's example program (samples/programs/Walks.pha), print its timeline,
-#      bake it onto a sample skeleton (OGRE, X3D, glTF);
+#      bake it onto a sample humanoid (OGRE, X3D, glTF) and validate the baked X3D;
 #   4. write a picture of the humanoid mid-walk with pha-view (off-screen, under xvfb-run).
 # Outputs go to out/ (replaced on each run).
 set -euo pipefail
@@ -33,9 +33,10 @@ step "link the original's example program (pha timeline)"
 
 model_skel="$out/models/Mira.skeleton.xml"
 model_mesh="${model_skel%.skeleton.xml}.mesh.xml"
-step "bake it onto $(basename "$model_skel") (pha bake: OGRE, X3D, glTF)"
+step "bake it onto Mira (pha bake: OGRE, X3D, glTF) and validate the baked X3D"
 "$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_skel" -o "$out/bake/Walks.skeleton.xml" --format ogre
-"$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_skel" -o "$out/bake/Walks.x3d" --format x3d
+"$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_mesh" -o "$out/bake/Walks.x3d" --format x3d
+"$bin/converters/hanim-validate" "$out/bake/Walks.x3d"
 "$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_mesh" -o "$out/bake/Walks.glb" --format gltf
 "$bin/pha/pha" analyze samples/programs/Walks.pha --model "$model_skel" --plot "$out/bake/Walks-analysis.png" > "$out/bake/Walks-analysis.txt"
 ls -l "$out/bake"
