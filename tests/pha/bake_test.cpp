@@ -665,7 +665,9 @@ TEST(BakeSamples, X3dOnTheSampleHumanoidsReproducesTheBlender) {
         "model pose (%zu keys)\n",
         humanoid.c_str(), worst, worstModel, (keys.size() + 4) / 5);
     EXPECT_LT(worst, 2e-5) << humanoid;
-    if (humanoid == "Mira") EXPECT_LT(worstModel, 2e-5);
+    if (humanoid == "Mira") {
+      EXPECT_LT(worstModel, 2e-5);
+    }
   }
 }
 
