@@ -142,9 +142,28 @@ struct Channel {
   std::vector<glm::dvec3> pos;
   bool isRot = true;
   double cycle = 1;  // seconds per fraction unit (OrientationInterpolator keys × cycleInterval)
+  /// ScalarInterpolators between the TimeSensor and this interpolator, in order: (keys, values).
+  std::vector<std::pair<std::vector<double>, std::vector<double>>> warps;
 };
 
+/// A ScalarInterpolator's value at fraction f: linear between keys, the first/last value outside;
+/// at a repeated key (a step) the later value.
+double sampleScalar(const std::vector<double>& k, const std::vector<double>& v, double f) {
+  if (k.empty()) return f;
+  if (f < k.front()) return v.front();
+  if (f >= k.back()) return v.back();
+  size_t i = 1;
+  while (i < k.size() && k[i] <= f) ++i;
+  return v[i - 1] + (v[i] - v[i - 1]) * (f - k[i - 1]) / (k[i] - k[i - 1]);
+}
+
+double warped(const Channel& c, double f) {
+  for (const auto& [k, v] : c.warps) f = sampleScalar(k, v, f);
+  return f;
+}
+
 Q sampleRot(const Channel& c, double f) {
+  f = warped(c, f);
   const auto& k = c.key;
   if (f <= k.front()) return c.rot.front();
   if (f >= k.back()) return c.rot.back();
@@ -153,6 +172,7 @@ Q sampleRot(const Channel& c, double f) {
   return slerpQ(c.rot[i - 1], c.rot[i], (f - k[i - 1]) / (k[i] - k[i - 1]));
 }
 glm::dvec3 samplePos(const Channel& c, double f) {
+  f = warped(c, f);
   const auto& k = c.key;
   if (f <= k.front()) return c.pos.front();
   if (f >= k.back()) return c.pos.back();
@@ -302,19 +322,40 @@ struct X3dEvaluator::Impl {
       ClipData cd;
       cd.cycle = hasAttr(ts, "cycleInterval") ? nums(attr(ts, "cycleInterval"))[0] : 1.0;
       const std::string tdef = attr(ts, "DEF");
-      for (const R& r1 : routes) {
-        if (r1.fn != tdef || r1.ff != "fraction" || r1.tf != "fraction") continue;
-        const xmlNode* interp = defs.count(r1.tn) ? defs[r1.tn] : nullptr;
-        if (!interp) continue;
-        for (const R& r2 : routes) {
-          if (r2.fn != r1.tn || r2.ff != "value") continue;
-          const xmlNode* target = defs.count(r2.tn) ? defs[r2.tn] : nullptr;
-          if (!target || !jointOf.count(target)) continue;
-          Channel c = readInterp(interp, cd.cycle);
-          if (r2.tf == "rotation" && c.isRot) cd.rot[jointOf[target]] = c;
-          if (r2.tf == "translation" && !c.isRot) cd.pos[jointOf[target]] = c;
-        }
-      }
+      // fraction_changed -> (ScalarInterpolator: a time warp)* -> Orientation/PositionInterpolator
+      // -> a joint's rotation or translation.
+      std::function<void(const std::string&, const std::string&, std::vector<const xmlNode*>)> follow =
+          [&](const std::string& from, const std::string& field, std::vector<const xmlNode*> warps) {
+            if (warps.size() > 8) return;
+            for (const R& r1 : routes) {
+              if (r1.fn != from || r1.ff != field || r1.tf != "fraction") continue;
+              const xmlNode* next = defs.count(r1.tn) ? defs[r1.tn] : nullptr;
+              if (!next) continue;
+              if (name(next) == "ScalarInterpolator") {
+                if (std::find(warps.begin(), warps.end(), next) != warps.end()) continue;
+                auto w = warps;
+                w.push_back(next);
+                follow(r1.tn, "value", w);
+                continue;
+              }
+              if (name(next) != "OrientationInterpolator" && name(next) != "PositionInterpolator") continue;
+              for (const R& r2 : routes) {
+                if (r2.fn != r1.tn || r2.ff != "value") continue;
+                const xmlNode* target = defs.count(r2.tn) ? defs[r2.tn] : nullptr;
+                if (!target || !jointOf.count(target)) continue;
+                Channel c = readInterp(next, cd.cycle);
+                for (const xmlNode* w : warps) {
+                  auto k = nums(attr(w, "key")), v = nums(attr(w, "keyValue"));
+                  const size_t n = std::min(k.size(), v.size());
+                  k.resize(n), v.resize(n);
+                  c.warps.push_back({k, v});
+                }
+                if (r2.tf == "rotation" && c.isRot) cd.rot[jointOf[target]] = c;
+                if (r2.tf == "translation" && !c.isRot) cd.pos[jointOf[target]] = c;
+              }
+            }
+          };
+      follow(tdef, "fraction", {});
       if (cd.rot.empty() && cd.pos.empty()) continue;
       clips.push_back({tdef, cd.cycle});
       data.push_back(cd);

@@ -2,7 +2,8 @@
 // libxml2 directly and evaluates the Transform/HAnimJoint stack, interpolators and ROUTEs (and
 // HAnimMotion) with its own maths. It shares NO code with converters/ (only GLM), so a converter
 // bug cannot hide behind the same bug here. Deliberately small: X3D-prefixed H-Anim nodes,
-// DEF/USE, ROUTEs, ExternProto/ProtoDeclare bodies that hold animation (BoxMan), HAnimMotion.
+// DEF/USE, ROUTEs (through ScalarInterpolator time warps, in series), ExternProto/ProtoDeclare
+// bodies that hold animation (BoxMan), HAnimMotion.
 //
 // Frame: positions are in the frame of the humanoid's parent (the HAnimHumanoid transform is
 // applied, anything above it is not) — the frame of the converter's OGRE model space.

@@ -4,11 +4,13 @@
 // Script whose animation cannot be converted. Each expected angle is worked out by hand in the
 // comments and checked on what OGRE itself plays: x3d2ogre --binary, then libOgreMain.
 #include "converters/x3d2ogre/conversion.h"
+#include "tests/converters/support/x3d_evaluator.h"
 #include "tests/support/ogre_oracle.h"
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace hanim;
@@ -178,4 +180,54 @@ TEST(EventChain, ATimeSensorDrivesTwoHumanoids) {
   ASSERT_EQ(c.skeleton.clips.size(), 1u);
   EXPECT_EQ(c.skeleton.clips[0].name, "T");
   EXPECT_NEAR(c.skeleton.skeleton.bones[0].bind.translation.x, 2.0f, 1e-6);
+}
+
+// The independent evaluator of the tests (tests/converters/support/x3d_evaluator.h) follows the
+// same chains with its own maths: a stepped warp on the elbow, two warps in series and keys that
+// stop short of the cycle on the shoulder. OGRE's joint positions equal its positions at times
+// away from the step, within 1e-4 of the figure's height.
+TEST(EventChain, TheIndependentEvaluatorFollowsTheSameChains) {
+  TempDir dir;
+  const std::string file = dir.file("arm.x3d");
+  writeText(file, R"(<?xml version='1.0' encoding='UTF-8'?>
+<X3D profile='Immersive' version='4.0'><Scene>
+<HAnimHumanoid DEF='hanim_arm' name='arm' version='2.0'>
+  <HAnimJoint DEF='J_root' containerField='skeleton' name='humanoid_root' center='0 1 0'>
+    <HAnimJoint DEF='J_shoulder' name='l_shoulder' center='0.2 1.4 0'>
+      <HAnimJoint DEF='J_elbow' name='l_elbow' center='0.2 1.1 0'>
+        <HAnimJoint DEF='J_wrist' name='l_radiocarpal' center='0.2 0.85 0'/>
+      </HAnimJoint>
+    </HAnimJoint>
+  </HAnimJoint>
+</HAnimHumanoid>
+<TimeSensor DEF='T' cycleInterval='3' loop='true'/>
+<ScalarInterpolator DEF='S1' key='0 1' keyValue='1 0'/>
+<ScalarInterpolator DEF='S2' key='0 0.5 1' keyValue='0 0.8 1'/>
+<OrientationInterpolator DEF='Shoulder' key='0.1 0.6 0.9' keyValue='1 0 0 0, 1 0 0 -0.9, 0 0 1 0.4'/>
+<ScalarInterpolator DEF='Step' key='0 0.4 0.4 1' keyValue='0 0.2 0.7 1'/>
+<OrientationInterpolator DEF='Elbow' key='0 1' keyValue='1 0 0 0, 1 0 0 -1.4'/>
+<ROUTE fromNode='T' fromField='fraction_changed' toNode='S1' toField='set_fraction'/>
+<ROUTE fromNode='S1' fromField='value_changed' toNode='S2' toField='set_fraction'/>
+<ROUTE fromNode='S2' fromField='value_changed' toNode='Shoulder' toField='set_fraction'/>
+<ROUTE fromNode='Shoulder' fromField='value_changed' toNode='J_shoulder' toField='set_rotation'/>
+<ROUTE fromNode='T' fromField='fraction_changed' toNode='Step' toField='set_fraction'/>
+<ROUTE fromNode='Step' fromField='value_changed' toNode='Elbow' toField='set_fraction'/>
+<ROUTE fromNode='Elbow' fromField='value_changed' toNode='J_elbow' toField='set_rotation'/>
+</Scene></X3D>
+)");
+  const RunResult r = run({kTool, file, "-o", dir.file("out"), "--binary"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  X3dEvaluator x3d(file);
+  ASSERT_EQ(x3d.clips().size(), 1u);
+  OgreOracle ogre(dir.file("out"));
+  const double tol = 1e-4 * std::max(x3d.height(), 1.0);
+  for (double t : {0.0, 0.3, 0.7, 1.1, 1.19, 1.21, 1.6, 2.2, 2.6, 2.95, 3.0}) {
+    const auto bones = ogre.pose("arm.skeleton", {{"T", float(t), 1.0f}});
+    const auto expect = x3d.jointPositions(0, t);
+    ASSERT_EQ(bones.size(), expect.size());
+    for (size_t j = 0; j < bones.size(); ++j)
+      EXPECT_NEAR(glm::length(bones[j].position - expect[j]), 0.0, tol) << "t=" << t << " " << x3d.joints()[j].name;
+  }
+  // The evaluator is not blind: the wrist moves between two of those times.
+  EXPECT_GT(glm::length(x3d.jointPositions(0, 0.3)[3] - x3d.jointPositions(0, 2.2)[3]), 0.1);
 }
