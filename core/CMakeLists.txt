@@ -1,5 +1,6 @@
 add_library(hanim_core STATIC
   atomic_file.cpp
+  cli_options.cpp
   clip.cpp
   diagnostics.cpp
   gltf_writer.cpp
@@ -10,6 +11,7 @@ add_library(hanim_core STATIC
   ogre_xml_keys.cpp
   ogre_xml_reader.cpp
   ogre_xml_writer.cpp
+  output_policy.cpp
   quaternion.cpp
   rules.cpp
   skeleton.cpp
@@ -22,3 +24,5 @@ target_link_libraries(hanim_core PUBLIC glm::glm LibXml2::LibXml2)
 # glTF export (gltf_writer.cpp); tinygltf's header is used by no public core header.
 target_link_libraries(hanim_core PRIVATE TinyGLTF::TinyGLTF)
 set_target_properties(hanim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# One version for every tool of the suite (core/output_policy.h: versionLine).
+set_source_files_properties(output_policy.cpp PROPERTIES COMPILE_DEFINITIONS HANIM_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,7 @@
 #include "pha/bake_clip.h"
 
 #include "core/quaternion.h"
+#include "pha/retarget.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,9 +67,11 @@ Clip bakeClip(Blender& blender, const Timeline& tl, const BakeOptions& o) {
       t.bone = s.bones[b].name;
       c.tracks.push_back(t);
     }
+  const Retarget retarget(tl, s, blender.rootBone());  // R3.7: the model keeps its proportions
   Pose pose;
   for (double t : bakeKeyTimes(blender, tl, o)) {
     blender.pose(t, pose);
+    retarget.apply(pose.data(), pose.size());
     size_t k = 0;
     for (size_t b = 0; b < s.bones.size(); ++b)
       if (animated[b]) {

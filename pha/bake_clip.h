@@ -26,8 +26,9 @@ struct BakeOptions {
 std::vector<double> bakeKeyTimes(const Blender& blender, const Timeline& timeline, const BakeOptions& options);
 
 /// The baked clip: one track for every bone some clip of the program animates (plus the root when
-/// root motion moves it), keys at bakeKeyTimes(), values = blender.pose(t) (absolute local poses,
-/// core/clip.h), made hemisphere-continuous (R7.8). Length = blender.duration().
+/// root motion moves it), keys at bakeKeyTimes(), values = blender.pose(t) retargeted to the model
+/// (pha/retarget.h, R3.7; absolute local poses, core/clip.h), made hemisphere-continuous (R7.8).
+/// Length = blender.duration().
 Clip bakeClip(Blender& blender, const Timeline& timeline, const BakeOptions& options);
 
 }  // namespace hanim::pha

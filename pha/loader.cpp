@@ -52,13 +52,14 @@ class Loader {
   Program run(const std::string& entryFile) {
     Program p;
     p.entryFile = entryFile;
-    p.root = options_.root;
-    if (p.root.empty()) p.root = options_.config.rootDir;
-    if (p.root.empty()) p.root = parentDir(entryFile);
+    const RootChoice root = chooseRoot(options_.root, options_.config, entryFile);
+    p.root = root.root;
+    p.rootOrigin = root.origin;
     while (p.root.size() > 1 && p.root.back() == '/') p.root.pop_back();
     realRoot_ = files_.canonical(p.root);
     if (realRoot_.empty() || files_.kind(realRoot_) != RootFiles::Kind::Folder)
-      throw UnreadableInput("ROOT '" + p.root + "' is not a readable folder");
+      throw UnreadableInput("ROOT '" + p.root + "' (" + p.rootOrigin +
+                            ") is not a readable folder; give --root DIR or set rootDir in pha.config.xml");
     if (!files_.readable(entryFile))
       throw UnreadableInput(
           "cannot read '" + entryFile +
@@ -141,7 +142,7 @@ class Loader {
     if (!c) {
       error(inc.where,
             "module '" + inc.src + "' not found: there is no file '" + joinPath(p.root, relativeOf(inc.src) + ".pha") +
-                "'",
+                "'; " + rootHint(p.root, p.rootOrigin),
             "R4.5");
       return kMissing;
     }
@@ -177,7 +178,7 @@ class Loader {
       const std::string base = joinPath(p.root, relativeOf(ld.src));
       error(ld.where,
             "clip file '" + ld.src + "' not found: tried '" + base + ".skeleton.xml', '" + base + ".skeleton' and '" +
-                base + ".x3d'",
+                base + ".x3d'; " + rootHint(p.root, p.rootOrigin),
             "R4.4");
       return kMissing;
     }
@@ -256,56 +257,6 @@ std::string dottedNameOf(const std::string& file, const std::string& root, const
   for (char& c : rel)
     if (c == '/') c = '.';
   return rel;
-}
-
-Config readConfig(const std::string& path, Diagnostics& diags) {
-  Config c;
-  c.path = path;
-  XmlDocument doc;
-  try {
-    doc = XmlDocument::parseFile(path);
-  } catch (const InputError& e) {
-    diags.items.push_back(e.diagnostic);
-    return c;
-  }
-  const std::string dir = parentDir(path);
-  for (const xmlNode* n = doc.root() ? doc.root()->children : nullptr; n; n = n->next) {
-    if (n->type != XML_ELEMENT_NODE) continue;
-    const std::string name(nodeName(n));
-    static const std::vector<std::string> known = {"rootDir", "model", "material", "transition", "file"};
-    bool isKnown = false;
-    for (const std::string& k : known) isKnown = isKnown || k == name;
-    if (!isKnown) {
-      const auto near = nearestNames(name, known, 1);
-      diags.warning(path, lineOf(n), doc.columnOf(n),
-                    "unknown setting '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near[0] + "'?"),
-                    "R11.4");
-      continue;
-    }
-    auto value = attribute(n, "value");
-    if (!value) {
-      diags.error(path, lineOf(n), doc.columnOf(n), "'" + name + "' must carry its value in a value attribute",
-                  "R11.4");
-      continue;
-    }
-    if (name == "rootDir") {
-      c.rootDir = !value->empty() && (*value)[0] == '/' ? *value : joinPath(dir, *value);
-    } else if (name == "model") {
-      c.model = *value;
-    } else if (name == "material") {
-      c.material = *value;
-    } else if (name == "transition") {
-      if (*value == "1" || *value == "2" || *value == "3")
-        c.transition = (*value)[0] - '0';
-      else
-        diags.error(path, lineOf(n), doc.columnOf(n),
-                    "transition=\"" + *value + "\" must be 1, 2 or 3 (blend mode, R7.4)", "R11.4");
-    } else {
-      c.file = *value;
-    }
-  }
-  if (!c.file.empty() && c.file[0] != '/') c.file = joinPath(c.rootDir.empty() ? dir : c.rootDir, c.file);
-  return c;
 }
 
 Program loadProgram(const std::string& entryFile, const LoadOptions& options, Diagnostics& diags) {

@@ -6,6 +6,7 @@
 #include "core/diagnostics.h"
 #include "core/ogre_xml.h"
 #include "pha/clip_source.h"
+#include "pha/config.h"
 #include "pha/module.h"
 #include "pha/root_files.h"
 
@@ -18,25 +19,8 @@
 
 namespace hanim::pha {
 
-/// Settings read from `pha.config.xml` (R11.4). Every element carries its value in a `value`
-/// attribute: `<phaConfig><rootDir value="."/><model value="Man.mesh"/>...</phaConfig>` (the root
-/// element's name is not checked; unknown elements are warnings, so viewer-only settings added
-/// later do not break older tools). Empty string / 0 = not set.
-struct Config {
-  std::string path;      ///< the file read, "" when none
-  std::string rootDir;   ///< the animation root, resolved against the config file's folder
-  std::string model;     ///< mesh file name, no path
-  std::string material;  ///< material name
-  int transition = 0;    ///< blend mode 1|2 (R7.4); 0 = not set
-  std::string file;      ///< the PHA file, resolved against rootDir
-};
-
-/// Reads a configuration file. Problems (not XML, a `transition` other than 1/2/3, a missing value)
-/// are errors in `diags`; returns what was valid.
-Config readConfig(const std::string& path, Diagnostics& diags);
-
 struct LoadOptions {
-  /// ROOT (--root). "" = `rootDir` of `config` when set, else the entry file's folder.
+  /// ROOT (--root). "" = `rootDir` of `config` when set, else the entry file's folder (chooseRoot).
   std::string root;
   /// Configuration already read (see readConfig); only rootDir is used here.
   Config config;
@@ -59,6 +43,7 @@ struct LoadedClipFile {
 /// Every module and clip file reachable from the entry, read once each.
 struct Program {
   std::string root;                       ///< ROOT as used in paths (as given or derived; no trailing '/')
+  std::string rootOrigin;                 ///< where ROOT came from (RootChoice::origin)
   std::string entryFile;                  ///< the entry file as given
   uint32_t entry = 0;                     ///< index of the entry module in `modules`
   std::vector<Module> modules;            ///< the entry first, then breadth-first include order

@@ -8,6 +8,7 @@
 #include "pha/blender.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
+#include "pha/retarget.h"
 #include "viewer/x3d_clip_tool.h"
 
 #include <algorithm>
@@ -35,24 +36,8 @@ pha::BlendSettings blendSettings(const PlaySettings& s) {
 class PhaSource : public AnimationSource {
  public:
   PhaSource(pha::Program program, pha::Timeline timeline, const Skeleton& skeleton, const PlaySettings& settings)
-      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton), bind_(skeleton.bindLocal()) {
+      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton) {
     configure(settings);
-    // R3.7 retargeting: the clips' keys are absolute local poses of the skeleton they were made
-    // on. Only the root may translate, so every other bone keeps this model's own bone offsets
-    // (a clip made on a shorter figure must not shrink the model), and the root's trajectory is
-    // moved by the difference of the two skeletons' root bind positions (pelvis height). Scales
-    // stay the model's.
-    root_ = blender_->rootBone();
-    if (root_ >= 0) {
-      const std::string& name = skeleton_.bones[size_t(root_)].name;
-      for (const pha::ClipFile& f : timeline_.files) {
-        if (!f.data) continue;
-        const int b = f.data->skeleton.find(name);
-        if (b < 0) continue;
-        rootOffset_ = bind_[size_t(root_)].translation - f.data->skeleton.bones[size_t(b)].bind.translation;
-        break;
-      }
-    }
   }
 
   double length() const override { return blender_->duration(); }
@@ -60,11 +45,7 @@ class PhaSource : public AnimationSource {
   void pose(double t, std::vector<Transform>& local) override {
     local.resize(blender_->boneCount());
     blender_->pose(t, local.data());
-    for (size_t i = 0; i < local.size() && i < bind_.size(); ++i) {
-      if (int(i) != root_) local[i].translation = bind_[i].translation;
-      local[i].scale = bind_[i].scale;  // clips do not scale; a model may (JinLOA4's root: 0.0225)
-    }
-    if (root_ >= 0 && size_t(root_) < local.size()) local[size_t(root_)].translation += rootOffset_;
+    retarget_->apply(local.data(), local.size());  // R3.7: the model keeps its proportions
   }
 
   // The instance of lane 0 whose (mode-3 adjusted) interval holds t.
@@ -121,6 +102,7 @@ class PhaSource : public AnimationSource {
 
   void configure(const PlaySettings& settings) override {
     blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, blendSettings(settings));
+    retarget_ = std::make_unique<pha::Retarget>(timeline_, skeleton_, blender_->rootBone());
   }
 
   std::vector<std::string> watchedFiles() const override {
@@ -134,10 +116,8 @@ class PhaSource : public AnimationSource {
   pha::Program program_;
   pha::Timeline timeline_;
   Skeleton skeleton_;
-  std::vector<Transform> bind_;  // the model's bind pose, local
-  int root_ = -1;
-  glm::vec3 rootOffset_{0.0f};
   std::unique_ptr<pha::Blender> blender_;
+  std::unique_ptr<pha::Retarget> retarget_;
 };
 
 }  // namespace

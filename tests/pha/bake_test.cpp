@@ -533,13 +533,9 @@ TEST(BakeSamples, X3dOfTheWalkOnEachSampleHumanoidValidatesClean) {
         EXPECT_LT(glm::length(glm::vec3(c[0], c[1], c[2]) - want), 1e-3) << what << " " << mesh.submeshes[i].material;
       }
       EXPECT_EQ(elements(doc, "Coordinate").size(), 1u + skin.size());  // skinCoord, then a USE per Shape
-      // Mira was authored with the clips' skeleton: nothing to drop. Tomas has other proportions
-      // and a LOA 1 spine, and the clips carry their own bind offsets: those are named.
-      if (std::string(humanoid) == "Mira") {
-        EXPECT_EQ(bake.err.find("[anim.translation]"), std::string::npos) << bake.err;
-      } else {
-        EXPECT_NE(bake.err.find("joint 'skullbase'"), std::string::npos) << bake.err;
-      }
+      // The clips rotate only (R3.7): played on Tomas, whose proportions differ, every joint but
+      // the root keeps Tomas's own offsets, so no joint translates in either bake.
+      EXPECT_EQ(bake.err.find("[anim.translation]"), std::string::npos) << humanoid << "\n" << bake.err;
     }
 }
 
@@ -617,9 +613,10 @@ TEST(BakeSamples, X3dShowsTheSkinnedFigureInTwoPosesInView3dscene) {
 
 // The numbers of the X3D bake of the walk on each sample humanoid, checked by composing its
 // joints from the interpolators (readBakedX3d) at key times against the blender: its local pose
-// with every joint but the root kept at the model's own bind offset (what R3.7 lets the X3D hold),
-// put together by the skeleton's forward kinematics. On Mira, whose proportions the clips were
-// authored with, that is the blender's model pose itself.
+// with every joint but the root kept at the model's own bind offset and the root's trajectory
+// moved by the difference of the model's and the clips' root bind positions (R3.7), put together
+// by the skeleton's forward kinematics. On Mira, whose proportions the clips were authored with,
+// that is the blender's model pose itself.
 TEST(BakeSamples, X3dOnTheSampleHumanoidsReproducesTheBlender) {
   const std::string models = convertedSamples();
   if (models.empty()) GTEST_SKIP() << "x3d2ogre or pha not built";
@@ -640,7 +637,17 @@ TEST(BakeSamples, X3dOnTheSampleHumanoidsReproducesTheBlender) {
     model.mesh = &mesh;
     Diagnostics report;
     const BakedX3d x = readBakedX3d(bakeX3d(model, baked, &report));
-    EXPECT_EQ(report.items.empty(), humanoid == "Mira") << report.format();
+    EXPECT_TRUE(report.items.empty()) << humanoid << "\n" << report.format();
+    // the clips' root bind position, from the clip file's own skeleton
+    glm::vec3 clipRoot(0.0f);
+    for (const ClipFile& f : tl->files)
+      if (f.data && f.data->skeleton.find("humanoid_root") >= 0) {
+        clipRoot = f.data->skeleton.bones[size_t(f.data->skeleton.find("humanoid_root"))].bind.translation;
+        break;
+      }
+    const int root = s.find("humanoid_root");
+    ASSERT_GE(root, 0);
+    const glm::vec3 rootOffset = s.bones[size_t(root)].bind.translation - clipRoot;
     EXPECT_NEAR(x.cycleInterval, 25.68, 1e-6);
     const std::vector<float>& keys = x.rotKeys.at("humanoid_root");
     Pose local;
@@ -652,6 +659,7 @@ TEST(BakeSamples, X3dOnTheSampleHumanoidsReproducesTheBlender) {
       std::vector<Transform> rotated(local.begin(), local.end());
       for (size_t b = 0; b < s.bones.size(); ++b)
         if (s.bones[b].parent >= 0) rotated[b].translation = s.bones[b].bind.translation;
+      rotated[size_t(root)].translation += rootOffset;
       const std::vector<Transform> want = s.toModel(rotated);
       p.modelPose(t, pose.data());
       const std::map<std::string, glm::vec3> moved = x.movedCentres(k);

@@ -157,10 +157,13 @@ TEST(Loader, MissingAndBrokenTargetsAreReportedWhereNamedD4_11) {
   Diagnostics d;
   load(r.path() + "/M.pha", d);
   const std::string e = d.format();
+  // Each says which ROOT was searched, where it came from and how to change it.
   EXPECT_TRUE(contains(e, "M.pha:3:1: error: module 'lib.Nowhere' not found: there is no file '" + r.path() +
-                              "/lib/Nowhere.pha' [R4.5]"))
+                              "/lib/Nowhere.pha'; ROOT is '" + r.path() +
+                              "' (the program's folder); give --root DIR or set rootDir in pha.config.xml [R4.5]"))
       << e;
   EXPECT_TRUE(contains(e, "M.pha:4:1: error: clip file 'clips.Nowhere' not found: tried")) << e;
+  EXPECT_TRUE(contains(e, ".x3d'; ROOT is '" + r.path() + "' (the program's folder)")) << e;
   EXPECT_TRUE(contains(e, "NotPha.pha:1:1: error: the root element must be 'pha', not 'html' [R4.2]")) << e;
   EXPECT_TRUE(contains(
       e, "M.pha:5:1: note: '" + r.path() + "/bad/NotPha.pha' (included here) is not a valid PHA module [D4.11]"))
