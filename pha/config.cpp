@@ -4,9 +4,9 @@
 #include "core/xml_document.h"
 #include "pha/name_syntax.h"
 
-#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <sstream>
 
 namespace hanim::pha {
 
@@ -66,9 +66,10 @@ Config readConfig(const std::string& path, Diagnostics& diags) {
     for (const std::string& k : known) isKnown = isKnown || k == name;
     if (!isKnown) {
       const auto near = nearestNames(name, known, 1);
-      diags.warning(path, lineOf(n), doc.columnOf(n),
-                    "unknown setting '" + name + "' ignored" + (near.empty() ? "" : "; did you mean '" + near[0] + "'?"),
-                    "R11.4");
+      diags.warning(
+          path, lineOf(n), doc.columnOf(n),
+          "unknown setting '" + name + "' ignored" + (near.empty() ? "" : "; did you mean '" + near[0] + "'?"),
+          "R11.4");
       continue;
     }
     const std::optional<std::string> value = settingValue(n);
