@@ -84,19 +84,19 @@ INSTANTIATE_TEST_SUITE_P(Corpus, Encodings, ::testing::ValuesIn(kCorpus),
 }  // namespace
 
 // The robot of the corpus (choreonoid SR1, VRML97 on modified H-Anim 1.1 prototypes, joints
-// without names, offsets in translation) converts: each bone takes its joint's DEF, with a
-// warning per joint, and the bind positions are the translations.
-TEST(VrmlCorpus, ChoreonoidRobotConvertsWithItsDefsAsBoneNames) {
+// without names, offsets in translation) converts: each bone is named unnamed_DEF from its joint's
+// DEF, with a warning per joint, and the bind positions are the translations.
+TEST(VrmlCorpus, ChoreonoidRobotConvertsWithItsDefsInBoneNames) {
   const std::string wrl = corpusFile("x3d/choreonoid_SR1.wrl");
   if (wrl.empty()) GTEST_SKIP() << "corpus not available";
   Diagnostics d;
   const x3d::Conversion c = x3d::convertX3d(wrl, {}, d);
   EXPECT_FALSE(d.hasErrors()) << d.format();
   ASSERT_EQ(c.skeleton.skeleton.bones.size(), 30u);  // the file's 30 "DEF name Joint {"
-  EXPECT_EQ(c.skeleton.skeleton.bones[0].name, "WAIST");
+  EXPECT_EQ(c.skeleton.skeleton.bones[0].name, "unnamed_WAIST");
   // WAIST: translation 0 0 0.7135 (line 174); WAIST_P under it: 0 0 0.176 (line 201).
   EXPECT_NEAR(c.skeleton.skeleton.bones[0].bind.translation.z, 0.7135f, 1e-6f);
-  EXPECT_EQ(c.skeleton.skeleton.bones[1].name, "WAIST_P");
+  EXPECT_EQ(c.skeleton.skeleton.bones[1].name, "unnamed_WAIST_P");
   EXPECT_NEAR(c.skeleton.skeleton.bones[1].bind.translation.z, 0.176f, 1e-6f);
   size_t unnamed = 0;
   for (const Diagnostic& x : d.items) unnamed += x.rule == "name.missing";
