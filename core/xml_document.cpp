@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <functional>
 #include <sstream>
 
 namespace hanim {
@@ -216,15 +215,17 @@ XmlDocument XmlDocument::adopt(xmlDoc* doc, const std::string& name, std::string
   d.name_ = name;
   d.text_ = std::move(text);
   d.marks_ = std::move(marks);
-  std::sort(d.marks_.begin(), d.marks_.end(),
-            [](const SourceMark& a, const SourceMark& b) { return std::less<const void*>()(a.what, b.what); });
+  // Each marked element and attribute finds its mark through its _private field (libxml2's slot
+  // for the application; both structures start with it): index + 1.
+  for (size_t i = 0; i < d.marks_.size(); ++i)
+    static_cast<xmlNode*>(const_cast<void*>(d.marks_[i].what))->_private = reinterpret_cast<void*>(i + 1);
   return d;
 }
 
 const SourceMark* XmlDocument::mark(const void* what) const {
-  auto it = std::lower_bound(marks_.begin(), marks_.end(), what,
-                             [](const SourceMark& m, const void* w) { return std::less<const void*>()(m.what, w); });
-  return it != marks_.end() && it->what == what ? &*it : nullptr;
+  if (marks_.empty() || !what) return nullptr;
+  const size_t i = reinterpret_cast<size_t>(static_cast<const xmlNode*>(what)->_private);
+  return i >= 1 && i <= marks_.size() && marks_[i - 1].what == what ? &marks_[i - 1] : nullptr;
 }
 
 int XmlDocument::lineAt(const xmlNode* n) const {

@@ -55,7 +55,8 @@ class XmlDocument {
   /// parseMemory on text the document takes over (no copy).
   static XmlDocument parseText(std::string text, const std::string& name, const XmlLimits& limits = {});
   /// A document made by another encoding's reader: `doc` (taken over), the source `text` it was read
-  /// from, and the places of its elements and attribute values in that text.
+  /// from, and the places of its elements and attribute values in that text (each marked node's
+  /// and attribute's `_private` then holds its mark's index + 1).
   static XmlDocument adopt(xmlDoc* doc, const std::string& name, std::string text, std::vector<SourceMark> marks);
 
   xmlDoc* get() const { return doc_; }
@@ -93,7 +94,7 @@ class XmlDocument {
   mutable std::vector<size_t> lineStarts_;
   /// Start tag '<' offsets in text_, by element, sorted by node address (filled while parsing).
   std::vector<std::pair<const xmlNode*, size_t>> tagStarts_;
-  std::vector<SourceMark> marks_;  ///< adopted documents: sorted by `what`
+  std::vector<SourceMark> marks_;  ///< adopted documents: in the reader's order (see adopt)
 };
 
 // Small accessors over libxml2 nodes.

@@ -3,15 +3,39 @@
 
 #include "core/diagnostics.h"
 
+#include <charconv>
+#include <cstring>
+
 namespace hanim::x3d {
 
 namespace {
 
 /// Characters that end a word or number (besides white space and control characters).
-bool isDelimiter(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ',' || c == '[' || c == ']' || c == '{' || c == '}' ||
-         c == '"' || c == '#';
-}
+struct DelimiterTable {
+  bool is[256] = {};
+  DelimiterTable() {
+    for (unsigned char c : std::string_view(" \t\n\r,[]{}\"#")) is[c] = true;
+  }
+};
+const DelimiterTable kDelimiters;
+inline bool isDelimiter(char c) { return kDelimiters.is[static_cast<unsigned char>(c)]; }
+
+/// Character classes for the number runs: white space (and commas), newline, '#', then the
+/// characters a number may hold (digits, then anything else that is no delimiter or control).
+enum : uint8_t { kStop = 0, kSpace, kNewline, kHash, kDigit, kBody };
+struct ClassTable {
+  uint8_t of[256] = {};
+  ClassTable() {
+    for (int c = 0x21; c < 0x7f; ++c) of[c] = kBody;
+    for (int c = 0x80; c < 0x100; ++c) of[c] = kBody;
+    for (int c = '0'; c <= '9'; ++c) of[c] = kDigit;
+    for (unsigned char c : std::string_view("[]{}\"")) of[c] = kStop;
+    of[' '] = of['\t'] = of['\r'] = of[','] = kSpace;
+    of['\n'] = kNewline;
+    of['#'] = kHash;
+  }
+};
+const ClassTable kClasses;
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
@@ -84,8 +108,7 @@ Token VrmlLexer::scan() {
     throw InputError(name_, t.line, t.column,
                      "VRML: control character " + std::to_string(int(static_cast<unsigned char>(c))) + " in the text",
                      "vrml");
-  const bool number = isDigit(c) || ((c == '+' || c == '-' || c == '.') && pos_ + 1 < text_.size() &&
-                                     (isDigit(text_[pos_ + 1]) || (text_[pos_ + 1] == '.' && c != '.')));
+  const bool number = startsNumber(pos_);
   if (c == '.' && !number) return single(TokenKind::Period);
   size_t p = pos_;
   if (number) {
@@ -101,6 +124,90 @@ Token VrmlLexer::scan() {
   t.text = text_.substr(pos_, p - pos_);
   pos_ = p;
   return t;
+}
+
+bool VrmlLexer::startsNumber(size_t p) const {
+  const char c = text_[p];
+  return isDigit(c) || ((c == '+' || c == '-' || c == '.') && p + 1 < text_.size() &&
+                        (isDigit(text_[p + 1]) || (text_[p + 1] == '.' && c != '.')));
+}
+
+int VrmlLexer::appendNumbers(std::string& out, Token& last) {
+  if (buffered_ > 0) {  // read the peeked tokens again from the text
+    const Token& t = ahead_[0];
+    pos_ = t.offset;
+    line_ = t.line;
+    lineStart_ = t.offset - size_t(t.column - 1);
+    buffered_ = 0;
+  }
+  // Each number is copied as written (hex integers in decimal), one space between numbers: the
+  // text the XML encoding of the same field holds. Written through a pointer into `out`, grown
+  // as needed and cut to length at the end.
+  int count = 0;
+  const size_t n = text_.size();
+  const char* t = text_.data();
+  size_t w = out.size();
+  out.resize(w + 256);
+  while (pos_ < n) {
+    const uint8_t k = kClasses.of[static_cast<unsigned char>(t[pos_])];
+    if (k == kSpace) {
+      ++pos_;
+    } else if (k == kNewline) {
+      ++pos_;
+      ++line_;
+      lineStart_ = pos_;
+    } else if (k == kHash) {
+      while (pos_ < n && t[pos_] != '\n') ++pos_;
+    } else if (k >= kDigit && startsNumber(pos_)) {
+      size_t p = pos_ + 1;
+      while (p < n && kClasses.of[static_cast<unsigned char>(t[p])] >= kDigit) ++p;
+      const size_t len = p - pos_;
+      // 0x1F, -0x1F, +0x1F: the only numbers that are not copied as written
+      const size_t sign = t[pos_] == '-' || t[pos_] == '+';
+      const bool hex =
+          len > sign + 2 && t[pos_ + sign] == '0' && (t[pos_ + sign + 1] == 'x' || t[pos_ + sign + 1] == 'X');
+      last.kind = TokenKind::Number;
+      last.text = text_.substr(pos_, len);
+      last.offset = pos_;
+      last.line = line_;
+      last.column = int(pos_ - lineStart_) + 1;
+      ++count;
+      if (hex) {
+        out.resize(w);
+        if (!out.empty()) out += ' ';
+        appendNumberText(out, last.text);
+        w = out.size();
+        out.resize(w + 256);
+      } else {
+        if (w + len + 1 > out.size()) out.resize(2 * (w + len + 1));
+        char* o = out.data();
+        if (w) o[w++] = ' ';
+        std::memcpy(o + w, t + pos_, len);
+        w += len;
+      }
+      pos_ = p;
+    } else {
+      break;
+    }
+  }
+  out.resize(w);
+  return count;
+}
+
+void appendNumberText(std::string& out, std::string_view s) {
+  std::string_view digits = s;
+  const bool negative = !digits.empty() && digits[0] == '-';
+  if (!digits.empty() && (digits[0] == '-' || digits[0] == '+')) digits.remove_prefix(1);
+  if (digits.size() > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) {
+    uint64_t v = 0;
+    auto r = std::from_chars(digits.data() + 2, digits.data() + digits.size(), v, 16);
+    if (r.ec == std::errc() && r.ptr == digits.data() + digits.size()) {
+      if (negative) out += '-';
+      out += std::to_string(v);
+      return;
+    }
+  }
+  out.append(s.data(), s.size());
 }
 
 Token VrmlLexer::next() {

@@ -35,6 +35,12 @@ class VrmlLexer {
 
   const std::string& name() const { return name_; }
 
+  /// Reads a run of numbers at the current place straight into `out` (the XML encoding's text:
+  /// separated by single spaces, hex integers as decimal), skipping white space, commas and
+  /// comments; stops before the first token that is not a number. Tokens peeked but not consumed
+  /// are read again. Returns how many numbers were read; `last` gets the last one.
+  int appendNumbers(std::string& out, Token& last);
+
  private:
   std::string_view text_;
   std::string name_;
@@ -46,7 +52,12 @@ class VrmlLexer {
 
   Token scan();
   void skipSpace();
+  bool startsNumber(size_t p) const;
 };
+
+/// Appends the number token `text` to `out` as the XML encoding writes it: hex integers (0x1F,
+/// -0x2) in decimal, anything else as written.
+void appendNumberText(std::string& out, std::string_view text);
 
 /// The SFString value of a String token's text (escapes \" and \\ resolved; a backslash before any
 /// other character stands for that character).

@@ -55,6 +55,7 @@ class VrmlReader {
       : lex_(text, name), text_(text), name_(name), limits_(limits) {}
 
   xmlDoc* read(std::vector<SourceMark>& marks) {
+    marks_.reserve(text_.size() / 64 + 64);  // one mark per element and attribute: grown once or twice
     doc_ = xmlNewDoc(x("1.0"));
     doc_->dict = xmlDictCreate();  // element and attribute names interned, as the XML parser does
     try {
@@ -119,7 +120,13 @@ class VrmlReader {
   }
 
   xmlAttr* attribute(xmlNode* e, const char* attr, const std::string& value) {
-    return xmlNewProp(e, x(attr), x(value.c_str()));
+    // The value's text node made from the string's length (xmlNewProp would measure and copy it
+    // again).
+    xmlAttr* a = xmlNewProp(e, x(attr), nullptr);
+    xmlNode* text = xmlNewDocTextLen(doc_, x(value.data()), int(value.size()));
+    a->children = a->last = text;
+    text->parent = reinterpret_cast<xmlNode*>(a);
+    return a;
   }
 
   struct Nest {
@@ -251,7 +258,10 @@ class VrmlReader {
     }
     if (type.text == "NULL") fail(type, "NULL is not a node here");
     const ProtoInfo* proto = findProto(type.text);
-    xmlNode* e = element(parent, proto ? "ProtoInstance" : std::string(type.text).c_str(), at);
+    // the type name interned in the document's dictionary (no temporary string per node)
+    const xmlChar* typeName =
+        proto ? x("ProtoInstance") : xmlDictLookup(doc_->dict, x(type.text.data()), int(type.text.size()));
+    xmlNode* e = element(parent, reinterpret_cast<const char*>(typeName), at);
     if (proto) attribute(e, "name", std::string(type.text));
     if (def.kind == TokenKind::Word) {
       markValue(attribute(e, "DEF", std::string(def.text)), def, def);
@@ -420,8 +430,14 @@ class VrmlReader {
   int values(bool bracketed, std::string_view type, const std::string& field, Token* single) {
     value_.clear();
     int count = 0, strings = 0;
-    std::vector<Token> stringTokens;
     for (;;) {
+      if (lex_.peek().kind == TokenKind::Number) {  // the common case: a run of numbers, read in one go
+        Token last{};
+        const int n = lex_.appendNumbers(value_, last);
+        count += n;
+        if (n) *single = last;
+        continue;
+      }
       const Token& t = lex_.peek();
       if (!isValue(t)) {
         if (bracketed && t.kind != TokenKind::CloseBracket)
@@ -440,7 +456,7 @@ class VrmlReader {
       } else if (v.kind == TokenKind::Word) {
         value_ += v.text == "TRUE" ? "true" : "false";
       } else {
-        appendNumber(v);
+        appendNumberText(value_, v.text);
       }
     }
     // An SFString is written unquoted in the XML encoding; an MFString (brackets, several strings,
@@ -450,26 +466,6 @@ class VrmlReader {
       if (!mf) value_ = unescapeString(single->text);
     }
     return count;
-  }
-
-  void appendNumber(const Token& v) {
-    std::string_view s = v.text;
-    bool negative = false;
-    std::string_view digits = s;
-    if (!digits.empty() && (digits[0] == '-' || digits[0] == '+')) {
-      negative = digits[0] == '-';
-      digits.remove_prefix(1);
-    }
-    if (digits.size() > 2 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) {
-      uint64_t n = 0;
-      auto r = std::from_chars(digits.data() + 2, digits.data() + digits.size(), n, 16);
-      if (r.ec == std::errc() && r.ptr == digits.data() + digits.size()) {
-        if (negative) value_ += '-';
-        value_ += std::to_string(n);
-        return;
-      }
-    }
-    value_.append(s.data(), s.size());
   }
 
   /// Writes a value: an attribute of a standard node, a fieldValue of a ProtoInstance.
@@ -655,6 +651,15 @@ class VrmlReader {
 size_t invalidUtf8(std::string_view s) {
   size_t i = 0;
   while (i < s.size()) {
+    // ASCII eight bytes at a time
+    if (i + 8 <= s.size()) {
+      uint64_t w;
+      std::memcpy(&w, s.data() + i, 8);
+      if (!(w & 0x8080808080808080ull)) {
+        i += 8;
+        continue;
+      }
+    }
     const unsigned char c = static_cast<unsigned char>(s[i]);
     if (c < 0x80) {
       ++i;

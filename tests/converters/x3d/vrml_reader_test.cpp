@@ -110,6 +110,11 @@ DEF B BooleanSequencer { key [ 0 1 ] keyValue [ TRUE FALSE ] }
   EXPECT_EQ(parseSFVec3f(*t->field("translation")), glm::dvec3(1, 2, 3));
   EXPECT_EQ(parseSFRotation(*t->field("rotation")), glm::dvec4(0, 1, 0, 1.5));
   EXPECT_EQ(parseSFVec3f(*t->field("scale")), glm::dvec3(2, 0.5, -0.25));
+  // A run of numbers is the XML encoding's text: one space between numbers, whatever the
+  // commas, line breaks and comments between them; numbers as written.
+  EXPECT_EQ(t->field("translation")->value, "1 2 3");
+  EXPECT_EQ(t->field("rotation")->value, "0 1 0 1.5");
+  EXPECT_EQ(t->field("scale")->value, "+2 .5 -.25");
   const Node* f = findDef(*s, "F");
   EXPECT_EQ(f->field("coordIndex")->value, "0 31 -2 -1");
   EXPECT_EQ(parseMFInt32(*f->field("coordIndex")), (std::vector<int32_t>{0, 31, -2, -1}));
@@ -119,6 +124,7 @@ DEF B BooleanSequencer { key [ 0 1 ] keyValue [ TRUE FALSE ] }
   const Node* c = findDef(*s, "C");
   EXPECT_EQ(c->containerField, "coord");
   EXPECT_EQ(parseMFVec3f(*c->field("point")).size(), 3u);
+  EXPECT_EQ(c->field("point")->value, "0 0 0 1 0 0 0 1 0");
   const Node* w = findDef(*s, "W");
   EXPECT_EQ(w->field("title")->value, "say \"hi\" \\o/");
   EXPECT_EQ(parseMFString(*w->field("info")), (std::vector<std::string>{"one", "two, three"}));
@@ -359,6 +365,8 @@ TEST(VrmlReader, SyntaxErrorsAtTheirLineAndColumn) {
       {"header", "#VRML V1.0 ascii\nSeparator {}\n", 1, 1, "VRML 1.0"},
       {"control", "#X3D V4.0 utf8\nGroup { \x01 }\n", 2, 9, "control character"},
       {"utf8", "#X3D V4.0 utf8\nWorldInfo { title \"caf\xc3\x28\" }\n", 2, 23, "UTF-8"},
+      // after a run of numbers over lines, with a comment and a hex integer in it
+      {"run", "#VRML V2.0 utf8\nCoordinate { point [ 0 0 0,\n  1 0 0 # one\n  0x1 2 }\n", 4, 9, "']'"},
   };
   for (const SyntaxCase& c : cases) {
     SCOPED_TRACE(c.name);
