@@ -166,19 +166,20 @@ class Loader {
   }
 
   uint32_t load(Program& p, const Load& ld) {
-    static const char* const kinds[] = {".skeleton.xml", ".skeleton", ".x3d"};
     std::vector<Candidate> found;
-    for (const char* ext : kinds) {
+    for (const std::string& ext : clipFileExtensions()) {
       bool refused = false;
-      auto c = find(p, ld.where, ld.src, ext, &refused);
+      auto c = find(p, ld.where, ld.src, ext.c_str(), &refused);
       if (refused) return kMissing;
       if (c) found.push_back(*c);
     }
     if (found.empty()) {
       const std::string base = joinPath(p.root, relativeOf(ld.src));
-      error(ld.where,
-            "clip file '" + ld.src + "' not found: tried '" + base + ".skeleton.xml', '" + base + ".skeleton' and '" +
-                base + ".x3d'; " + rootHint(p.root, p.rootOrigin),
+      const auto& exts = clipFileExtensions();
+      std::string tried;
+      for (size_t i = 0; i < exts.size(); ++i)
+        tried += std::string(i == 0 ? "" : i + 1 == exts.size() ? " and " : ", ") + "'" + base + exts[i] + "'";
+      error(ld.where, "clip file '" + ld.src + "' not found: tried " + tried + "; " + rootHint(p.root, p.rootOrigin),
             "R4.4");
       return kMissing;
     }
@@ -198,7 +199,7 @@ class Loader {
     f.source = c.source;
     f.path = c.path;
     try {
-      if (c.source.size() > 4 && c.source.compare(c.source.size() - 4, 4, ".x3d") == 0) {
+      if (isX3dClipFile(c.source)) {
         if (!options_.x3dClips) {
           error(ld.where,
                 "clip file '" + c.path +
@@ -239,6 +240,21 @@ class Loader {
 };
 
 }  // namespace
+
+const std::vector<std::string>& clipFileExtensions() {
+  static const std::vector<std::string> kinds = {".skeleton.xml", ".skeleton", ".x3d",    ".x3dv",    ".wrl",   ".x3dz",
+                                                 ".x3dvz",        ".wrz",      ".x3d.gz", ".x3dv.gz", ".wrl.gz"};
+  return kinds;
+}
+
+bool isX3dClipFile(const std::string& source) {
+  const auto& kinds = clipFileExtensions();
+  for (size_t i = 2; i < kinds.size(); ++i)
+    if (source.size() > kinds[i].size() &&
+        source.compare(source.size() - kinds[i].size(), kinds[i].size(), kinds[i]) == 0)
+      return true;
+  return false;
+}
 
 std::string dottedNameOf(const std::string& file, const std::string& root) {
   return dottedNameOf(file, root, diskFiles());

@@ -19,12 +19,19 @@
 
 namespace hanim::pha {
 
+/// The clip files `load` looks for, by extension, in the order R4.4 decides between them: OGRE
+/// XML, OGRE binary, then X3D in each encoding (XML, ClassicVRML, VRML97, and gzipped; the encoding
+/// and gzip are told by the content), converted when loaded.
+const std::vector<std::string>& clipFileExtensions();
+/// Whether a clip file's name (one of clipFileExtensions) is X3D, read through LoadOptions::x3dClips.
+bool isX3dClipFile(const std::string& source);
+
 struct LoadOptions {
   /// ROOT (--root). "" = `rootDir` of `config` when set, else the entry file's folder (chooseRoot).
   std::string root;
   /// Configuration already read (see readConfig); only rootDir is used here.
   Config config;
-  /// Converter for `.x3d` clip files; empty = `.x3d` files are refused with a clear error. It is
+  /// Converter for X3D clip files (isX3dClipFile); empty = they are refused with a clear error. It is
   /// given the file's path and reads it itself (from disk, whatever `files` is).
   X3dClipLoader x3dClips;
   /// Where ROOT, the entry file, modules and `.skeleton.xml` clip files are read from; null = the

@@ -95,10 +95,10 @@ class NameResolver {
           // A module or clip file that exists under ROOT but that no module reads.
           std::string rel = prefix;
           std::replace(rel.begin(), rel.end(), '.', '/');
-          for (const char* ext : {".pha", ".skeleton.xml", ".skeleton", ".x3d"}) {
-            struct stat st;
+          struct stat st;
+          known |= ::stat((p_.root + "/" + rel + ".pha").c_str(), &st) == 0;
+          for (const std::string& ext : clipFileExtensions())
             known |= ::stat((p_.root + "/" + rel + ext).c_str(), &st) == 0;
-          }
         }
         if (known) {
           error(call.where,

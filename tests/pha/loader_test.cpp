@@ -147,6 +147,89 @@ TEST(Loader, RealX3dClipFileWithThisBuildsConverter) {
   EXPECT_NEAR(tl->instances[0].rate, kick.length / 1.0, 1e-9);  // its natural length played in 2 x 0.5 s
 }
 
+// Every X3D encoding is a clip file kind (after .skeleton.xml, .skeleton and .x3d, in the order
+// of clipFileExtensions): each goes to the converter, which tells the encoding by content.
+TEST(Loader, X3dClipFilesInEveryEncodingGoThroughTheConverterR4_4) {
+  for (const char* ext : {".x3dv", ".wrl", ".x3dz", ".x3dvz", ".wrz", ".x3d.gz", ".x3dv.gz", ".wrl.gz"}) {
+    SCOPED_TRACE(ext);
+    Root r;
+    r.write(std::string("c/K") + ext, "#VRML V2.0 utf8\n");
+    r.write("M.pha",
+            module("<load src=\"c.K\"/>\n<procedure name=\"main\"><call name=\"kick\" duration=\"2\"/></procedure>"));
+    LoadOptions lo;
+    std::vector<std::string> asked;
+    lo.x3dClips = [&](const std::string& path) {
+      asked.push_back(path);
+      SkeletonFile f;
+      f.skeleton = legSkeleton();
+      f.clips.push_back(swingClip("kick", 3.0f, "r_hip", 40));
+      return f;
+    };
+    Diagnostics d;
+    const Program p = load(r.path() + "/M.pha", d, lo);
+    EXPECT_FALSE(d.hasErrors()) << d.format();
+    EXPECT_EQ(asked, std::vector<std::string>{r.path() + "/c/K" + ext});
+    ASSERT_EQ(p.clipFiles.size(), 1u);
+    EXPECT_EQ(p.clipFiles[0].source, std::string("c/K") + ext);
+  }
+  // .x3d before .wrl, and the choice is reported
+  Root r;
+  r.write("c/A.x3d", "<X3D/>");
+  r.write("c/A.wrl", "#VRML V2.0 utf8\n");
+  r.write("M.pha",
+          module("<load src=\"c.A\"/>\n<procedure name=\"lib\"><call name=\"x\" duration=\"1\"/></procedure>"));
+  LoadOptions lo;
+  lo.x3dClips = [](const std::string&) { return SkeletonFile{}; };
+  Diagnostics d;
+  const Program p = load(r.path() + "/M.pha", d, lo);
+  EXPECT_TRUE(contains(d.format(), "note: clip file 'c.A' is read from 'c/A.x3d' (also present: 'c/A.wrl') [R4.4]"))
+      << d.format();
+}
+
+// The same clips from a corpus file and from its gzipped ClassicVRML translation by tovrmlx3d
+// (view3dscene's converter, an independent writer) under the name .x3dv.gz, through this build's
+// converter.
+TEST(Loader, GzippedClassicVrmlClipFileGivesTheClipsOfItsXmlR4_4) {
+  const std::string joe = hanim::test::corpusFile("x3d/JoeKick.x3d");
+  if (joe.empty()) GTEST_SKIP() << "shared corpus not present";
+  const X3dClipLoader convert = cli::x3dClipLoader();
+  if (!convert) GTEST_SKIP() << "built without the converters library";
+  if (hanim::test::run({"sh", "-c", "command -v tovrmlx3d"}).exitCode != 0) GTEST_SKIP() << "tovrmlx3d not installed";
+  Root r;
+  fs::create_directories(r.path() + "/kicks");
+  fs::copy_file(joe, r.path() + "/kicks/Xml.x3d");
+  const hanim::test::RunResult t = hanim::test::run(
+      {"sh", "-c", "tovrmlx3d \"$0\" --encoding classic | gzip -c > \"$1\"", joe, r.path() + "/kicks/Classic.x3dv.gz"});
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  r.write("M.pha", module("<load src=\"kicks.Xml\"/>\n<load src=\"kicks.Classic\"/>\n<procedure name=\"lib\"><call "
+                          "name=\"kicks.Xml.none\" duration=\"1\"/></procedure>"));
+  LoadOptions lo;
+  lo.x3dClips = convert;
+  Diagnostics d;
+  const Program p = load(r.path() + "/M.pha", d, lo);
+  ASSERT_EQ(p.clipFiles.size(), 2u);
+  ASSERT_TRUE(p.clipFiles[0].data) << d.format();
+  ASSERT_TRUE(p.clipFiles[1].data) << d.format();
+  EXPECT_EQ(p.clipFiles[1].source, "kicks/Classic.x3dv.gz");
+  const auto& xml = p.clipFiles[0].data->clips;
+  const auto& classic = p.clipFiles[1].data->clips;
+  ASSERT_FALSE(xml.empty());
+  ASSERT_EQ(xml.size(), classic.size());
+  for (size_t i = 0; i < xml.size(); ++i) {
+    SCOPED_TRACE(xml[i].name);
+    EXPECT_EQ(xml[i].name, classic[i].name);
+    EXPECT_NEAR(xml[i].length, classic[i].length, 1e-6);
+    ASSERT_EQ(xml[i].tracks.size(), classic[i].tracks.size());
+    for (size_t k = 0; k < xml[i].tracks.size(); ++k) {
+      EXPECT_EQ(xml[i].tracks[k].bone, classic[i].tracks[k].bone);
+      const Transform a = sampleTrack(xml[i].tracks[k], 0.5f * xml[i].length);
+      const Transform b = sampleTrack(classic[i].tracks[k], 0.5f * classic[i].length);
+      EXPECT_NEAR(glm::length(a.translation - b.translation), 0.0f, 1e-5f);
+      EXPECT_NEAR(std::abs(glm::dot(a.rotation, b.rotation)), 1.0f, 1e-5f);
+    }
+  }
+}
+
 TEST(Loader, MissingAndBrokenTargetsAreReportedWhereNamedD4_11) {
   Root r;
   r.write("bad/NotPha.pha", "<html/>");
@@ -163,7 +246,12 @@ TEST(Loader, MissingAndBrokenTargetsAreReportedWhereNamedD4_11) {
                               "' (the program's folder); give --root DIR or set rootDir in pha.config.xml [R4.5]"))
       << e;
   EXPECT_TRUE(contains(e, "M.pha:4:1: error: clip file 'clips.Nowhere' not found: tried")) << e;
-  EXPECT_TRUE(contains(e, ".x3d'; ROOT is '" + r.path() + "' (the program's folder)")) << e;
+  // every kind of clip file, in the order of clipFileExtensions
+  EXPECT_TRUE(contains(e, "tried '" + r.path() + "/clips/Nowhere.skeleton.xml', '" + r.path() +
+                              "/clips/Nowhere.skeleton', '" + r.path() + "/clips/Nowhere.x3d', '" + r.path() +
+                              "/clips/Nowhere.x3dv', '" + r.path() + "/clips/Nowhere.wrl', "))
+      << e;
+  EXPECT_TRUE(contains(e, "/clips/Nowhere.wrl.gz'; ROOT is '" + r.path() + "' (the program's folder)")) << e;
   EXPECT_TRUE(contains(e, "NotPha.pha:1:1: error: the root element must be 'pha', not 'html' [R4.2]")) << e;
   EXPECT_TRUE(contains(
       e, "M.pha:5:1: note: '" + r.path() + "/bad/NotPha.pha' (included here) is not a valid PHA module [D4.11]"))
