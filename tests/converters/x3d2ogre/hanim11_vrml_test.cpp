@@ -2,6 +2,7 @@
 // interfaces (Humanoid, Joint, Segment, Site; hanim.md §8): converted by x3d2ogre --binary and posed
 // by OGRE itself (libOgreMain), with every expected position worked out by hand below. Each file is
 // also translated to the XML encoding by tovrmlx3d and must convert to the same model.
+#include "converters/x3d/scene_input.h"
 #include "converters/x3d2ogre/conversion.h"
 #include "tests/converters/support/model_compare.h"
 #include "tests/support/ogre_oracle.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace hanim;
 using namespace hanim::test;
@@ -263,3 +265,26 @@ TEST(Hanim11Vrml, OlderFileStyleConvertsAsBrowsersDrawIt) {
 
 TEST(Hanim11Vrml, KickConvertsAsItsXmlTranslation) { expectSameAsXmlTranslation("kick", kKick); }
 TEST(Hanim11Vrml, WaveConvertsAsItsXmlTranslation) { expectSameAsXmlTranslation("wave", kWave); }
+
+// gzip is told by the content, in the x3d2ogre command: the kick gzipped as kick.wrl.gz, and
+// gzipped under a plain .x3d name (as archives store files), gives the bytes of the plain .wrl's
+// outputs, named by the stem.
+TEST(Hanim11Vrml, GzippedUnderAnyNameConvertsToTheSameOutputs) {
+  TempDir dir;
+  for (const char* sub : {"plain", "gz", "named"}) std::filesystem::create_directories(dir.file(sub));
+  writeText(dir.file("plain/kick.wrl"), kKick);
+  writeText(dir.file("gz/kick.wrl.gz"), x3d::gzip(kKick));
+  writeText(dir.file("named/kick.x3d"), x3d::gzip(kKick));
+  for (const char* in : {"plain/kick.wrl", "gz/kick.wrl.gz", "named/kick.x3d"}) {
+    const RunResult r =
+        run({kTool, dir.file(in), "-o", dir.file(std::string(in).substr(0, std::string(in).find('/')) + "/out")});
+    ASSERT_EQ(r.exitCode, 0) << in << "\n" << r.err;
+  }
+  for (const char* out : {"kick.skeleton.xml", "kick.mesh.xml", "kick.material"}) {
+    SCOPED_TRACE(out);
+    const std::string plain = readText(dir.file(std::string("plain/out/") + out));
+    ASSERT_FALSE(plain.empty());
+    EXPECT_EQ(readText(dir.file(std::string("gz/out/") + out)), plain);
+    EXPECT_EQ(readText(dir.file(std::string("named/out/") + out)), plain);
+  }
+}
