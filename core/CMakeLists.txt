@@ -3,6 +3,7 @@ add_library(hanim_core STATIC
   cli_options.cpp
   clip.cpp
   diagnostics.cpp
+  diagnostics_json.cpp
   gltf_writer.cpp
   hanim_tables.cpp
   material.cpp
@@ -20,7 +21,7 @@ add_library(hanim_core STATIC
   x3d_writer.cpp
   xml_document.cpp
 )
-target_link_libraries(hanim_core PUBLIC glm::glm LibXml2::LibXml2)
+target_link_libraries(hanim_core PUBLIC glm::glm LibXml2::LibXml2 nlohmann_json::nlohmann_json)
 # glTF export (gltf_writer.cpp); tinygltf's header is used by no public core header.
 target_link_libraries(hanim_core PRIVATE TinyGLTF::TinyGLTF)
 set_target_properties(hanim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

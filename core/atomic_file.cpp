@@ -1,5 +1,7 @@
 #include "core/atomic_file.h"
 
+#include "core/output_policy.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -93,7 +95,7 @@ OutputSet::~OutputSet() {
 
 void OutputSet::add(const std::string& path, std::string_view content) {
   if (committed_) throw std::logic_error("OutputSet already committed");
-  if (!overwrite_ && exists(path)) throw std::runtime_error(path + ": output exists (use --force to replace it)");
+  if (!overwrite_ && exists(path)) throw OutputError(path, 0, 0, kOutputExists, "io.exists");
   for (const std::string& f : finals_)
     if (f == path) throw std::runtime_error(path + ": written twice by one run");
   temps_.push_back(stageTemporary(path, content));
@@ -102,8 +104,7 @@ void OutputSet::add(const std::string& path, std::string_view content) {
 
 void OutputSet::commit() {
   for (size_t i = 0; i < temps_.size(); ++i) {
-    if (!overwrite_ && exists(finals_[i]))
-      throw std::runtime_error(finals_[i] + ": output exists (use --force to replace it)");
+    if (!overwrite_ && exists(finals_[i])) throw OutputError(finals_[i], 0, 0, kOutputExists, "io.exists");
   }
   for (size_t i = 0; i < temps_.size(); ++i) {
     if (std::rename(temps_[i].c_str(), finals_[i].c_str()) != 0)

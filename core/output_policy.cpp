@@ -46,7 +46,7 @@ void prepareOutputFile(const std::string& path, bool force) {
   struct stat st;
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) throw OutputError(path, 0, 0, "is a folder; give a file name", "io");
-    if (!force) throw OutputError(path, 0, 0, "the output exists; use --force to replace it", "io.exists");
+    if (!force) throw OutputError(path, 0, 0, kOutputExists, "io.exists");
   }
   makeFolders(folderOf(path));
 }

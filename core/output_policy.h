@@ -21,6 +21,9 @@ class OutputError : public InputError {
   using InputError::InputError;
 };
 
+/// The message of [io.exists], the same in every tool.
+inline constexpr const char* kOutputExists = "the output exists; use --force to replace it";
+
 /// Before writing the file `path`: throws OutputError [io.exists] when it exists and !force (the
 /// message names --force), and makes its missing parent folders (OutputError [io] when that
 /// fails). Writing is still atomic (core/atomic_file.h).

@@ -82,15 +82,20 @@ class Linker {
       const auto near = nearestNames(o_.procedure, names, 3);
       d_.error(entryModule.path, entryModule.where.line, entryModule.where.column,
                "module '" + entryModule.dottedName + "' has no procedure '" + o_.procedure + "'" +
-                   (near.empty() ? std::string() : "; did you mean " + quotedList(near) + "?"),
+                   (near.empty() ? std::string() : "; did you mean " + quotedList(near) + "?") +
+                   (o_.procedure == "main" && !names.empty()
+                        ? " (to check or play one procedure of a library module, name it with --procedure)"
+                        : ""),
                "R4.7");
     }
     // R5.3 everywhere (the entry first, so its chains start at the entry), with counts and depths.
     if (entryId != kMissing) walk(entryId);
     for (uint32_t id = 0; id < procOf_.size(); ++id) walk(id);
 
-    if (entryId == kMissing || d_.hasErrors() || poisoned_[entryId]) return std::nullopt;
-    if (!withinLimits(entryId)) return std::nullopt;
+    // The limits are judged whatever else is wrong, so one run reports them with the rest.
+    if (entryId == kMissing || poisoned_[entryId]) return std::nullopt;
+    const bool within = withinLimits(entryId);
+    if (!within || d_.hasErrors()) return std::nullopt;
     return build(entryId);
   }
 

@@ -1,9 +1,11 @@
 // What the viewer plays: anything that gives a local pose of one model's skeleton at a time t.
-// The viewer knows nothing of PHA or clips beyond this interface; ClipSource plays one low-level
-// clip (--clip), PhaSource plays a linked PHA program through the pha library's blender.
+// The viewer knows nothing of PHA or clips beyond this interface and the blending settings it
+// hands on; ClipSource plays one low-level clip (--clip), PhaSource plays a linked PHA program
+// through the pha library's blender.
 #pragma once
 
 #include "core/transform.h"
+#include "pha/blender.h"
 
 #include <string>
 #include <vector>
@@ -28,8 +30,14 @@ struct PlaySettings {
   Interpolation interpolation;
   int blendMode = 2;        ///< R7.4: 1 (end of first segment), 2 (across the joint, default), 3 (insertion)
   bool transitions = true;  ///< false = clips joined with no transition (R11.2 "without transitions")
+  /// The other blending options (--weight, --root-motion, --pair-only, --speed-floor); its mode,
+  /// interpolation and transitions are the fields above, which keys M, I and T change.
+  pha::BlendSettings blend;
   bool operator==(const PlaySettings& o) const {
-    return interpolation == o.interpolation && blendMode == o.blendMode && transitions == o.transitions;
+    return interpolation == o.interpolation && blendMode == o.blendMode && transitions == o.transitions &&
+           blend.weight == o.blend.weight && blend.rootMotion == o.blend.rootMotion &&
+           blend.transition.pairOnly == o.blend.transition.pairOnly &&
+           blend.transition.speedFloor == o.blend.transition.speedFloor;
   }
 };
 

@@ -4,7 +4,6 @@
 
 #include <stdexcept>
 
-#ifdef HANIM_VIEWER_HAS_PHA
 #include "pha/blender.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
@@ -15,15 +14,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#endif
 
 namespace hanim::viewer {
 
-#ifdef HANIM_VIEWER_HAS_PHA
 namespace {
 
 pha::BlendSettings blendSettings(const PlaySettings& s) {
-  pha::BlendSettings p;
+  pha::BlendSettings p = s.blend;
   p.mode = pha::BlendMode(std::clamp(s.blendMode, 1, 3));
   p.interpolation.rotation =
       s.interpolation.slerp ? pha::RotationInterpolation::Slerp : pha::RotationInterpolation::Nlerp;
@@ -138,18 +135,11 @@ std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const
   pha::LinkOptions opt;
   opt.procedure = spec.procedure.empty() ? "main" : spec.procedure;
   opt.mode = std::clamp(settings.blendMode, 1, 3);
+  opt.limits = spec.limits;
   std::optional<pha::Timeline> tl;
   if (!diags.hasErrors()) tl = pha::link(program, opt, diags);
   if (!tl || diags.hasErrors()) throw SourceError(diags);
   return std::make_unique<PhaSource>(std::move(program), std::move(*tl), skeleton, settings);
 }
-
-#else
-
-std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton&, const PlaySettings&) {
-  throw std::runtime_error(spec.file + ": this pha-view was built without the pha library; only --clip works");
-}
-
-#endif
 
 }  // namespace hanim::viewer

@@ -1,13 +1,9 @@
 // AnimationSource for a PHA program: the pha library's loader and linker make the Timeline, its
 // Blender blends it on the figure's skeleton (R11.1: clips attached by bone name).
-// Available when the pha library is part of the build (HANIM_VIEWER_HAS_PHA).
 #pragma once
 
-#if __has_include("pha/blender.h") && __has_include("pha/linker.h")
-#define HANIM_VIEWER_HAS_PHA 1
-#endif
-
 #include "core/skeleton.h"
+#include "pha/linker.h"
 #include "viewer/animation_source.h"
 
 #include <memory>
@@ -19,6 +15,7 @@ struct PhaProgramSpec {
   std::string file;                ///< the .pha file
   std::string root;                ///< ROOT (R4.4); "" = the file's folder
   std::string procedure = "main";  ///< entry procedure (R4.7)
+  pha::LinkLimits limits;          ///< --max-clips, --max-depth
 };
 
 /// Loads and links `spec` and binds it to `skeleton` with `settings`. `.x3d` clip files are

@@ -1,6 +1,8 @@
 // pha-view: plays PHA programs (or one clip) on converted humanoids; see docs/viewer.md.
 #include "core/atomic_file.h"
+#include "core/diagnostics_json.h"
 #include "core/ogre_xml.h"
+#include "core/output_policy.h"
 #include "core/tool_process.h"
 #include "viewer/clip_resolver.h"
 #include "viewer/frame_bench.h"
@@ -25,9 +27,16 @@ using namespace hanim::viewer;
 
 namespace {
 
-constexpr const char* kVersion = "0.1.0";
+/// --diagnostics json: the run's diagnostics are gathered and printed as one JSON document at
+/// the end (core/diagnostics_json.h); text: each batch as FILE:LINE:COL lines on stderr.
+bool jsonDiagnostics = false;
+Diagnostics gathered;
 
 void printDiagnostics(const Diagnostics& d) {
+  if (jsonDiagnostics) {
+    gathered.items.insert(gathered.items.end(), d.items.begin(), d.items.end());
+    return;
+  }
   for (const Diagnostic& x : d.items) std::cerr << x.format() << "\n";
 }
 
@@ -41,10 +50,7 @@ int encodeVideo(const CommandLine& cli) {
     return 0;
   }
   std::error_code ec;
-  if (fs::exists(mp4, ec) && !cli.force) {
-    std::cerr << mp4 << ": error: exists (use --force to replace it)\n";
-    return 1;
-  }
+  prepareOutputFile(mp4, cli.force);  // OutputError [io.exists]: exit 2
   const std::string tmp = (fs::path(cli.framesDir) / ".animation.tmp.mp4").string();
   char fps[32];
   std::snprintf(fps, sizeof fps, "%g", cli.fps);
@@ -65,12 +71,7 @@ int encodeVideo(const CommandLine& cli) {
 int writeFrames(Viewer& v, const CommandLine& cli) {
   const double from = v.clock().from(), to = v.clock().to();
   const long n = std::max(1L, std::lround((to - from) * cli.fps));
-  std::error_code ec;
-  fs::create_directories(cli.framesDir, ec);
-  if (ec) {
-    std::cerr << cli.framesDir << ": error: cannot create the folder: " << ec.message() << "\n";
-    return 2;
-  }
+  prepareOutputFolder(cli.framesDir);
   OutputSet out(cli.force);
   for (long i = 0; i < n; ++i) {
     v.clock().seek(from + double(i) / cli.fps);
@@ -99,22 +100,36 @@ std::optional<int> parseArguments(int argc, char** argv, CommandLine& cli) {
     return 0;
   }
   if (cli.version) {
-    std::cout << "pha-view " << kVersion << "\n";
+    std::cout << versionLine("pha-view") << "\n";
     return 0;
   }
   return std::nullopt;
 }
 
+/// 1b. The outputs, before any work (core/output_policy.h): a picture's name ends in .png, an
+/// existing one is replaced only with --force, missing folders are made.
+void checkOutputs(const CommandLine& cli) {
+  if (!cli.screenshot.empty()) {
+    outputFormatOf(cli.screenshot, "png", {{"png", {".png"}}}, "--screenshot");
+    prepareOutputFile(cli.screenshot, cli.force);
+  }
+  if (!cli.framesDir.empty()) prepareOutputFolder(cli.framesDir);
+}
+
 /// 2. The configuration file under the options, and the inputs it names checked.
 std::optional<int> resolveSettings(const CommandLine& cli, Diagnostics& report, ViewSettings& settings) {
-  std::optional<ConfigFile> config;
-  if (!cli.config.empty()) {
+  std::optional<pha::Config> config;
+  if (const std::string path = configFor(cli); !path.empty()) {
     std::error_code ec;
-    if (!fs::is_regular_file(cli.config, ec)) {
-      std::cerr << cli.config << ": error: cannot read the configuration file [R11.4]\n";
+    if (!fs::is_regular_file(path, ec)) {
+      std::cerr << path << ": error: cannot read the configuration file [R11.4]\n";
       return 2;
     }
-    config = readConfigFile(cli.config, report);
+    config = pha::readConfig(path, report);
+    if (report.hasErrors()) {
+      printDiagnostics(report);
+      return 1;
+    }
   }
   try {
     settings = mergeSettings(cli, config ? &*config : nullptr);
@@ -186,7 +201,8 @@ std::vector<ViewerModel> loadModels(const ViewSettings& settings, const CommandL
 /// 6. What every figure plays: --clip, else the program, else its model's first animation.
 void chooseSources(Viewer& viewer, const CommandLine& cli, const ViewSettings& settings, Diagnostics& report) {
   const std::string clip = cli.clip;
-  const std::string program = settings.program, root = settings.root, procedure = cli.procedure;
+  const std::string program = settings.program, root = settings.root, procedure = cli.choice.procedure;
+  const pha::LinkLimits limits = cli.choice.limits;
   viewer.setSettings(settings.play);
   viewer.setSourceFactory([=](const Figure& f, const PlaySettings& s) -> std::unique_ptr<AnimationSource> {
     if (!clip.empty()) {
@@ -194,7 +210,7 @@ void chooseSources(Viewer& viewer, const CommandLine& cli, const ViewSettings& s
       src->configure(s);
       return src;
     }
-    if (!program.empty()) return makePhaSource({program, root, procedure}, f.skeleton(), s);
+    if (!program.empty()) return makePhaSource({program, root, procedure, limits}, f.skeleton(), s);
     if (!f.model().skeleton.clips.empty()) {
       const Clip& c = f.model().skeleton.clips[0];
       auto src = std::make_unique<ClipSource>(c, f.skeleton(), f.skeleton(), f.model().skeletonFile);
@@ -242,6 +258,8 @@ int produceOutput(Viewer& viewer, const CommandLine& cli) {
 int run(int argc, char** argv) {
   CommandLine cli;
   if (const auto done = parseArguments(argc, argv, cli)) return *done;
+  jsonDiagnostics = cli.jsonDiagnostics;
+  checkOutputs(cli);
   Diagnostics report;
   ViewSettings settings;
   if (const auto done = resolveSettings(cli, report, settings)) return *done;
@@ -264,16 +282,22 @@ int main(int argc, char** argv) {
   // frame (about half of the render CPU time, measured with perf). Keep freed memory instead.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  int status = 0;
   try {
-    return run(argc, argv);
+    status = run(argc, argv);
+  } catch (const OutputError& e) {
+    std::cerr << e.diagnostic.format() << "\n";
+    status = kExitUsage;
   } catch (const InputError& e) {
     std::cerr << e.diagnostic.format() << "\n";
-    return e.diagnostic.rule == "io" ? 2 : 1;  // unreadable file: 2 (architecture.md §4)
+    status = e.diagnostic.rule == "io" ? 2 : 1;  // unreadable file: 2 (architecture.md §4)
   } catch (const SourceError& e) {
     std::cerr << e.what();
-    return 1;
+    status = 1;
   } catch (const std::exception& e) {
     std::cerr << "pha-view: error: " << e.what() << "\n";
-    return 1;
+    status = 1;
   }
+  if (jsonDiagnostics) std::cout << diagnosticsJson(gathered).dump() << "\n";
+  return status;
 }

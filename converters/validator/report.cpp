@@ -1,5 +1,6 @@
 // Output: GCC-style text (architecture.md §4) and the JSON of architecture.md §5.
 #include "converters/validator/validator.h"
+#include "core/diagnostics_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -55,21 +56,9 @@ std::string formatJson(const std::vector<FileReport>& reports) {
                   {"complete", h.completeLoa >= 0 ? ordered_json(h.completeLoa) : ordered_json(nullptr)}};
       e["joints"] = h.joints;
       ordered_json diags = ordered_json::array();
-      for (const Diagnostic& d : h.diagnostics.items) {
-        ordered_json j;
-        j["severity"] = severityName(d.severity);
-        j["rule"] = d.rule;
-        j["line"] = d.line;
-        j["column"] = d.column;
-        if (!d.node.empty()) j["node"] = d.node;
-        j["message"] = d.message;
-        if (!d.suggestion.empty()) j["suggestion"] = d.suggestion;
-        diags.push_back(std::move(j));
-      }
+      for (const Diagnostic& d : h.diagnostics.items) diags.push_back(diagnosticJson(d, false));
       e["diagnostics"] = std::move(diags);
-      e["summary"] = {{"errors", h.diagnostics.count(Severity::Error)},
-                      {"warnings", h.diagnostics.count(Severity::Warning)},
-                      {"notes", h.diagnostics.count(Severity::Note)}};
+      e["summary"] = diagnosticsSummaryJson(h.diagnostics);
       files.push_back(std::move(e));
     }
   ordered_json doc;

@@ -2,6 +2,7 @@
 #include "converters/x3d2ogre/conversion.h"
 #include "converters/x3d2ogre/gltf_export.h"
 #include "core/atomic_file.h"
+#include "core/diagnostics_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -341,21 +342,9 @@ nlohmann::json toJson(const Result& r) {
                      {"skipped", counts["skipped"]},       {"entries", nodes}};
   }
   nlohmann::json ds = nlohmann::json::array();
-  for (const Diagnostic& d : r.diags.items) {
-    nlohmann::json j{{"severity", severityName(d.severity)},
-                     {"rule", d.rule},
-                     {"file", d.file},
-                     {"line", d.line},
-                     {"column", d.column},
-                     {"message", d.message}};
-    if (!d.node.empty()) j["node"] = d.node;
-    if (!d.suggestion.empty()) j["suggestion"] = d.suggestion;
-    ds.push_back(j);
-  }
+  for (const Diagnostic& d : r.diags.items) ds.push_back(nlohmann::json::parse(diagnosticJson(d).dump()));
   f["diagnostics"] = ds;
-  f["summary"] = {{"errors", r.diags.count(Severity::Error)},
-                  {"warnings", r.diags.count(Severity::Warning)},
-                  {"notes", r.diags.count(Severity::Note)}};
+  f["summary"] = nlohmann::json::parse(diagnosticsSummaryJson(r.diags).dump());
   return f;
 }
 

@@ -1,7 +1,8 @@
-// `pha analyze FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml [--json] [--plot OUT.png]
-//  [--fps N] [--from T0 --to T1] [--force] [blending options]`: per-transition quality figures.
+// `pha analyze FILE.pha --model MODEL [--json] [--plot OUT.png] [--fps N] [--from T0 --to T1]
+//  [--force] [blending and program options]`: per-transition quality figures.
 #include "pha/analyze.h"
 #include "core/atomic_file.h"
+#include "core/output_policy.h"
 #include "pha/analyze_plot.h"
 #include "pha/cli/blend_options.h"
 #include "pha/cli/program.h"
@@ -12,36 +13,44 @@
 namespace hanim::pha::cli {
 namespace {
 
-double number(const std::string& option, const std::string& v, double lo, double hi) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (end == v.c_str() || *end || !(d >= lo) || !(d <= hi))
-    throw UsageError(option + " must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not '" +
-                     v + "'");
-  return d;
-}
-
-int runAnalyze(const std::vector<std::string>& args) {
-  BlendCommandOptions c;
+struct AnalyzeCommand {
+  BlendCommandOptions blend;
   PlotOptions plot;
   std::string png;
   bool json = false;
   double fps = 120.0;
-  for (size_t i = 0; i < args.size();) {
-    const std::string& a = args[i];
-    if (a == "--json") {
-      json = true;
-      ++i;
-    } else if (a == "--plot") {
-      png = optionValue(args, i);
-    } else if (a == "--fps") {
-      fps = number(a, optionValue(args, i), 1.0, 10000.0);
-    } else if (a == "--from") {
-      plot.from = number(a, optionValue(args, i), 0.0, 1e7);
-    } else if (a == "--to") {
-      plot.to = number(a, optionValue(args, i), 0.0, 1e7);
-    } else if (!parseBlendCommandOption(args, i, c)) {
-      throw UsageError("unknown option '" + a + "'");
+};
+
+OptionTable analyzeOptions(AnalyzeCommand& a) {
+  OptionTable t;
+  addBlendCommandOptions(t, a.blend, true);
+  t.group("analysis");
+  t.flag("--json", "the figures as JSON (docs/blending.md)", [&a] { a.json = true; });
+  t.value("--plot", "OUT.png", "joint angles over time, transition windows shaded (top: blended, bottom: none)",
+          [&a](const std::string& v) { a.png = v; });
+  t.value("--fps", "N", "sampling rate (default 120)",
+          [&a](const std::string& v) { a.fps = hanim::cli::parseNumber("--fps", v, 1.0, 10000.0); });
+  t.value("--from", "T", "plot from this time (seconds)",
+          [&a](const std::string& v) { a.plot.from = hanim::cli::parseNumber("--from", v, 0.0, 1e7); });
+  t.value("--to", "T", "plot up to this time (seconds)",
+          [&a](const std::string& v) { a.plot.to = hanim::cli::parseNumber("--to", v, 0.0, 1e7); });
+  return t;
+}
+
+int runAnalyze(const std::vector<std::string>& args) {
+  AnalyzeCommand an;
+  takeProgramFile(analyzeOptions(an).parse(args), an.blend.program);
+  BlendCommandOptions& c = an.blend;
+  PlotOptions& plot = an.plot;
+  const std::string& png = an.png;
+  const bool json = an.json;
+  const double fps = an.fps;
+  if (!png.empty()) {
+    try {
+      outputFormatOf(png, "png", {{"png", {".png"}}}, "--plot");
+    } catch (const OutputError& e) {
+      std::cerr << e.diagnostic.format() << "\n";
+      return kExitUsage;
     }
   }
   requireModel(c);
@@ -66,15 +75,12 @@ int runAnalyze(const std::vector<std::string>& args) {
 }  // namespace
 
 Subcommand analyzeSubcommand() {
-  return {"analyze", "FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml [--json] [--plot OUT.png]",
+  return {"analyze", "FILE.pha --model MODEL [--json] [--plot OUT.png] [options]",
           "per-transition quality figures: length, pose gap, angular-velocity jump with/without blending", runAnalyze,
-          "  --model FILE       the model: OGRE .skeleton.xml or .mesh.xml\n"
-          "  --json             the figures as JSON (docs/blending.md)\n"
-          "  --plot OUT.png     joint angles over time, transition windows shaded (top: blended, bottom: none)\n"
-          "  --fps N            sampling rate (default 120)\n"
-          "  --from T --to T    plot only this time range (seconds)\n"
-          "  --force            replace an existing plot\n" +
-              blendOptionsHelp() + programOptionsHelp()};
+          [] {
+            static AnalyzeCommand scratch;
+            return analyzeOptions(scratch);
+          }};
 }
 
 }  // namespace hanim::pha::cli

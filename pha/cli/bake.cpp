@@ -1,9 +1,10 @@
-// `pha bake FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml [--root DIR] -o OUT
-//  [--format ogre|x3d|gltf] [--fps N] [--force] [blending options]`: the blended program as one
-// long clip (OGRE skeleton XML, X3D H-Anim with interpolators, or glTF .glb).
+// `pha bake FILE.pha --model MODEL -o OUT [--format ogre|x3d|gltf] [--fps N] [--force] [blending and
+// program options]`: the blended program as one long clip (OGRE skeleton XML, X3D H-Anim with
+// interpolators, or glTF .glb); -o's extension and --format agree (core/output_policy.h).
 #include "core/atomic_file.h"
 #include "core/gltf_writer.h"
 #include "core/material_library.h"
+#include "core/output_policy.h"
 #include "pha/bake_clip.h"
 #include "pha/bake_gltf.h"
 #include "pha/bake_ogre.h"
@@ -90,39 +91,54 @@ std::map<std::string, std::vector<std::string>> textureUrls(const Surface& surfa
   return urls;
 }
 
-int runBake(const std::vector<std::string>& args) {
-  BlendCommandOptions c;
+/// The formats of `-o` and the file endings that hold them (core/output_policy.h).
+const std::vector<OutputFormat>& bakeFormats() {
+  static const std::vector<OutputFormat> f = {{"ogre", {".skeleton.xml"}}, {"x3d", {".x3d"}}, {"gltf", {".glb"}}};
+  return f;
+}
+
+struct BakeCommand {
+  BlendCommandOptions blend;
   BakeOptions bake;
   std::string out, format;
-  for (size_t i = 0; i < args.size();) {
-    const std::string& a = args[i];
-    if (a == "-o" || a == "--output") {
-      out = optionValue(args, i);
-    } else if (a == "--format") {
-      format = optionValue(args, i);
-      if (format != "ogre" && format != "x3d" && format != "gltf")
-        throw UsageError("--format must be ogre, x3d or gltf, not '" + format + "'");
-    } else if (a == "--fps") {
-      const std::string v = optionValue(args, i);
-      char* end = nullptr;
-      bake.fps = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end || !(bake.fps > 0.0) || bake.fps > 10000.0)
-        throw UsageError("--fps must be a number in (0, 10000], not '" + v + "'");
-    } else if (a == "--name") {
-      bake.name = optionValue(args, i);
-    } else if (!parseBlendCommandOption(args, i, c)) {
-      throw UsageError("unknown option '" + a + "'");
-    }
-  }
+};
+
+OptionTable bakeOptions(BakeCommand& b) {
+  OptionTable t;
+  addBlendCommandOptions(t, b.blend, false);
+  t.group("bake");
+  t.add({"-o",
+         {"--output"},
+         "OUT",
+         "output file: .skeleton.xml (ogre), .x3d (x3d) or .glb (gltf)",
+         false,
+         [&b](const std::string& v) { b.out = v; }});
+  t.value("--format", "ogre|x3d|gltf", "output format (default: from -o's extension)", [&b](const std::string& v) {
+    if (v != "ogre" && v != "x3d" && v != "gltf")
+      throw UsageError("--format must be ogre, x3d or gltf, not '" + v + "'");
+    b.format = v;
+  });
+  t.value("--fps", "N", "resample at N keys per second (default: the clips' own key times)",
+          [&b](const std::string& v) { b.bake.fps = hanim::cli::parseNumber("--fps", v, 1e-3, 10000.0); });
+  t.value("--name", "NAME", "animation name (default: the entry procedure)",
+          [&b](const std::string& v) { b.bake.name = v; });
+  return t;
+}
+
+int runBake(const std::vector<std::string>& args) {
+  BakeCommand b;
+  takeProgramFile(bakeOptions(b).parse(args), b.blend.program);
+  BlendCommandOptions& c = b.blend;
+  BakeOptions& bake = b.bake;
+  const std::string& out = b.out;
   requireModel(c);
   if (out.empty()) throw UsageError("-o OUT is required");
-  if (format.empty()) {
-    if (endsWith(out, ".x3d"))
-      format = "x3d";
-    else if (endsWith(out, ".glb"))
-      format = "gltf";
-    else
-      format = "ogre";
+  std::string format;
+  try {
+    format = outputFormatOf(out, b.format, bakeFormats(), "-o").name;
+  } catch (const OutputError& e) {
+    std::cerr << e.diagnostic.format() << "\n";
+    return kExitUsage;
   }
   BlendInputs in;
   if (const int status = loadBlendInputs(c, out, in)) return status;
@@ -133,13 +149,13 @@ int runBake(const std::vector<std::string>& args) {
     std::cerr << blender.diagnostics().format();
     const Clip baked = bakeClip(blender, tl, bake);
     Diagnostics report;
-    const Surface surface = m.mesh && format != "ogre" ? readSurface(c.model, *m.mesh, report) : Surface{};
+    const Surface surface = m.mesh && format != "ogre" ? readSurface(requireModel(c), *m.mesh, report) : Surface{};
     std::string bytes;
     if (format == "ogre") {
       bytes = bakeOgreSkeletonXml(m.skeleton, baked);
     } else if (format == "x3d") {
       X3dBakeModel model;
-      model.name = modelStem(c.model);
+      model.name = modelStem(requireModel(c));
       model.skeleton = &m.skeleton;
       model.mesh = m.mesh ? &*m.mesh : nullptr;
       model.materials = &surface.materials;
@@ -159,17 +175,11 @@ int runBake(const std::vector<std::string>& args) {
 }  // namespace
 
 Subcommand bakeSubcommand() {
-  return {"bake", "FILE.pha --model SKELETON.skeleton.xml|MESH.mesh.xml -o OUT [--format ogre|x3d|gltf] [--fps N]",
-          "bake the blended program into one clip (OGRE skeleton XML, X3D or glTF .glb)", runBake,
-          "  --model FILE       the model: OGRE .skeleton.xml, or a .mesh.xml with its skeleton and the .material\n"
-          "                     files beside it (X3D and glTF get the skinned mesh; X3D draws a skeleton alone as a\n"
-          "                     mannequin)\n"
-          "  -o OUT             output file (.skeleton.xml, .x3d or .glb picks the format)\n"
-          "  --format F         ogre | x3d | gltf\n"
-          "  --fps N            resample at N keys per second (default: the clips' own key times)\n"
-          "  --name NAME        animation name (default: the entry procedure)\n"
-          "  --force            replace an existing output\n" +
-              blendOptionsHelp() + programOptionsHelp()};
+  return {"bake", "FILE.pha --model MODEL -o OUT [--format ogre|x3d|gltf] [options]",
+          "bake the blended program into one clip (OGRE skeleton XML, X3D or glTF .glb)", runBake, [] {
+            static BakeCommand scratch;
+            return bakeOptions(scratch);
+          }};
 }
 
 }  // namespace hanim::pha::cli

@@ -1,6 +1,7 @@
 #include "pha/cli/blend_options.h"
 
 #include "core/ogre_xml.h"
+#include "core/output_policy.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -16,76 +17,17 @@ bool endsWith(const std::string& s, const std::string& e) {
 }
 }  // namespace
 
-std::string optionValue(const std::vector<std::string>& args, size_t& i) {
-  if (i + 1 >= args.size()) throw UsageError("option " + args[i] + " needs a value");
-  i += 2;
-  return args[i - 1];
+void addBlendCommandOptions(OptionTable& t, BlendCommandOptions& o, bool formatAlias) {
+  addModelOption(t, o.models, false);
+  addBlendOptions(t, o.settings);
+  addProgramCommandOptions(t, o.program, formatAlias);
+  t.group("output");
+  t.flag("--force", "replace an existing output", [&o] { o.force = true; });
 }
 
-bool parseBlendOption(const std::vector<std::string>& args, size_t& i, BlendSettings& s) {
-  const std::string& a = args[i];
-  if (a == "--weight") {
-    const std::string v = optionValue(args, i);
-    const auto f = parseWeightFunction(v);
-    if (!f) throw UsageError("--weight must be linear, cosine, circular or cubic, not '" + v + "'");
-    s.weight = *f;
-  } else if (a == "--slerp") {
-    s.interpolation.rotation = RotationInterpolation::Slerp;
-    ++i;
-  } else if (a == "--spline") {
-    s.interpolation.translation = TranslationInterpolation::Spline;
-    ++i;
-  } else if (a == "--pair-only") {
-    s.transition.pairOnly = true;
-    ++i;
-  } else if (a == "--no-transitions") {
-    s.transitions = false;
-    ++i;
-  } else if (a == "--speed-floor") {
-    const std::string v = optionValue(args, i);
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (end == v.c_str() || *end || !(d > 0.0) || !(d < 1e6))
-      throw UsageError("--speed-floor must be a number of degrees per second > 0, not '" + v + "'");
-    s.transition.speedFloor = d * 3.14159265358979323846 / 180.0;
-  } else if (a == "--root-motion") {
-    const std::string v = optionValue(args, i);
-    if (v == "accumulate")
-      s.rootMotion = RootMotion::Accumulate;
-    else if (v == "absolute")
-      s.rootMotion = RootMotion::Absolute;
-    else
-      throw UsageError("--root-motion must be accumulate or absolute, not '" + v + "'");
-  } else {
-    return false;
-  }
-  return true;
-}
-
-std::string blendOptionsHelp() {
-  return "  --weight F         transition weight function: linear, cosine (default), circular, cubic (R7.6)\n"
-         "  --slerp            spherical rotation interpolation (default NLERP, R7.7)\n"
-         "  --spline           Catmull-Rom translation between keys (default linear, R7.7)\n"
-         "  --pair-only        transitions pair only bones animated in both clips (R7.2, original)\n"
-         "  --speed-floor D    floor of the mean speed for automatic lengths, deg/s (default 30, R7.3)\n"
-         "  --root-motion M    accumulate (default) or absolute (§8)\n"
-         "  --no-transitions   join clips with no transitions\n";
-}
-
-bool parseBlendCommandOption(const std::vector<std::string>& args, size_t& i, BlendCommandOptions& o) {
-  if (args[i] == "--model") {
-    o.model = optionValue(args, i);
-  } else if (args[i] == "--force") {
-    o.force = true;
-    ++i;
-  } else {
-    return parseBlendOption(args, i, o.settings) || parseProgramOption(args, i, o.program);
-  }
-  return true;
-}
-
-void requireModel(const BlendCommandOptions& o) {
-  if (o.model.empty()) throw UsageError("--model SKELETON.skeleton.xml (or MESH.mesh.xml) is required");
+const std::string& requireModel(const BlendCommandOptions& o) {
+  if (o.models.empty()) throw UsageError("--model FILE is required (an OGRE .mesh.xml or .skeleton.xml)");
+  return o.models.front();
 }
 
 Model loadModel(const std::string& path) {
@@ -126,20 +68,27 @@ int loadModelForCli(const std::string& path, Model& model, std::ostream& err) {
 }
 
 int loadBlendInputs(BlendCommandOptions& o, const std::string& output, BlendInputs& inputs) {
-  if (!output.empty() && !o.force && exists(output)) {
-    std::cerr << output << ": error: the output exists; use --force to replace it\n";
-    return 2;
+  if (!output.empty()) {
+    try {
+      prepareOutputFile(output, o.force);
+    } catch (const OutputError& e) {
+      std::cerr << e.diagnostic.format() << "\n";
+      return kExitUsage;
+    }
   }
-  if (const int status = loadModelForCli(o.model, inputs.model, std::cerr)) return status;
+  if (const int status = loadModelForCli(requireModel(o), inputs.model, std::cerr)) return status;
   inputs.linked = loadAndLink(o.program, true, std::cerr);
   if (inputs.linked.status != 0 || !inputs.linked.timeline) return inputs.linked.status ? inputs.linked.status : 1;
-  if (o.program.mode) o.settings.mode = BlendMode(o.program.mode);
+  if (o.program.choice.mode) o.settings.mode = BlendMode(o.program.choice.mode);
   return 0;
 }
 
 int runBlendWork(const std::string& action, const std::function<void()>& work) {
   try {
     work();
+  } catch (const OutputError& e) {
+    std::cerr << e.diagnostic.format() << "\n";
+    return kExitUsage;
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: cannot " << action << ": " << e.what() << "\n";
     return 1;

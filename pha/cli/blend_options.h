@@ -15,30 +15,18 @@
 
 namespace hanim::pha::cli {
 
-/// The value of option args[i], args[i + 1]; advances i past both. Throws UsageError ("option X
-/// needs a value") when there is none.
-std::string optionValue(const std::vector<std::string>& args, size_t& i);
-
-/// Blending options: --weight linear|cosine|circular|cubic, --slerp, --spline, --pair-only,
-/// --speed-floor DEG_PER_S, --root-motion accumulate|absolute, --no-transitions.
-/// If args[i] is one of them, consumes it (and its value) and returns true. Throws UsageError on
-/// a missing or bad value.
-bool parseBlendOption(const std::vector<std::string>& args, size_t& i, BlendSettings& settings);
-/// Their help lines.
-std::string blendOptionsHelp();
-
 /// The options every subcommand that blends a program on a model takes.
 struct BlendCommandOptions {
-  ProgramOptions program;  ///< FILE and the program options (pha/cli/program.h)
-  BlendSettings settings;  ///< the blending options; --mode is added by loadBlendInputs
-  std::string model;       ///< --model FILE (required, see requireModel)
-  bool force = false;      ///< --force: an existing output is replaced
+  ProgramOptions program;           ///< FILE and the program options (pha/cli/program.h)
+  BlendSettings settings;           ///< the blending options; --mode is added by loadBlendInputs
+  std::vector<std::string> models;  ///< --model FILE (exactly one, see requireModel)
+  bool force = false;               ///< --force: an existing output is replaced
 };
-/// If args[i] is --model, --force, a blending option or a program option, consumes it (and its
-/// value) and returns true. Throws UsageError on a missing or bad value.
-bool parseBlendCommandOption(const std::vector<std::string>& args, size_t& i, BlendCommandOptions& options);
-/// Throws UsageError when no --model was given.
-void requireModel(const BlendCommandOptions& options);
+/// Registers --model, the blending options (pha/play_options.h), the program options, --diagnostics
+/// (--format as its alias when `formatAlias`) and --force into `table`.
+void addBlendCommandOptions(OptionTable& table, BlendCommandOptions& options, bool formatAlias);
+/// The one --model given; throws UsageError when there is none or more than one.
+const std::string& requireModel(const BlendCommandOptions& options);
 
 /// The model a program is blended on, as given by --model.
 struct Model {

@@ -1,5 +1,6 @@
 // `pha`: the PHA program tool. This file holds the table of subcommands (pha/cli/subcommand.h),
 // dispatches on the first argument and turns exceptions into exit statuses (architecture.md §4).
+#include "core/output_policy.h"
 #include "pha/cli/subcommand.h"
 
 #include <algorithm>
@@ -9,8 +10,6 @@
 using namespace hanim::pha::cli;
 
 namespace {
-
-constexpr const char* kVersion = "0.1.0";
 
 /// Every subcommand, sorted by name (the order of `pha --help`).
 const std::vector<Subcommand>& subcommands() {
@@ -50,7 +49,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (args[0] == "--version") {
-    std::cout << "pha " << kVersion << "\n";
+    std::cout << hanim::versionLine("pha") << "\n";
     return 0;
   }
   const Subcommand* command = findSubcommand(args[0]);
@@ -63,11 +62,11 @@ int main(int argc, char** argv) {
   for (const std::string& a : args) {
     if (a == "--help" || a == "-h") {
       std::cout << "usage: pha " << command->name << " " << command->usage << "\n\n" << command->summary << "\n";
-      if (!command->help.empty()) std::cout << "\noptions:\n" << command->help;
+      std::cout << "\n" << command->options().help();
       return 0;
     }
     if (a == "--version") {
-      std::cout << "pha " << kVersion << "\n";
+      std::cout << hanim::versionLine("pha") << "\n";
       return 0;
     }
   }

@@ -1,12 +1,13 @@
-// What every `pha` subcommand that reads a PHA program shares: the program options (--root,
-// --config, --procedure, --mode, limits, --format), loading and linking with the diagnostics
-// printed, the diagnostics as JSON, and the `.x3d` clip converter (converters/x3d2ogre).
+// What every `pha` subcommand that reads a PHA program shares: FILE and the program options
+// (pha/play_options.h), loading and linking with the diagnostics printed, the diagnostics as JSON,
+// and the `.x3d` clip converter (converters/x3d2ogre).
 #pragma once
 
 #include "core/diagnostics.h"
 #include "pha/cli/subcommand.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
+#include "pha/play_options.h"
 #include "pha/timeline.h"
 
 #include <iosfwd>
@@ -18,21 +19,16 @@ namespace hanim::pha::cli {
 
 /// The options every subcommand that reads a PHA program shares.
 struct ProgramOptions {
-  std::string file;                ///< FILE.pha; "" = the `file` of the configuration
-  std::string root;                ///< --root DIR; "" = configuration rootDir, else FILE's folder
-  std::string config;              ///< --config FILE; "" = pha.config.xml beside FILE when it exists
-  std::string procedure = "main";  ///< --procedure NAME (R4.7)
-  int mode = 0;                    ///< --mode 1|2|3; 0 = the configuration's transition, else 2
-  LinkLimits limits;               ///< --max-clips N, --max-depth N
-  bool jsonDiagnostics = false;    ///< --format json: diagnostics as JSON on stdout
+  std::string file;              ///< FILE.pha; "" = the `file` of the configuration
+  ProgramChoice choice;          ///< --root, --config, --procedure, --mode, --max-clips, --max-depth
+  bool jsonDiagnostics = false;  ///< --diagnostics json: diagnostics as JSON on stdout
 };
 
-/// If args[i] is one of the shared options (--root, --config, --procedure, --mode, --max-clips,
-/// --max-depth, --format), consumes it and its value (advancing i past them) and returns true.
-/// A first argument not starting with '-' is taken as FILE. Throws UsageError on a bad value.
-bool parseProgramOption(const std::vector<std::string>& args, size_t& i, ProgramOptions& options);
-/// The help lines of the shared options.
-std::string programOptionsHelp();
+/// Registers the program options and --diagnostics (with --format as its alias when
+/// `formatAlias`) into `table`.
+void addProgramCommandOptions(OptionTable& table, ProgramOptions& options, bool formatAlias);
+/// Takes FILE from the positional arguments: at most one (UsageError for more).
+void takeProgramFile(const std::vector<std::string>& positional, ProgramOptions& options);
 
 /// A loaded and linked program.
 struct Linked {
@@ -43,9 +39,9 @@ struct Linked {
   Diagnostics diagnostics;           ///< everything reported (already printed unless asked not to)
 };
 
-/// Reads the configuration, loads and links (requireEntry: whether a missing entry procedure is an
-/// error, see LinkOptions). Diagnostics are printed to `err` as `FILE:LINE:COL: ...` unless
-/// options.jsonDiagnostics, in which case the caller prints them (see diagnosticsJson).
+/// Reads the configuration (--config, else the nearest pha.config.xml: pha/config.h), loads and links (requireEntry:
+/// whether a missing entry procedure is an error, see LinkOptions). Diagnostics are printed to `err` as `FILE:LINE:COL:
+/// ...` unless options.jsonDiagnostics, in which case the caller prints them (see diagnosticsJson).
 Linked loadAndLink(const ProgramOptions& options, bool requireEntry, std::ostream& err);
 
 /// {"diagnostics": [{"severity", "file", "line", "column", "message", "rule"}...],

@@ -3,28 +3,29 @@
 // of all of them is in pha/cli/pha_main.cpp, which dispatches on the first argument.
 #pragma once
 
+#include "core/cli_options.h"
+
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace hanim::pha::cli {
 
 /// A usage error: bad or missing option (exit status 2; printed with the usage line).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using UsageError = hanim::cli::UsageError;
+using OptionTable = hanim::cli::OptionTable;
 
 /// A subcommand. `run` gets the arguments after the subcommand's name and returns the exit status
-/// (0 success, 1 the input has problems, 2 usage error or unreadable file; architecture.md §4).
-/// It may throw UsageError (printed with the usage line, exit 2).
+/// (0 success, 1 the input has problems, 2 usage error, unreadable input or unwritable output;
+/// architecture.md §4). It may throw UsageError (printed with the usage line, exit 2).
 struct Subcommand {
   std::string name;     ///< e.g. "timeline"; unique in the table
-  std::string usage;    ///< arguments after the name, e.g. "FILE.pha [--root DIR] [--json]"
+  std::string usage;    ///< arguments after the name, e.g. "FILE.pha [options]"
   std::string summary;  ///< one line for `pha --help`
   std::function<int(const std::vector<std::string>& args)> run;
-  std::string help;  ///< the options, one per line, for `pha NAME --help`; "" = none
+  /// The option table `run` parses with (built on throw-away settings): `pha NAME --help` prints
+  /// its help(), so the help lists exactly the options the subcommand accepts.
+  std::function<OptionTable()> options;
 };
 
 Subcommand analyzeSubcommand();   ///< `pha analyze`: per-transition quality figures

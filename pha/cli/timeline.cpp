@@ -9,17 +9,18 @@
 namespace hanim::pha::cli {
 namespace {
 
+OptionTable timelineOptions(ProgramOptions& o, bool& json) {
+  OptionTable t;
+  addProgramCommandOptions(t, o, true);
+  t.group("output");
+  t.flag("--json", "the timeline as JSON (architecture.md §5)", [&json] { json = true; });
+  return t;
+}
+
 int runTimeline(const std::vector<std::string>& args) {
   ProgramOptions o;
   bool json = false;
-  for (size_t i = 0; i < args.size();) {
-    if (args[i] == "--json") {
-      json = true;
-      ++i;
-    } else if (!parseProgramOption(args, i, o)) {
-      throw UsageError("unknown option '" + args[i] + "'");
-    }
-  }
+  takeProgramFile(timelineOptions(o, json).parse(args), o);
   Linked l = loadAndLink(o, true, std::cerr);
   if (o.jsonDiagnostics && (l.status != 0 || !json)) std::cout << diagnosticsJson(l.diagnostics);
   if (l.status != 0 || !l.timeline) return l.status ? l.status : 1;
@@ -35,9 +36,12 @@ int runTimeline(const std::vector<std::string>& args) {
 }  // namespace
 
 Subcommand timelineSubcommand() {
-  return {"timeline", "FILE.pha [--root DIR] [--procedure NAME] [--mode 1|2|3] [--json]",
-          "link a program and print its flat timeline (a table, or JSON with --json)", runTimeline,
-          "  --json             the timeline as JSON (architecture.md §5)\n" + programOptionsHelp()};
+  return {"timeline", "FILE.pha [--json] [options]",
+          "link a program and print its flat timeline (a table, or JSON with --json)", runTimeline, [] {
+            static ProgramOptions scratch;
+            static bool json = false;
+            return timelineOptions(scratch, json);
+          }};
 }
 
 }  // namespace hanim::pha::cli

@@ -621,7 +621,7 @@ TEST(BakeSamples, X3dOnTheSampleHumanoidsReproducesTheBlender) {
   const std::string models = convertedSamples();
   if (models.empty()) GTEST_SKIP() << "x3d2ogre or pha not built";
   LoadOptions lo;
-  lo.x3dClips = cli::x3dClipLoader();
+  lo.x3dClips = pha::cli::x3dClipLoader();
   Diagnostics d;
   Program prog = loadProgram(kSource + "/samples/programs/Walks.pha", lo, d);
   const auto tl = link(prog, {}, d);

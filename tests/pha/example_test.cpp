@@ -177,7 +177,7 @@ TEST(Example12, JsonFollowsTheContract) {
 TEST(Example12, CommittedSamplesLinkWithTheSameTotals) {
   // The committed samples (whatever clip files they ship) give the same structure: 32.1 ticks.
   LoadOptions lo;
-  lo.x3dClips = cli::x3dClipLoader();  // the samples ship X3D clips, converted on the fly (R4.4)
+  lo.x3dClips = pha::cli::x3dClipLoader();  // the samples ship X3D clips, converted on the fly (R4.4)
   if (!lo.x3dClips) GTEST_SKIP() << "built without the X3D converter";
   Diagnostics d;
   Program p = loadProgram(sampleProgramsDir() + "/Walks.pha", lo, d);

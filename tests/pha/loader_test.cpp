@@ -123,7 +123,7 @@ TEST(Loader, X3dClipFilesGoThroughThePluggableConverterR4_4) {
 TEST(Loader, RealX3dClipFileWithThisBuildsConverter) {
   const std::string joe = hanim::test::corpusFile("x3d/JoeKick.x3d");
   if (joe.empty()) GTEST_SKIP() << "shared corpus not present";
-  const X3dClipLoader convert = cli::x3dClipLoader();
+  const X3dClipLoader convert = pha::cli::x3dClipLoader();
   if (!convert) GTEST_SKIP() << "built without the converters library";
   Root r;
   fs::create_directories(r.path() + "/kicks");

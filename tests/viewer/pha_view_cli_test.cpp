@@ -61,8 +61,10 @@ TEST(PhaViewCli, ScreenshotOfTheSampleProgramMidWalk) {
   const std::string before = readText(out);
   const auto again =
       run({kPhaView, kWalks, "--model", mesh, "--offscreen", "--time", "5", "--screenshot", out, "--size", "320x240"});
-  EXPECT_EQ(again.exitCode, 1);
-  EXPECT_NE(again.err.find(out), std::string::npos) << again.err;
+  EXPECT_EQ(again.exitCode, 2);  // the suite's output policy (core/output_policy.h)
+  EXPECT_NE(again.err.find(out + ": error: the output exists; use --force to replace it [io.exists]"),
+            std::string::npos)
+      << again.err;
   EXPECT_EQ(readText(out), before);
   EXPECT_EQ(listDir(dir.path()).size(), 4u);  // mesh, skeleton, material, png: no temporary left
 }

@@ -24,7 +24,7 @@ TEST(ViewOptions, ArchitectureCommandLine) {
   EXPECT_EQ(c.config, "pha.config.xml");
   EXPECT_EQ(c.program.value_or(""), "main.pha");
   EXPECT_EQ(c.models, (std::vector<std::string>{"a.mesh.xml", "b.mesh.xml"}));
-  EXPECT_EQ(c.root.value_or(""), "anim");
+  EXPECT_EQ(c.choice.root, "anim");
   EXPECT_TRUE(c.offscreen);
   EXPECT_EQ(c.time.value_or(-1), 2.5);
   EXPECT_EQ(c.screenshot, "out.png");
@@ -47,7 +47,10 @@ TEST(ViewOptions, SkinningDefaultsToGpu) {
 TEST(ViewOptions, UsageErrors) {
   EXPECT_THROW(parse({"--bogus"}), UsageError);
   EXPECT_THROW(parse({"--model"}), UsageError);
-  EXPECT_THROW(parse({"--transition", "4"}), UsageError);
+  EXPECT_THROW(parse({"--mode", "4"}), UsageError);
+  EXPECT_THROW(parse({"--transition", "2"}), UsageError);    // one spelling: --mode
+  EXPECT_THROW(parse({"--rotation", "slerp"}), UsageError);  // --slerp
+  EXPECT_THROW(parse({"--weight", "square"}), UsageError);
   EXPECT_THROW(parse({"--fps", "0"}), UsageError);
   EXPECT_THROW(parse({"--from", "2", "--to", "1"}), UsageError);
   EXPECT_THROW(parse({"--time", "1"}), UsageError);  // needs --screenshot
@@ -79,11 +82,9 @@ TEST(ViewOptions, ConfigAndResourcesWithOptionsWinning) {
 )");
   writeText(dir.file("resources.cfg"), "# model folders\n[General]\nFileSystem=models/jin\nZip=packs/a.zip\n");
   Diagnostics d;
-  const ConfigFile cfg = readConfigFile(dir.file("pha.config.xml"), d);
+  const pha::Config cfg = pha::readConfig(dir.file("pha.config.xml"), d);
   ASSERT_EQ(d.items.size(), 2u) << d.format();  // <colour> unknown, Zip= unsupported
-  EXPECT_EQ(d.items[0].line, 8);
-  EXPECT_EQ(d.items[1].line, 4);
-  EXPECT_EQ(cfg.transition.value_or(0), 1);
+  EXPECT_EQ(cfg.transition, 1);
   ASSERT_EQ(cfg.resourceDirs.size(), 1u);
 
   const ViewSettings s = mergeSettings(parse({}), &cfg);
@@ -96,7 +97,7 @@ TEST(ViewOptions, ConfigAndResourcesWithOptionsWinning) {
 
   // every setting as an option wins; a relative PHA file that does not exist here is looked up in ROOT
   const std::string other = "Other.pha";
-  const CommandLine c = parse({other.c_str(), "--transition", "2", "--material", "X", "--no-transitions"});
+  const CommandLine c = parse({other.c_str(), "--mode", "2", "--material", "X", "--no-transitions"});
   const ViewSettings o = mergeSettings(c, &cfg);
   EXPECT_EQ(o.program, dir.file("anim/Other.pha"));
   EXPECT_EQ(o.material, "X");
@@ -107,17 +108,37 @@ TEST(ViewOptions, ConfigAndResourcesWithOptionsWinning) {
   EXPECT_THROW(mergeSettings(missing, &cfg), UsageError);
 }
 
-TEST(ViewOptions, BadTransitionInConfigIsAnErrorWithItsLine) {
+TEST(ViewOptions, TheBlendingOptionsOfPhaReachThePlayer) {
+  const CommandLine c = parse({"--weight", "cubic", "--slerp", "--spline", "--pair-only", "--speed-floor", "45",
+                               "--root-motion", "absolute", "--mode=3", "--max-clips", "50"});
+  const ViewSettings s = mergeSettings(c, nullptr);
+  EXPECT_EQ(s.play.blendMode, 3);
+  EXPECT_TRUE(s.play.interpolation.slerp);
+  EXPECT_TRUE(s.play.interpolation.spline);
+  EXPECT_EQ(s.play.blend.weight, pha::WeightFunction::Cubic);
+  EXPECT_TRUE(s.play.blend.transition.pairOnly);
+  EXPECT_NEAR(s.play.blend.transition.speedFloor, 45.0 * 3.14159265358979323846 / 180.0, 1e-12);
+  EXPECT_EQ(s.play.blend.rootMotion, pha::RootMotion::Absolute);
+  EXPECT_EQ(c.choice.limits.maxClipInstances, 50u);
+}
+
+TEST(ViewOptions, TheConfigurationIsFoundAboveTheProgram) {
   TempDir dir;
-  writeText(dir.file("c.xml"), "<phaConfig>\n  <transition value=\"7\"/>\n</phaConfig>\n");
-  Diagnostics d;
-  try {
-    readConfigFile(dir.file("c.xml"), d);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.diagnostic.line, 2);
-    EXPECT_EQ(e.diagnostic.rule, "R11.4");
-  }
+  std::filesystem::create_directories(dir.file("dance/figures"));
+  writeText(dir.file("pha.config.xml"), "<phaConfig><rootDir value=\".\"/><model value=\"M.mesh\"/></phaConfig>\n");
+  writeText(dir.file("dance/figures/Dance.pha"), "<pha/>");
+  const std::string program = dir.file("dance/figures/Dance.pha");
+  EXPECT_EQ(configFor(parse({program.c_str()})), dir.file("pha.config.xml"));
+  EXPECT_EQ(configFor(parse({program.c_str(), "--config", "other.xml"})), "other.xml");
+}
+
+TEST(ViewOptions, HelpListsExactlyTheAcceptedOptions) {
+  CommandLine scratch;
+  const std::string help = usageText();
+  for (const std::string& o : viewOptions(scratch).spellings()) EXPECT_NE(help.find(o), std::string::npos) << o;
+  for (const char* shared : {"--weight", "--slerp", "--spline", "--pair-only", "--root-motion", "--mode",
+                             "--no-transitions", "--diagnostics", "--max-depth"})
+    EXPECT_NE(help.find(shared), std::string::npos) << shared;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The real `pha` binary: check and timeline, exit statuses, diagnostics format and the JSON
 // contract (architecture.md §4, §5).
+#include "core/output_policy.h"
 #include "tests/pha/support/pha_fixture.h"
 
 #include <gtest/gtest.h>
@@ -20,7 +21,7 @@ TEST(Cli, HelpVersionAndUsageErrors) {
   EXPECT_TRUE(contains(r.out, "timeline")) << r.out;
   r = run({phaBinary(), "--version"});
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_EQ(r.out, "pha 0.1.0\n");
+  EXPECT_EQ(r.out, hanim::versionLine("pha") + "\n");  // one version for the suite (core/output_policy.h)
   r = run({phaBinary(), "timeline", "--help"});
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_TRUE(contains(r.out, "--procedure NAME")) << r.out;
@@ -38,10 +39,17 @@ TEST(Cli, CheckTheSamples) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_TRUE(contains(r.out, "ok: 3 module(s), 3 clip file(s), Walks.main plays 28 clip(s) in 25.68 s")) << r.out;
-  // a library module (no main) is fine for check (D4.11)
-  const auto lib =
-      run({phaBinary(), "check", sampleProgramsDir() + "/basic_movements/Turns.pha", "--root", sampleProgramsDir()});
-  EXPECT_EQ(lib.exitCode, 0) << lib.err;
+  // check exits 0 exactly when timeline would succeed: a library module (no main) is checked whole
+  // (D4.11) and fails for want of its entry procedure (R4.7), saying how to name one
+  const std::string turns = sampleProgramsDir() + "/basic_movements/Turns.pha";
+  const auto lib = run({phaBinary(), "check", turns});
+  EXPECT_EQ(lib.exitCode, 1) << lib.err;
+  EXPECT_TRUE(contains(lib.err, "has no procedure 'main'")) << lib.err;
+  EXPECT_TRUE(contains(lib.err, "--procedure")) << lib.err;
+  EXPECT_EQ(run({phaBinary(), "timeline", turns}).exitCode, 1);
+  const auto one = run({phaBinary(), "check", turns, "--procedure", "turn_left"});
+  EXPECT_EQ(one.exitCode, 0) << one.err;
+  EXPECT_EQ(run({phaBinary(), "timeline", turns, "--procedure", "turn_left"}).exitCode, 0);
 }
 
 TEST(Cli, CheckReportsErrorsGccStyleWithExit1) {
