@@ -9,10 +9,12 @@ add_library(hanim_core STATIC
   material.cpp
   material_library.cpp
   mesh.cpp
+  model_input.cpp
   ogre_xml_keys.cpp
   ogre_xml_reader.cpp
   ogre_xml_writer.cpp
   output_policy.cpp
+  process_temp_dir.cpp
   quaternion.cpp
   rules.cpp
   skeleton.cpp

@@ -77,7 +77,7 @@ const OutputFormat& outputFormatOf(const std::string& path, const std::string& r
       throw OutputError(path, 0, 0,
                         option + " '" + path + "' does not end in " + list(f.extensions) +
                             ", the extension of --format " + f.name +
-                            (byExtension ? " (it is a " + byExtension->name + " name)" : ""),
+                            (byExtension ? " (it ends in the extension of " + byExtension->name + ")" : ""),
                         "io.extension");
     return f;
   }

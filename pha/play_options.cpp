@@ -34,7 +34,7 @@ void addProgramOptions(hanim::cli::OptionTable& t, ProgramChoice& c) {
 
 void addBlendOptions(hanim::cli::OptionTable& t, BlendSettings& s) {
   t.group("blending");
-  t.value("--weight", "F", "transition weight function: linear, cosine (default), circular, cubic (R7.6)",
+  t.value("--weight", "linear|cosine|circular|cubic", "transition weight function (default cosine, R7.6)",
           [&s](const std::string& v) {
             const auto f = parseWeightFunction(v);
             if (!f) throw hanim::cli::UsageError("--weight must be linear, cosine, circular or cubic, not '" + v + "'");

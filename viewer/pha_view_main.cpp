@@ -1,6 +1,7 @@
 // pha-view: plays PHA programs (or one clip) on converted humanoids; see docs/viewer.md.
 #include "core/atomic_file.h"
 #include "core/diagnostics_json.h"
+#include "core/model_input.h"
 #include "core/ogre_xml.h"
 #include "core/output_policy.h"
 #include "core/tool_process.h"
@@ -11,6 +12,7 @@
 #include "viewer/pha_source.h"
 #include "viewer/view_options.h"
 #include "viewer/viewer.h"
+#include "viewer/x3d_clip_tool.h"
 
 #include <malloc.h>
 
@@ -143,7 +145,8 @@ std::optional<int> resolveSettings(const CommandLine& cli, Diagnostics& report, 
     return 2;
   }
   if (settings.models.empty() && !cli.bench) {
-    std::cerr << "pha-view: no model: give --model M.mesh.xml (or `model` in pha.config.xml)\n";
+    std::cerr << "pha-view: no model: give --model FILE (.mesh.xml, .mesh or an X3D humanoid), or `model` in "
+                 "pha.config.xml\n";
     return 2;
   }
   return std::nullopt;
@@ -191,7 +194,13 @@ ViewerModel mannequinModel() {
 /// 5. The models; --bench shows three humanoids: the given models repeated, or the mannequin.
 std::vector<ViewerModel> loadModels(const ViewSettings& settings, const CommandLine& cli, Diagnostics& report) {
   std::vector<ViewerModel> models;
-  for (const std::string& m : settings.models) models.push_back(loadModel(m, settings.resourceDirs, report));
+  for (const std::string& m : settings.models) {
+    // binary OGRE and X3D humanoids become OGRE XML first (core/model_input.h)
+    const OgreXmlModel xml = ogreXmlModel(m, x3dModelTool(std::cerr), report);
+    std::vector<std::string> dirs = settings.resourceDirs;
+    if (xml.form != ModelForm::OgreXml) dirs.insert(dirs.begin(), xml.sourceDir);
+    models.push_back(loadModel(xml.path, dirs, report));
+  }
   if (!cli.bench) return models;
   std::vector<ViewerModel> three;
   for (size_t i = 0; i < 3; ++i) three.push_back(models.empty() ? mannequinModel() : models[i % models.size()]);

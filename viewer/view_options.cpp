@@ -109,6 +109,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
       throw UsageError("unexpected argument '" + a + "'");
     }
   }
+  if (c.help || c.version) return c;
   if (c.from && c.to && *c.to <= *c.from) throw UsageError("--to must be greater than --from");
   if ((c.from && *c.from < 0) || (c.to && *c.to < 0)) throw UsageError("--from/--to must be >= 0");
   if (!c.screenshot.empty() && !c.framesDir.empty()) throw UsageError("--screenshot and --frames exclude each other");
@@ -143,17 +144,16 @@ ViewSettings mergeSettings(const CommandLine& cli, const pha::Config* config) {
   std::vector<std::string> models = cli.models;
   if (models.empty() && config && !config->model.empty()) models.push_back(config->model);
   for (const std::string& m : models) {
-    if (exists(m) && !endsWith(m, ".mesh")) {
-      s.models.push_back(m);
-      continue;
-    }
-    std::string found = fs::path(m).has_parent_path() ? std::string() : findInDirs(m, s.resourceDirs);
-    // "Jin.mesh" (R11.4 names the OGRE mesh) is read in its XML form, Jin.mesh.xml
-    if (endsWith(m, ".mesh")) {
-      if (exists(m + ".xml"))
-        found = m + ".xml";
-      else if (found.empty() && !fs::path(m).has_parent_path())
-        found = findInDirs(m + ".xml", s.resourceDirs);
+    // As given when it exists; else by name in the resource folders. A "Jin.mesh" that is not there
+    // (R11.4 names the OGRE mesh) is taken as Jin.mesh.xml, then the binary Jin.mesh, then the X3D
+    // humanoid Jin.x3d it is converted from (a source tree holds only that).
+    std::vector<std::string> candidates{m};
+    if (endsWith(m, ".mesh") && !exists(m)) candidates = {m + ".xml", m, m.substr(0, m.size() - 5) + ".x3d"};
+    std::string found;
+    for (const std::string& c : candidates) {
+      if (exists(c)) found = c;
+      if (found.empty() && !fs::path(c).has_parent_path()) found = findInDirs(c, s.resourceDirs);
+      if (!found.empty()) break;
     }
     if (found.empty())
       throw UsageError("model '" + m + "' not found (looked in the resource folders of resources.cfg)");

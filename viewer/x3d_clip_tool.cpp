@@ -2,8 +2,8 @@
 
 #include "core/diagnostics.h"
 #include "core/ogre_xml.h"
+#include "core/process_temp_dir.h"
 #include "core/tool_process.h"
-#include "viewer/process_temp_dir.h"
 
 #include <algorithm>
 #include <atomic>
@@ -64,51 +64,69 @@ struct ConversionFolder {
   }
 };
 
-SkeletonFile convert(const std::string& file, std::ostream& diagnostics) {
+/// Runs `x3d2ogre [--clips-only] FILE -o OUT --name STEM --force`; the errors as documented for
+/// x3dClipTool, `what` naming the job in messages ("the clips", "the model").
+void runX3d2ogre(const std::string& file, const std::string& out, const std::string& stem, bool clipsOnly,
+                 const std::string& what, std::ostream& diagnostics) {
   const std::string tool = findX3d2ogre();
   if (tool.empty())
     throw std::runtime_error(
-        "x3d2ogre, which converts .x3d clip files, was not found beside pha-view or on PATH (set HANIM_X3D2OGRE "
-        "to its path, or convert the file with x3d2ogre --clips-only)");
-  std::string stem = fs::path(file).stem().string();
-  if (stem.empty()) stem = "clips";
-  const ConversionFolder out;
+        "x3d2ogre, which converts .x3d files, was not found beside pha-view or on PATH (set HANIM_X3D2OGRE "
+        "to its path, or convert the file with x3d2ogre)");
   ProcessOptions o;
   o.timeoutSeconds = kTimeoutSeconds;
-  const ProcessResult r =
-      runProcess(tool, {"--clips-only", file, "-o", out.path.string(), "--name", stem, "--force"}, o);
+  std::vector<std::string> args;
+  if (clipsOnly) args.push_back("--clips-only");
+  for (const std::string& a : {file, std::string("-o"), out, std::string("--name"), stem, std::string("--force")})
+    args.push_back(a);
+  const ProcessResult r = runProcess(tool, args, o);
   if (!r.started) throw std::runtime_error("cannot run x3d2ogre: " + r.error);
   if (r.timedOut) {
     diagnostics << r.err;
-    throw std::runtime_error(tool + " took longer than " + std::to_string(int(kTimeoutSeconds)) +
-                             " s converting the clips and was stopped");
+    throw std::runtime_error(tool + " took longer than " + std::to_string(int(kTimeoutSeconds)) + " s converting " +
+                             what + " and was stopped");
   }
   if (r.exitStatus == 1 || r.exitStatus == 2) {
     // The tool's first error is the file's problem (as the converter library would throw it);
     // the rest is passed on.
-    ToolOutput o = readToolOutput(r.err);
-    auto first = std::find_if(o.diagnostics.items.begin(), o.diagnostics.items.end(),
+    ToolOutput t = readToolOutput(r.err);
+    auto first = std::find_if(t.diagnostics.items.begin(), t.diagnostics.items.end(),
                               [](const Diagnostic& d) { return d.severity == Severity::Error; });
     std::optional<Diagnostic> problem;
-    if (first != o.diagnostics.items.end()) {
+    if (first != t.diagnostics.items.end()) {
       problem = *first;
-      o.diagnostics.items.erase(first);
+      t.diagnostics.items.erase(first);
     }
-    diagnostics << o.diagnostics.format() << o.otherLines;
+    diagnostics << t.diagnostics.format() << t.otherLines;
     if (problem)
       throw InputError(problem->file.empty() ? file : problem->file, problem->line, problem->column, problem->message,
                        problem->rule);
     throw InputError(file, 0, 0,
-                     "x3d2ogre cannot convert its clips (exit status " + std::to_string(r.exitStatus) + ")");
+                     "x3d2ogre cannot convert " + what + " (exit status " + std::to_string(r.exitStatus) + ")");
   }
-  diagnostics << r.err;
+  if (clipsOnly) {
+    diagnostics << r.err;
+  } else {
+    // A model's conversion notes (sites, clips it has none of) concern the X3D file, not the run.
+    const ToolOutput t = readToolOutput(r.err);
+    for (const Diagnostic& d : t.diagnostics.items)
+      if (d.severity != Severity::Note) diagnostics << d.format() << "\n";
+    diagnostics << t.otherLines;
+  }
   if (r.exitStatus != 0)
     throw std::runtime_error(
         tool + " ended " +
         (r.signal ? "by signal " + std::to_string(r.signal) : "with exit status " + std::to_string(r.exitStatus)) +
-        " converting the clips");
+        " converting " + what);
+}
+
+SkeletonFile convert(const std::string& file, std::ostream& diagnostics) {
+  std::string stem = fs::path(file).stem().string();
+  if (stem.empty()) stem = "clips";
+  const ConversionFolder out;
+  runX3d2ogre(file, out.path.string(), stem, true, "its clips", diagnostics);
   const fs::path skeleton = out.path / (stem + ".skeleton.xml");
-  if (!fs::exists(skeleton)) throw std::runtime_error(tool + " wrote no " + skeleton.filename().string());
+  if (!fs::exists(skeleton)) throw std::runtime_error(findX3d2ogre() + " wrote no " + skeleton.filename().string());
   return readSkeletonXmlFile(skeleton.string());
 }
 
@@ -127,6 +145,12 @@ std::string findX3d2ogre() {
 
 pha::X3dClipLoader x3dClipTool(std::ostream& diagnostics) {
   return [&diagnostics](const std::string& file) { return convert(file, diagnostics); };
+}
+
+X3dModelConverter x3dModelTool(std::ostream& diagnostics) {
+  return [&diagnostics](const std::string& file, const std::string& outDir, const std::string& stem, Diagnostics&) {
+    runX3d2ogre(file, outDir, stem, false, "the model", diagnostics);
+  };
 }
 
 }  // namespace hanim::viewer

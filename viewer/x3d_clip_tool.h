@@ -1,7 +1,9 @@
-// `.x3d` clip files for the viewer (pha-spec R4.4): converted by the converter program x3d2ogre,
-// run as a child process, so that pha-view links neither the converters nor libxslt.
+// `.x3d` clip files (pha-spec R4.4) and X3D models for the viewer: converted by the converter
+// program x3d2ogre, run as a child process, so that pha-view links neither the converters nor
+// libxslt.
 #pragma once
 
+#include "core/model_input.h"
 #include "pha/clip_source.h"
 
 #include <iosfwd>
@@ -32,5 +34,10 @@ std::string findX3d2ogre();
 ///     skeleton file.
 /// The PHA loader reports either at the program's `load` element.
 pha::X3dClipLoader x3dClipTool(std::ostream& diagnostics);
+
+/// The X3D model converter of core/model_input.h for the viewer: runs
+///   x3d2ogre FILE -o OUT --name STEM --force
+/// and fails as x3dClipTool does; the tool's other diagnostics are written to `diagnostics`.
+X3dModelConverter x3dModelTool(std::ostream& diagnostics);
 
 }  // namespace hanim::viewer

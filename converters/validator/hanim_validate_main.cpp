@@ -1,10 +1,12 @@
-// hanim-validate FILE... [--format text|json] [--loa N] [--werror] [--fix -o OUT.x3d [--force]]
+// hanim-validate FILE... [--diagnostics text|json] [--loa N] [--werror] [--fix -o OUT.x3d [--force]]
 // (architecture.md §4; rules in docs/hanim-validate.md).
 #include "converters/validator/fix.h"
 #include "converters/validator/validator.h"
 #include "converters/x3d/scene.h"
 
 #include "core/atomic_file.h"
+#include "core/cli_options.h"
+#include "core/output_policy.h"
 
 #include <sys/stat.h>
 
@@ -16,20 +18,53 @@
 
 namespace {
 
-const char* kUsage =
-    "usage: hanim-validate FILE... [--format text|json] [--loa N] [--werror]\n"
+const char* kIntro =
+    "usage: hanim-validate FILE... [--diagnostics text|json] [--loa N] [--werror]\n"
     "       hanim-validate FILE.x3d --fix -o OUT.x3d [--force]\n"
     "Checks H-Anim naming, hierarchy, LOA, default pose, skin and version of X3D humanoids\n"
-    "(.x3d, XML encoding) and OGRE skeletons (.skeleton.xml).\n"
-    "  --format text|json  diagnostics as GCC-style lines on stderr (default) or JSON on stdout\n"
-    "  --loa N             check completeness against LOA N (0..4) instead of the declared loa\n"
-    "  --werror            exit 1 on warnings too\n"
-    "  --fix -o OUT.x3d    write a corrected copy (aliases -> 2.0 names, DEF prefixes); never in place\n"
-    "  --force             replace an existing OUT\n"
-    "Exit status: 0 clean, 1 errors (or warnings with --werror), 2 usage error or unreadable file.\n";
+    "(.x3d, XML encoding) and OGRE skeletons (.skeleton.xml).\n\n";
+const char* kOutro =
+    "\nExit status: 0 clean, 1 errors (or warnings with --werror), 2 usage error, unreadable input or\n"
+    "unwritable output.\n";
+
+struct Settings {
+  bool json = false, werror = false, fix = false, force = false, help = false, version = false;
+  std::string out;
+  hanim::validate::Options options;
+};
+
+/// The command line's one table (core/cli_options.h): --help prints its help().
+hanim::cli::OptionTable optionTable(Settings& s) {
+  using hanim::cli::UsageError;
+  hanim::cli::OptionTable t;
+  t.add({"--diagnostics",
+         {"--format"},
+         "text|json",
+         "diagnostics as FILE:LINE:COL lines on stderr (text, default) or JSON on stdout",
+         false,
+         [&s](const std::string& v) {
+           if (v != "text" && v != "json") throw UsageError("--diagnostics must be text or json, not '" + v + "'");
+           s.json = v == "json";
+         }});
+  t.value("--loa", "N", "check completeness against LOA N (0..4) instead of the declared loa",
+          [&s](const std::string& v) { s.options.loa = int(hanim::cli::parseInteger("--loa", v, 0, 4)); });
+  t.flag("--werror", "exit 1 on warnings too", [&s] { s.werror = true; });
+  t.flag("--fix", "write a corrected copy to -o (aliases -> 2.0 names, DEF prefixes); never in place",
+         [&s] { s.fix = true; });
+  t.value("-o", "OUT.x3d", "the corrected copy of --fix", [&s](const std::string& v) { s.out = v; });
+  t.flag("--force", "replace an existing OUT", [&s] { s.force = true; });
+  t.add({"--help", {"-h"}, "", "this text", false, [&s](const std::string&) { s.help = true; }});
+  t.flag("--version", "the suite's version", [&s] { s.version = true; });
+  return t;
+}
+
+std::string usageText() {
+  Settings scratch;
+  return kIntro + optionTable(scratch).help() + kOutro;
+}
 
 int usageError(const std::string& msg) {
-  std::cerr << "hanim-validate: error: " << msg << "\n" << kUsage;
+  std::cerr << "hanim-validate: error: " << msg << "\n" << usageText();
   return 2;
 }
 
@@ -42,55 +77,37 @@ bool sameFile(const std::string& a, const std::string& b) {
 
 int main(int argc, char** argv) {
   using namespace hanim;
+  Settings settings;
   std::vector<std::string> files;
-  std::string format = "text", out;
-  bool werror = false, fix = false, force = false;
-  validate::Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* opt) -> const char* {
-      if (i + 1 >= argc) return nullptr;
-      (void)opt;
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--version") {
-      std::cout << "hanim-validate 1.0\n";
-      return 0;
-    } else if (a == "--format") {
-      const char* v = value("--format");
-      if (!v || (std::string(v) != "text" && std::string(v) != "json"))
-        return usageError("--format takes 'text' or 'json'");
-      format = v;
-    } else if (a == "--loa") {
-      const char* v = value("--loa");
-      const std::string s = v ? v : "";
-      if (s.size() != 1 || s[0] < '0' || s[0] > '4') return usageError("--loa takes a level of articulation 0..4");
-      options.loa = s[0] - '0';
-    } else if (a == "--werror") {
-      werror = true;
-    } else if (a == "--fix") {
-      fix = true;
-    } else if (a == "--force") {
-      force = true;
-    } else if (a == "-o") {
-      const char* v = value("-o");
-      if (!v) return usageError("-o needs a file name");
-      out = v;
-    } else if (a.size() > 1 && a[0] == '-') {
-      return usageError("unknown option '" + a + "'");
-    } else {
-      files.push_back(a);
-    }
+  try {
+    files = optionTable(settings).parse(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const cli::UsageError& e) {
+    return usageError(e.what());
   }
+  if (settings.help) {
+    std::cout << usageText();
+    return 0;
+  }
+  if (settings.version) {
+    std::cout << versionLine("hanim-validate") << "\n";
+    return 0;
+  }
+  const bool werror = settings.werror, fix = settings.fix, force = settings.force;
+  const std::string& out = settings.out;
+  const std::string format = settings.json ? "json" : "text";
+  const validate::Options& options = settings.options;
   if (files.empty()) return usageError("no input file");
   if (fix) {
     if (files.size() != 1) return usageError("--fix takes exactly one input file");
     if (out.empty()) return usageError("--fix needs -o OUT.x3d (the input is never changed)");
     if (out == files[0] || sameFile(out, files[0]))
       return usageError("-o must not be the input file (--fix never writes in place)");
+    try {
+      prepareOutputFile(out, force);
+    } catch (const OutputError& e) {
+      std::cerr << e.diagnostic.format() << "\n";
+      return kExitUsage;
+    }
   } else if (!out.empty()) {
     return usageError("-o is only used with --fix");
   }
@@ -110,6 +127,9 @@ int main(int argc, char** argv) {
                     "wrote " + out + ": " + std::to_string(r.renamed) + " name(s) renamed, " +
                         std::to_string(r.redefined) + " DEF(s) changed",
                     "fix.applied");
+    } catch (const OutputError& e) {
+      std::cerr << e.diagnostic.format() << "\n";
+      return kExitUsage;
     } catch (const InputError& e) {
       fixNotes.items.push_back(e.diagnostic);
       status = std::max(status, 1);

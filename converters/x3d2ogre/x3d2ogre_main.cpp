@@ -2,7 +2,9 @@
 #include "converters/x3d2ogre/conversion.h"
 #include "converters/x3d2ogre/gltf_export.h"
 #include "core/atomic_file.h"
+#include "core/cli_options.h"
 #include "core/diagnostics_json.h"
+#include "core/output_policy.h"
 
 #include <nlohmann/json.hpp>
 
@@ -33,32 +35,18 @@ using namespace hanim::x3d;
 
 namespace {
 
-constexpr const char* kVersion = "x3d2ogre 0.1.0 (hanim_pha)";
-
-const char* kHelp = R"(Usage: x3d2ogre INPUT... [options]
+const char* kIntro = R"(Usage: x3d2ogre INPUT... [options]
 
 Converts X3D (XML encoding) H-Anim humanoids and their animations to OGRE 1.12 XML.
 For Foo.x3d it writes DIR/Foo.mesh.xml, DIR/Foo.skeleton.xml and DIR/Foo.material (--gltf: and Foo.glb).
 INPUT may be a folder: every *.x3d file in it is converted.
 
-Options:
-  -o DIR            output folder (default: the current folder; created if missing)
-  --name NAME       output base name instead of the input's (one input only)
-  --clips-only      write only NAME.skeleton.xml (skeleton and animations): clip libraries for PHA
-  --binary          also write .mesh/.skeleton with `OgreXMLConverter -q -o`
-  --gltf            also write NAME.glb (glTF 2.0 binary: skinned mesh, materials, every clip)
-  --keep-names      keep H-Anim 1.x joint names (default: mapped to 2.0 names, with a note)
-  --report json     print a JSON report (joints, bones, vertices, clips, every diagnostic) on stdout
-  --format json     the same as --report json
-  -j N              convert N files in parallel (default 1)
-  --force           replace existing outputs
-  --xslt-dir DIR    use the stylesheets skeleton.xsl and mesh.xsl from DIR
-  --normalized      print the normalised H-Anim document the stylesheets read (one input), write nothing
-  --help            this text
-  --version         the version
+)";
 
+const char* kOutro = R"(
 Diagnostics go to stderr as FILE:LINE:COL: severity: message [rule].
-Exit status: 0 success, 1 an input has problems (conversion failed), 2 usage error or unreadable file.
+Exit status: 0 success, 1 an input has problems (conversion failed), 2 usage error, unreadable input
+or unwritable output.
 )";
 
 struct Options {
@@ -66,7 +54,7 @@ struct Options {
   std::string outDir = ".";
   std::string name;
   bool clipsOnly = false, binary = false, gltf = false, keepNames = false, json = false, force = false;
-  bool normalized = false;
+  bool normalized = false, help = false, version = false;
   int jobs = 1;
   std::string xsltDir;
 };
@@ -76,67 +64,90 @@ struct Options {
   std::exit(2);
 }
 
-bool isDir(const std::string& p) {
-  struct stat st {};
-  return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
 bool exists(const std::string& p) {
   struct stat st {};
   return stat(p.c_str(), &st) == 0;
 }
 
+bool isDir(const std::string& p) {
+  struct stat st {};
+  return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/// The command line's one table (core/cli_options.h): --help prints its help().
+cli::OptionTable optionTable(Options& o) {
+  cli::OptionTable t;
+  t.group("outputs");
+  t.value("-o", "DIR", "output folder (default: the current folder; created if missing)",
+          [&o](const std::string& v) { o.outDir = v; });
+  t.value("--name", "NAME", "output base name instead of the input's (one input only)", [&o](const std::string& v) {
+    if (v.empty() || v.find('/') != std::string::npos)
+      throw cli::UsageError("--name must be a non-empty file name without '/'");
+    o.name = v;
+  });
+  t.flag("--clips-only", "write only NAME.skeleton.xml (skeleton and animations): clip libraries for PHA",
+         [&o] { o.clipsOnly = true; });
+  t.flag("--binary", "also write .mesh/.skeleton with `OgreXMLConverter -q -o`", [&o] { o.binary = true; });
+  t.flag("--gltf", "also write NAME.glb (glTF 2.0 binary: skinned mesh, materials, every clip)",
+         [&o] { o.gltf = true; });
+  t.flag("--force", "replace existing outputs", [&o] { o.force = true; });
+  t.group("conversion");
+  t.flag("--keep-names", "keep H-Anim 1.x joint names (default: mapped to 2.0 names, with a note)",
+         [&o] { o.keepNames = true; });
+  t.value("-j", "N", "convert N files in parallel (default 1)",
+          [&o](const std::string& v) { o.jobs = int(cli::parseInteger("-j", v, 1, 256)); });
+  t.value("--xslt-dir", "DIR", "use the stylesheets skeleton.xsl and mesh.xsl from DIR", [&o](const std::string& v) {
+    if (!isDir(v)) throw cli::UsageError("--xslt-dir '" + v + "' is not a folder");
+    o.xsltDir = v;
+  });
+  t.flag("--normalized", "print the normalised H-Anim document the stylesheets read (one input), write nothing",
+         [&o] { o.normalized = true; });
+  t.group("reports");
+  t.value("--report", "json", "print a JSON report (joints, bones, vertices, clips, every diagnostic) on stdout",
+          [&o](const std::string& v) {
+            if (v != "json") throw cli::UsageError("--report accepts only 'json', not '" + v + "'");
+            o.json = true;
+          });
+  t.add({"--diagnostics",
+         {"--format"},
+         "text|json",
+         "diagnostics as FILE:LINE:COL lines on stderr (text, default), or json: the JSON report",
+         false,
+         [&o](const std::string& v) {
+           if (v != "text" && v != "json") throw cli::UsageError("--diagnostics must be text or json, not '" + v + "'");
+           o.json = o.json || v == "json";
+         }});
+  t.group("");
+  t.add({"--help", {"-h"}, "", "this text", false, [&o](const std::string&) { o.help = true; }});
+  t.flag("--version", "the suite's version", [&o] { o.version = true; });
+  return t;
+}
+
 Options parse(int argc, char** argv) {
   Options o;
+  std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](const char* what) -> std::string {
-      if (i + 1 >= argc) usage(std::string(what) + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      std::exit(0);
-    } else if (a == "--version") {
-      std::printf("%s\n", kVersion);
-      std::exit(0);
-    } else if (a == "-o") {
-      o.outDir = value("-o");
-    } else if (a == "--name") {
-      o.name = value("--name");
-      if (o.name.empty() || o.name.find('/') != std::string::npos)
-        usage("--name must be a non-empty file name without '/'");
-    } else if (a == "--clips-only") {
-      o.clipsOnly = true;
-    } else if (a == "--binary") {
-      o.binary = true;
-    } else if (a == "--keep-names") {
-      o.keepNames = true;
-    } else if (a == "--report" || a == "--format") {
-      const std::string v = value(a.c_str());
-      if (v == "json")
-        o.json = true;
-      else if (!(a == "--format" && v == "text"))
-        usage(a + " accepts only 'json'" + (a == "--format" ? " or 'text'" : ""));
-    } else if (a == "-j" || a.rfind("-j", 0) == 0) {
-      const std::string v = a == "-j" ? value("-j") : a.substr(2);
-      char* end = nullptr;
-      long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 256) usage("-j needs a number from 1 to 256");
-      o.jobs = int(n);
-    } else if (a == "--force") {
-      o.force = true;
-    } else if (a == "--xslt-dir") {
-      o.xsltDir = value("--xslt-dir");
-      if (!isDir(o.xsltDir)) usage("--xslt-dir '" + o.xsltDir + "' is not a folder");
-    } else if (a == "--gltf") {
-      o.gltf = true;
-    } else if (a == "--normalized") {
-      o.normalized = true;
-    } else if (!a.empty() && a[0] == '-' && a != "-") {
-      usage("unknown option '" + a + "'");
+    const std::string a = argv[i];
+    if (a.size() > 2 && a.rfind("-j", 0) == 0 && a.find_first_not_of("0123456789", 2) == std::string::npos) {
+      args.push_back("-j");  // -j4, as make takes it
+      args.push_back(a.substr(2));
     } else {
-      o.inputs.push_back(a);
+      args.push_back(a);
     }
+  }
+  const cli::OptionTable table = optionTable(o);
+  try {
+    o.inputs = table.parse(args);
+  } catch (const cli::UsageError& e) {
+    usage(e.what());
+  }
+  if (o.help) {
+    std::fputs((kIntro + table.help() + kOutro).c_str(), stdout);
+    std::exit(0);
+  }
+  if (o.version) {
+    std::printf("%s\n", versionLine("x3d2ogre").c_str());
+    std::exit(0);
   }
   if (o.inputs.empty()) usage("no input file");
   return o;
@@ -287,7 +298,7 @@ Result convertOne(const std::string& input, const Options& o) {
       if (haveIn && realpath(path.c_str(), outReal) && std::strcmp(inReal, outReal) == 0)
         throw std::runtime_error("output " + path + " would overwrite the input");
       if (!o.force && exists(path)) {
-        r.diags.error(path, 0, 0, "output exists; use --force to replace it", "io.exists");
+        r.diags.error(path, 0, 0, kOutputExists, "io.exists");
         r.exit = 2;
         return r;
       }
@@ -381,10 +392,11 @@ int main(int argc, char** argv) {
       if (!stems.insert(o.name.empty() ? stem(in) : o.name).second)
         usage("two inputs would write the same outputs ('" + stem(in) + "')");
   }
-  if (!isDir(o.outDir)) {
-    if (exists(o.outDir)) usage("-o '" + o.outDir + "' is not a folder");
-    if (mkdir(o.outDir.c_str(), 0777) != 0)
-      usage("cannot create the output folder '" + o.outDir + "': " + std::strerror(errno));
+  try {
+    prepareOutputFolder(o.outDir);
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "%s\n", e.diagnostic.format().c_str());
+    return kExitUsage;
   }
   std::vector<Result> results(inputs.size());
   std::atomic<size_t> next{0}, done{0};

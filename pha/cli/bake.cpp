@@ -29,7 +29,8 @@ bool endsWith(const std::string& s, const std::string& e) {
 /// The model's name: its file name without .mesh.xml / .skeleton.xml (Mira for out/Mira.mesh.xml).
 std::string modelStem(const std::string& path) {
   std::string name = fs::path(path).filename().string();
-  for (const std::string ext : {".mesh.xml", ".skeleton.xml", ".xml"})
+  for (const std::string ext : {".mesh.xml", ".skeleton.xml", ".xml", ".mesh", ".skeleton", ".x3d", ".x3dv", ".wrl",
+                                ".x3d.gz", ".x3dv.gz", ".wrl.gz", ".x3dz"})
     if (endsWith(name, ext) && name.size() > ext.size()) return name.substr(0, name.size() - ext.size());
   return name;
 }
@@ -47,9 +48,12 @@ struct Surface {
   std::map<std::string, std::string> textureFiles;  ///< Material::texture -> file
 };
 
-Surface readSurface(const std::string& meshPath, const Mesh& mesh, Diagnostics& report) {
+Surface readSurface(const Model& model, const Mesh& mesh, Diagnostics& report) {
+  const std::string& meshPath = model.meshPath;
   MaterialLibrary library;
   library.loadFolder(folderOf(meshPath), report);
+  if (fs::path(model.sourceDir).lexically_normal() != fs::path(folderOf(meshPath)).lexically_normal())
+    library.loadFolder(model.sourceDir, report);  // a converted model: the given file's folder
   Surface s;
   std::set<std::string> seen;
   for (const SubMesh& sm : mesh.submeshes) {
@@ -63,8 +67,13 @@ Surface readSurface(const std::string& meshPath, const Mesh& mesh, Diagnostics& 
       continue;
     }
     s.materials.push_back(m->material);
-    if (!m->material.texture.empty())
-      s.textureFiles[m->material.texture] = (fs::path(m->scriptDir) / m->material.texture).string();
+    if (!m->material.texture.empty()) {
+      // beside the script that names it, else beside the file given (a converted model)
+      fs::path t = fs::path(m->scriptDir) / m->material.texture;
+      std::error_code ec;
+      if (!fs::is_regular_file(t, ec)) t = fs::path(model.sourceDir) / m->material.texture;
+      s.textureFiles[m->material.texture] = t.string();
+    }
   }
   return s;
 }
@@ -149,7 +158,7 @@ int runBake(const std::vector<std::string>& args) {
     std::cerr << blender.diagnostics().format();
     const Clip baked = bakeClip(blender, tl, bake);
     Diagnostics report;
-    const Surface surface = m.mesh && format != "ogre" ? readSurface(requireModel(c), *m.mesh, report) : Surface{};
+    const Surface surface = m.mesh && format != "ogre" ? readSurface(m, *m.mesh, report) : Surface{};
     std::string bytes;
     if (format == "ogre") {
       bytes = bakeOgreSkeletonXml(m.skeleton, baked);

@@ -30,20 +30,23 @@ const std::string& requireModel(const BlendCommandOptions& o) {
   return o.models.front();
 }
 
-Model loadModel(const std::string& path) {
-  if (!exists(path)) throw std::runtime_error(path + ": cannot read the model file");
+Model loadModel(const std::string& given, Diagnostics& report) {
+  const OgreXmlModel xml = ogreXmlModel(given, x3dModelConverter(), report);
+  const std::string& path = xml.path;
   Model m;
+  m.sourceDir = xml.sourceDir;
   if (endsWith(path, ".mesh.xml")) {
     m.mesh = readMeshXmlFile(path);
+    m.meshPath = path;
     const size_t slash = path.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
     std::string link = m.mesh->skeletonLink;
     if (link.empty())
-      throw InputError(path, 0, 0, "the mesh has no <skeletonlink>; pass its .skeleton.xml with --model");
+      throw InputError(given, 0, 0, "the mesh has no <skeletonlink>; pass its .skeleton.xml with --model");
     std::string sk = dir + link;
     if (!endsWith(sk, ".xml")) sk += ".xml";
     if (!exists(sk))
-      throw std::runtime_error(sk + ": cannot read the mesh's skeleton (from <skeletonlink " + link + ">)");
+      throw std::runtime_error(given + ": cannot read the mesh's skeleton (from <skeletonlink " + link + ">)");
     m.skeletonPath = sk;
   } else {
     m.skeletonPath = path;
@@ -55,11 +58,13 @@ Model loadModel(const std::string& path) {
 }
 
 int loadModelForCli(const std::string& path, Model& model, std::ostream& err) {
+  Diagnostics report;
   try {
-    model = loadModel(path);
+    model = loadModel(path, report);
+    err << report.format();
   } catch (const InputError& e) {
-    err << e.diagnostic.format() << "\n";
-    return 1;
+    err << report.format() << e.diagnostic.format() << "\n";
+    return e.diagnostic.rule == "io" ? 2 : 1;
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
     return 2;

@@ -33,12 +33,15 @@ struct Model {
   Skeleton skeleton;         ///< the bind pose, checked by Skeleton::validate()
   std::optional<Mesh> mesh;  ///< set when --model named a .mesh.xml (glTF bakes get the skinned mesh)
   std::string skeletonPath;  ///< the skeleton file read
+  std::string meshPath;      ///< the mesh file read ("" for a skeleton alone)
+  std::string sourceDir;     ///< the given file's folder (its .material files and textures)
 };
-/// Reads --model: an OGRE .skeleton.xml, or a .mesh.xml whose <skeletonlink> (NAME.skeleton, read
-/// as NAME.skeleton.xml beside the mesh, or NAME.skeleton.xml itself) gives the skeleton. Throws
-/// InputError (bad content or an invalid skeleton; exit 1) or std::runtime_error (a file that
-/// cannot be read; exit 2).
-Model loadModel(const std::string& path);
+/// Reads --model in any form of core/model_input.h (OGRE XML or binary, an X3D humanoid converted
+/// in this process): a skeleton, or a mesh whose <skeletonlink> (NAME.skeleton, read as
+/// NAME.skeleton.xml beside the mesh, or NAME.skeleton.xml itself) gives the skeleton. Throws
+/// InputError (bad content or an invalid skeleton; exit 1; [io]: exit 2) or std::runtime_error (a
+/// file that cannot be read; exit 2). The converter's notes go to `report`.
+Model loadModel(const std::string& path, Diagnostics& report);
 /// loadModel() for a subcommand: on failure prints the diagnostic to `err` and returns the exit
 /// status (1 bad content, 2 unreadable file); 0 on success, with `model` filled.
 int loadModelForCli(const std::string& path, Model& model, std::ostream& err);

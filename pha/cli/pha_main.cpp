@@ -59,16 +59,32 @@ int main(int argc, char** argv) {
     return 2;
   }
   args.erase(args.begin());
+  // --help and --version anywhere: the rest of the line must still be options the command knows.
+  std::vector<std::string> rest;
+  bool help = false, version = false;
   for (const std::string& a : args) {
-    if (a == "--help" || a == "-h") {
-      std::cout << "usage: pha " << command->name << " " << command->usage << "\n\n" << command->summary << "\n";
-      std::cout << "\n" << command->options().help();
-      return 0;
+    if (a == "--help" || a == "-h")
+      help = true;
+    else if (a == "--version")
+      version = true;
+    else
+      rest.push_back(a);
+  }
+  if (help || version) {
+    try {
+      command->options().parse(rest);
+    } catch (const UsageError& e) {
+      std::cerr << "pha " << command->name << ": " << e.what() << "\nusage: pha " << command->name << " "
+                << command->usage << "\n";
+      return 2;
     }
-    if (a == "--version") {
+    if (help)
+      std::cout << "usage: pha " << command->name << " " << command->usage << "\n\n"
+                << command->summary << "\n\n"
+                << command->options().help();
+    else
       std::cout << hanim::versionLine("pha") << "\n";
-      return 0;
-    }
+    return 0;
   }
   try {
     return command->run(args);

@@ -2,6 +2,7 @@
 
 #include "converters/x3d2ogre/conversion.h"
 
+#include "core/atomic_file.h"
 #include "core/diagnostics_json.h"
 
 #include <filesystem>
@@ -17,6 +18,26 @@ void addProgramCommandOptions(OptionTable& t, ProgramOptions& o, bool formatAlia
 void takeProgramFile(const std::vector<std::string>& positional, ProgramOptions& o) {
   if (positional.size() > 1) throw UsageError("one PHA file at a time, not '" + positional[1] + "' too");
   if (!positional.empty()) o.file = positional[0];
+}
+
+X3dModelConverter x3dModelConverter() {
+  return [](const std::string& path, const std::string& outDir, const std::string& stem, Diagnostics& report) {
+    x3d::ConvertOptions co;
+    co.name = stem;
+    Diagnostics d;
+    const x3d::Conversion c = x3d::convertX3d(path, co, d);
+    for (const Diagnostic& x : d.items)
+      if (x.severity == Severity::Error) throw InputError(x.file, x.line, x.column, x.message, x.rule);
+    for (const Diagnostic& x : d.items)  // the converter's notes concern the X3D file, not the program
+      if (x.severity == Severity::Warning) report.items.push_back(x);
+    OutputSet out(true);
+    out.add(outDir + "/" + c.baseName + ".skeleton.xml", c.skeletonXml);
+    if (!c.meshXml.empty()) {
+      out.add(outDir + "/" + c.baseName + ".mesh.xml", c.meshXml);
+      out.add(outDir + "/" + c.baseName + ".material", c.materialScript);
+    }
+    out.commit();
+  };
 }
 
 X3dClipLoader x3dClipLoader() {

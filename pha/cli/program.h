@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/diagnostics.h"
+#include "core/model_input.h"
 #include "pha/cli/subcommand.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
@@ -47,6 +48,10 @@ Linked loadAndLink(const ProgramOptions& options, bool requireEntry, std::ostrea
 /// {"diagnostics": [{"severity", "file", "line", "column", "message", "rule"}...],
 ///  "summary": {"errors", "warnings", "notes"}} as one line of JSON.
 std::string diagnosticsJson(const Diagnostics& diagnostics);
+
+/// The X3D model converter of core/model_input.h: converters/x3d2ogre's convertX3d in this
+/// process, its outputs written to the folder asked for.
+X3dModelConverter x3dModelConverter();
 
 /// The `.x3d` clip converter: converters/x3d2ogre's convertClipsFromX3d in this process. Its
 /// conversion notes and warnings are dropped (they concern the X3D file, not the program); a failed

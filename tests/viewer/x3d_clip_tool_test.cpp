@@ -2,8 +2,8 @@
 #include "viewer/x3d_clip_tool.h"
 
 #include "core/diagnostics.h"
+#include "core/process_temp_dir.h"
 #include "tests/support/test_util.h"
-#include "viewer/process_temp_dir.h"
 
 #include <gtest/gtest.h>
 

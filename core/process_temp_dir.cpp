@@ -1,4 +1,4 @@
-#include "viewer/process_temp_dir.h"
+#include "core/process_temp_dir.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace hanim::viewer {
+namespace hanim {
 
 namespace {
 
@@ -15,7 +15,7 @@ struct TempDir {
   std::string path;
   TempDir() {
     const char* base = std::getenv("TMPDIR");
-    std::string pattern = std::string(base && *base ? base : "/tmp") + "/pha-view-XXXXXX";
+    std::string pattern = std::string(base && *base ? base : "/tmp") + "/hanim-XXXXXX";
     std::vector<char> buf(pattern.begin(), pattern.end());
     buf.push_back('\0');
     if (!::mkdtemp(buf.data()))
@@ -35,4 +35,4 @@ const std::string& processTempDir() {
   return dir.path;
 }
 
-}  // namespace hanim::viewer
+}  // namespace hanim
