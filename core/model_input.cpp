@@ -62,6 +62,12 @@ void binaryToXml(const std::string& in, const std::string& out) {
 
 }  // namespace
 
+std::string ogreBinaryAsXml(const std::string& path) {
+  const std::string out = (fs::path(freshFolder("ogre")) / (fs::path(path).filename().string() + ".xml")).string();
+  binaryToXml(path, out);
+  return out;
+}
+
 std::optional<ModelForm> modelFormOf(const std::string& path) {
   const std::string name = withoutGz(fs::path(path).filename().string());
   if (endsWith(name, ".mesh.xml") || endsWith(name, ".skeleton.xml")) return ModelForm::OgreXml;

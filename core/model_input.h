@@ -32,6 +32,10 @@ struct OgreXmlModel {
   ModelForm form = ModelForm::OgreXml;  ///< the form it was given in
 };
 
+/// A binary OGRE .mesh or .skeleton converted by OgreXMLConverter into a fresh folder of this
+/// process; returns the XML file's path. Throws InputError [ogre.convert] when it fails.
+std::string ogreBinaryAsXml(const std::string& path);
+
 /// `path` as OGRE XML: as it is, or converted (a binary mesh's linked binary skeleton too, into
 /// the same folder, so the mesh's <skeletonlink> finds it). Throws InputError: a file that does
 /// not exist or cannot be read [io], a name of no model form [model.form], a conversion that

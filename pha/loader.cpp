@@ -1,5 +1,8 @@
 #include "pha/loader.h"
 
+#include "core/atomic_file.h"
+#include "core/model_input.h"
+
 #include "pha/name_syntax.h"
 #include "pha/parser.h"
 
@@ -208,11 +211,9 @@ class Loader {
           f.data = std::make_shared<const SkeletonFile>(options_.x3dClips(c.path));
         }
       } else if (c.source.size() > 9 && c.source.compare(c.source.size() - 9, 9, ".skeleton") == 0) {
-        error(ld.where,
-              "clip file '" + c.path +
-                  "' is a binary OGRE .skeleton, which this build cannot read; convert it with OgreXMLConverter to "
-                  ".skeleton.xml",
-              "R4.4");
+        // a binary OGRE skeleton: read as the XML OgreXMLConverter makes of it (core/model_input.h)
+        const std::string xml = ogreBinaryAsXml(c.path);
+        f.data = std::make_shared<const SkeletonFile>(readSkeletonXml(XmlDocument::parseMemory(readFile(xml), c.path)));
       } else {
         f.data = std::make_shared<const SkeletonFile>(
             readSkeletonXml(XmlDocument::parseMemory(files_.read(c.path, XmlLimits{}.maxFileBytes), c.path)));

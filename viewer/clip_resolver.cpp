@@ -1,6 +1,10 @@
 #include "viewer/clip_resolver.h"
 
+#include "core/model_input.h"
+#include "viewer/x3d_clip_tool.h"
+
 #include <filesystem>
+#include <iostream>
 
 namespace fs = std::filesystem;
 
@@ -14,10 +18,23 @@ ClipSource resolveClip(const std::string& name, const std::string& root, const V
     std::string rel = module;
     for (char& c : rel)
       if (c == '.') c = '/';
-    const std::string file = (fs::path(root) / (rel + ".skeleton.xml")).string();
-    std::error_code ec;
-    if (fs::is_regular_file(file, ec)) return loadClipSource(file, name.substr(dot + 1), sk);
-    tried += (tried.empty() ? "" : ", ") + file;
+    // R4.4: the first of FILE.skeleton.xml, FILE.skeleton (binary) and FILE.x3d that exists
+    for (const char* ext : {".skeleton.xml", ".skeleton", ".x3d"}) {
+      const std::string file = (fs::path(root) / (rel + ext)).string();
+      std::error_code ec;
+      tried += (tried.empty() ? "" : ", ") + file;
+      if (!fs::is_regular_file(file, ec)) continue;
+      const std::string clip = name.substr(dot + 1);
+      if (std::string(ext) == ".skeleton.xml") return loadClipSource(file, clip, sk);
+      if (std::string(ext) == ".skeleton") return loadClipSource(ogreBinaryAsXml(file), clip, sk);
+      SkeletonFile f = x3dClipTool(std::cerr)(file);  // converted by x3d2ogre --clips-only
+      for (Clip& c : f.clips)
+        if (c.name == clip) return ClipSource(std::move(c), f.skeleton, sk, file);
+      std::string have;
+      for (const Clip& c : f.clips) have += (have.empty() ? "" : ", ") + c.name;
+      throw InputError(file, 0, 0, "no clip named '" + clip + "' (it has: " + (have.empty() ? "none" : have) + ")",
+                       "R11.1");
+    }
     if (dot == 0) break;
   }
   if (model.skeletonFile.empty())

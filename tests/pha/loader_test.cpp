@@ -87,9 +87,38 @@ TEST(Loader, ClipFileKindsInOrderR4_4) {
       contains(e, "M.pha:3:1: note: clip file 'c.A' is read from 'c/A.skeleton.xml' (also present: 'c/A.x3d') [R4.4]"))
       << e;
   EXPECT_EQ(p.clipFiles[0].source, "c/A.skeleton.xml");
-  // a binary .skeleton is named, not silently skipped
-  EXPECT_TRUE(contains(e, "M.pha:4:1: error: clip file '" + r.path() + "/c/B.skeleton' is a binary OGRE .skeleton"))
-      << e;
+  // a binary .skeleton that OgreXMLConverter cannot read is named, not silently skipped
+  EXPECT_TRUE(contains(e, "M.pha:4:1: error: clip file '" + r.path() + "/c/B.skeleton' cannot be used")) << e;
+  EXPECT_TRUE(contains(e, "[ogre.convert]")) << e;
+}
+
+TEST(Loader, BinaryClipFilesAreReadThroughOgreXmlConverterR4_4) {
+  Root r;
+  const std::string xml = r.writeClips("c/A.skeleton.xml", {swingClip("a", 1.0f, "l_hip", 10)});
+  const auto conv =
+      hanim::test::run({"OgreXMLConverter", "-q", "-log", r.path() + "/ogre.log", xml, r.path() + "/c/B.skeleton"});
+  ASSERT_EQ(conv.exitCode, 0) << conv.err;
+  r.write("M.pha", module("<load src=\"c.B\"/>\n<procedure name=\"main\"><call name=\"a\" "
+                          "duration=\"1\"/></procedure>"));
+  Diagnostics d;
+  const Program p = load(r.path() + "/M.pha", d);
+  ASSERT_FALSE(d.hasErrors()) << d.format();
+  ASSERT_EQ(p.clipFiles.size(), 1u);
+  ASSERT_TRUE(p.clipFiles[0].data);
+  const SkeletonFile direct = readSkeletonXmlFile(xml);
+  const Clip& a = direct.clips.at(0);
+  const Clip& b = p.clipFiles[0].data->clips.at(0);
+  EXPECT_EQ(b.name, "a");
+  EXPECT_FLOAT_EQ(b.length, a.length);
+  ASSERT_EQ(b.tracks.size(), a.tracks.size());
+  for (size_t t = 0; t < a.tracks.size(); ++t) {
+    ASSERT_EQ(b.tracks[t].keys.size(), a.tracks[t].keys.size());
+    for (size_t k = 0; k < a.tracks[t].keys.size(); ++k) {
+      const glm::quat qa = a.tracks[t].keys[k].pose.rotation, qb = b.tracks[t].keys[k].pose.rotation;
+      EXPECT_NEAR(std::abs(glm::dot(qa, qb)), 1.0f, 1e-6f);  // the same rotation (either sign)
+      EXPECT_NEAR(b.tracks[t].keys[k].time, a.tracks[t].keys[k].time, 1e-6f);
+    }
+  }
 }
 
 TEST(Loader, X3dClipFilesGoThroughThePluggableConverterR4_4) {

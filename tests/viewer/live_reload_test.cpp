@@ -67,7 +67,6 @@ TEST(LiveReload, ClipFileEditChangesTheTimelineAndABrokenEditKeepsTheOldClip) {
   EXPECT_EQ(v->errorText(), "");
 }
 
-#ifdef HANIM_VIEWER_HAS_PHA
 TEST(LiveReload, PhaProgramDurationEditRelinksAndASyntaxErrorKeepsTheOldProgram) {
   requireDisplay();
   TempDir dir;
@@ -115,7 +114,6 @@ TEST(LiveReload, PhaProgramDurationEditRelinksAndASyntaxErrorKeepsTheOldProgram)
   EXPECT_EQ(info.procedure, "main");
   EXPECT_NE(info.clip.find("walk"), std::string::npos);
 }
-#endif
 
 }  // namespace
 }  // namespace hanim::viewer::test

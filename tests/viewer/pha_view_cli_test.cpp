@@ -190,6 +190,25 @@ TEST(PhaViewCli, OneLowLevelClip) {
   EXPECT_FALSE(fileExists(dir.file("c.png")));
 }
 
+TEST(PhaViewCli, TheSourceTreeSampleFindsItsModelAndClipsInTheirX3dForm) {
+  if (!fileExists(kWalks)) GTEST_SKIP() << "samples missing";
+  requireDisplay();
+  TempDir dir;
+  // no --model: the nearest pha.config.xml names Mira.mesh; in the source tree its resource folder
+  // holds Mira.x3d, converted on the fly (as the clip files are)
+  const auto r =
+      run({kPhaView, kWalks, "--offscreen", "--time", "2", "--screenshot", dir.file("w.png"), "--size", "160x120"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_GT(distinctColours(dir.file("w.png")), 50u);
+  // --clip module.clip converts ROOT/feet_movements1/Steps.x3d like `pha` does
+  const std::string root = std::string(HANIM_SOURCE_DIR) + "/samples/programs";
+  const auto c = run({kPhaView, "--root", root, "--clip", "feet_movements1.Steps.left_step", "--model",
+                      std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Tomas.x3d", "--offscreen", "--screenshot",
+                      dir.file("c.png"), "--size", "160x120"});
+  EXPECT_EQ(c.exitCode, 0) << c.err;
+  EXPECT_TRUE(fileExists(dir.file("c.png")));
+}
+
 // Mask of the figure: pixels that change when it is hidden.
 std::vector<uint8_t> maskOf(Viewer& v, size_t i) {
   const Image a = v.capture();
@@ -203,7 +222,6 @@ std::vector<uint8_t> maskOf(Viewer& v, size_t i) {
   return m;
 }
 
-#ifdef HANIM_VIEWER_HAS_PHA
 TEST(PhaViewCorpus, ConvertedJinPlaysTheSampleWalk) {
   const std::string jin = hanim::test::corpusFile("x3d/JinLOA4.x3d");
   const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
@@ -234,7 +252,6 @@ TEST(PhaViewCorpus, ConvertedJinPlaysTheSampleWalk) {
   EXPECT_GT(want.y1 - want.y0, 2 * (want.x1 - want.x0) / 3);
   EXPECT_LT(want.y1 - want.y0, 240);
 }
-#endif
 
 }  // namespace
 }  // namespace hanim::viewer::test

@@ -65,9 +65,6 @@ inline WalkingMira convertMira(const std::string& dir) {
   const std::string mira = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Mira.x3d";
   const std::string walks = std::string(HANIM_SOURCE_DIR) + "/samples/programs/Walks.pha";
   const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
-#ifndef HANIM_VIEWER_HAS_PHA
-  m.skip = "viewer built without the pha library";
-#else
   using hanim::test::fileExists;
   if (!fileExists(mira) || !fileExists(walks) || !fileExists(x3d2ogre)) {
     m.skip = "samples or x3d2ogre missing";
@@ -77,7 +74,6 @@ inline WalkingMira convertMira(const std::string& dir) {
     m.mesh = dir + "/Mira.mesh.xml";
     m.program = walks;
   }
-#endif
   return m;
 }
 
