@@ -33,7 +33,7 @@ endfunction()
 file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 hanim_test(core_tests ${CORE_TESTS})
 
-foreach(dir converters pha viewer samples fuzz golden)
+foreach(dir converters pha viewer samples fuzz golden docs)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
