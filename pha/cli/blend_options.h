@@ -15,42 +15,33 @@
 
 namespace hanim::pha::cli {
 
-/// The value of option args[i], args[i + 1]; advances i past both. Throws UsageError ("option X
-/// needs a value") when there is none.
-std::string optionValue(const std::vector<std::string>& args, size_t& i);
-
-/// Blending options: --weight linear|cosine|circular|cubic, --slerp, --spline, --pair-only,
-/// --speed-floor DEG_PER_S, --root-motion accumulate|absolute, --no-transitions.
-/// If args[i] is one of them, consumes it (and its value) and returns true. Throws UsageError on
-/// a missing or bad value.
-bool parseBlendOption(const std::vector<std::string>& args, size_t& i, BlendSettings& settings);
-/// Their help lines.
-std::string blendOptionsHelp();
-
 /// The options every subcommand that blends a program on a model takes.
 struct BlendCommandOptions {
-  ProgramOptions program;  ///< FILE and the program options (pha/cli/program.h)
-  BlendSettings settings;  ///< the blending options; --mode is added by loadBlendInputs
-  std::string model;       ///< --model FILE (required, see requireModel)
-  bool force = false;      ///< --force: an existing output is replaced
+  ProgramOptions program;           ///< FILE and the program options (pha/cli/program.h)
+  BlendSettings settings;           ///< the blending options; --mode is added by loadBlendInputs
+  std::vector<std::string> models;  ///< --model FILE (exactly one, see requireModel)
+  bool force = false;               ///< --force: an existing output is replaced
 };
-/// If args[i] is --model, --force, a blending option or a program option, consumes it (and its
-/// value) and returns true. Throws UsageError on a missing or bad value.
-bool parseBlendCommandOption(const std::vector<std::string>& args, size_t& i, BlendCommandOptions& options);
-/// Throws UsageError when no --model was given.
-void requireModel(const BlendCommandOptions& options);
+/// Registers --model, the blending options (pha/play_options.h), the program options, --diagnostics
+/// (--format as its alias when `formatAlias`) and --force into `table`.
+void addBlendCommandOptions(OptionTable& table, BlendCommandOptions& options, bool formatAlias);
+/// The one --model given; throws UsageError when there is none or more than one.
+const std::string& requireModel(const BlendCommandOptions& options);
 
 /// The model a program is blended on, as given by --model.
 struct Model {
   Skeleton skeleton;         ///< the bind pose, checked by Skeleton::validate()
   std::optional<Mesh> mesh;  ///< set when --model named a .mesh.xml (glTF bakes get the skinned mesh)
   std::string skeletonPath;  ///< the skeleton file read
+  std::string meshPath;      ///< the mesh file read ("" for a skeleton alone)
+  std::string sourceDir;     ///< the given file's folder (its .material files and textures)
 };
-/// Reads --model: an OGRE .skeleton.xml, or a .mesh.xml whose <skeletonlink> (NAME.skeleton, read
-/// as NAME.skeleton.xml beside the mesh, or NAME.skeleton.xml itself) gives the skeleton. Throws
-/// InputError (bad content or an invalid skeleton; exit 1) or std::runtime_error (a file that
-/// cannot be read; exit 2).
-Model loadModel(const std::string& path);
+/// Reads --model in any form of core/model_input.h (OGRE XML or binary, an X3D humanoid converted
+/// in this process): a skeleton, or a mesh whose <skeletonlink> (NAME.skeleton, read as
+/// NAME.skeleton.xml beside the mesh, or NAME.skeleton.xml itself) gives the skeleton. Throws
+/// InputError (bad content or an invalid skeleton; exit 1; [io]: exit 2) or std::runtime_error (a
+/// file that cannot be read; exit 2). The converter's notes go to `report`.
+Model loadModel(const std::string& path, Diagnostics& report);
 /// loadModel() for a subcommand: on failure prints the diagnostic to `err` and returns the exit
 /// status (1 bad content, 2 unreadable file); 0 on success, with `model` filled.
 int loadModelForCli(const std::string& path, Model& model, std::ostream& err);
