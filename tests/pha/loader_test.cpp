@@ -221,7 +221,7 @@ TEST(Loader, X3dClipFilesInEveryEncodingGoThroughTheConverterR4_4) {
 TEST(Loader, GzippedClassicVrmlClipFileGivesTheClipsOfItsXmlR4_4) {
   const std::string joe = hanim::test::corpusFile("x3d/JoeKick.x3d");
   if (joe.empty()) GTEST_SKIP() << "shared corpus not present";
-  const X3dClipLoader convert = cli::x3dClipLoader();
+  const X3dClipLoader convert = pha::cli::x3dClipLoader();
   if (!convert) GTEST_SKIP() << "built without the converters library";
   if (hanim::test::run({"sh", "-c", "command -v tovrmlx3d"}).exitCode != 0) GTEST_SKIP() << "tovrmlx3d not installed";
   Root r;
