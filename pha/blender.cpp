@@ -1,6 +1,7 @@
 #include "pha/blender.h"
 
 #include "pha/parallel.h"
+#include "pha/soa_blend.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +33,15 @@ struct Blender::Segment {
   double seconds = 0.0;  // how long the clip plays (its end pose holds after that)
   double rate = 1.0;     // clip seconds per program second (R6.3)
   RootFrame root;
-  SampleCursor cursor;
+  SampleCursor cursor;  // referencePose() only (sized on first use)
+};
+
+// A transition segment in SoA form: the groups holding paired bones, with `from` and `to` in the
+// paired lanes (`lanes`, bit per lane).
+struct Blender::SoaTransition {
+  std::vector<uint32_t> groups;
+  std::vector<int> lanes;
+  SoaPose from, to;
 };
 
 struct Blender::Boundary {
@@ -40,6 +49,7 @@ struct Blender::Boundary {
   BlendMode mode = BlendMode::AcrossJoint;
   WeightFunction weight = WeightFunction::Cosine;
   TransitionSegment segment;
+  SoaTransition soa;
 };
 
 struct Blender::Chain {
@@ -51,6 +61,16 @@ struct Blender::Chain {
   std::vector<Segment> segs;
   std::vector<Boundary> bounds;  // bounds[i] joins segs[i] and segs[i+1]
   size_t cursor = 0;
+  std::vector<int> laneMask;  // `mask` per SoA group (bit per lane)
+  // The player's sampling cursors: the segments sampled last (one, or two inside a window whose
+  // base switches from the first segment to the second), least recently used rebound.
+  struct CursorSlot {
+    size_t segment = size_t(-1);
+    uint64_t used = 0;
+    SoaCursor cursor;
+  };
+  CursorSlot cursors[2];
+  uint64_t clock = 0;
 };
 
 Blender::~Blender() = default;
@@ -75,7 +95,7 @@ Blender::Blender(const Timeline& timeline, const Skeleton& skeleton, BlendSettin
   for (const ClipRef& ref : timeline_.clips) {
     if (!ref.clip) throw std::invalid_argument("timeline is not linked: clip '" + ref.name + "' has no data");
     BoundClip::BindReport report;
-    clips_.emplace_back(*ref.clip, skeleton_, &report);
+    clips_.emplace_back(*ref.clip, skeleton_, layout_, &report, settings_.rotationKeys);
     if (!report.unknownBones.empty()) {
       std::string names;
       for (const std::string& n : report.unknownBones) names += (names.empty() ? "" : ", ") + n;
@@ -99,9 +119,45 @@ Blender::Blender(const Timeline& timeline, const Skeleton& skeleton, BlendSettin
   scratchBranch_ = bind_;
   scratchTransition_ = bind_;
   scratchModelLocal_ = bind_;
+  layout_.toSoa(bind_.data(), bindSoa_);
+  local_ = model_ = branch_ = bindSoa_;
+  rootSlot_ = rootBone_ >= 0 ? layout_.slotOf(rootBone_) : -1;
   buildChains();
   layRootMotion();
   buildBoundaries();
+  size_t tracks = 0, groups = 0;
+  for (const BoundClip& c : clips_) {
+    tracks = std::max(tracks, c.trackCount());
+    groups = std::max(groups, c.animatedGroups());
+  }
+  for (Chain& c : chains_) {
+    c.laneMask.assign(layout_.groupCount(), 0);
+    for (size_t b = 0; b < c.mask.size(); ++b)
+      if (c.mask[b]) c.laneMask[size_t(layout_.slotOf(int(b))) / 4] |= 1 << (layout_.slotOf(int(b)) % 4);
+    for (Chain::CursorSlot& k : c.cursors) k.cursor.reserve(groups, tracks);
+  }
+}
+
+Blender::SoaTransition Blender::soaTransition(const TransitionSegment& seg) const {
+  std::vector<int> at(layout_.groupCount(), -1);  // group -> index in the result
+  for (int bone : seg.bones) at[size_t(layout_.slotOf(bone)) / 4] = 0;
+  SoaTransition x;
+  for (size_t g = 0; g < at.size(); ++g)
+    if (at[g] >= 0) {
+      at[g] = int(x.groups.size());
+      x.groups.push_back(uint32_t(g));
+    }
+  x.lanes.assign(x.groups.size(), 0);
+  x.from.assign(x.groups.size(), SoaTransform::identity());
+  x.to = x.from;
+  for (size_t i = 0; i < seg.bones.size(); ++i) {
+    const int slot = layout_.slotOf(seg.bones[i]);
+    const size_t k = size_t(at[size_t(slot) / 4]);
+    x.lanes[k] |= 1 << (slot % 4);
+    x.from[k].set(slot % 4, seg.from[i]);
+    x.to[k].set(slot % 4, seg.to[i]);
+  }
+  return x;
 }
 
 // Lane 0 holds the main sequence; a parallel appears in its parent lane as one "hold" segment
@@ -243,6 +299,7 @@ void Blender::buildBoundaries() {
         B[size_t(rootBone_)] = b.root.apply(B[size_t(rootBone_)]);
       }
       bd.segment = TransitionSegment::between(A, B, pairedBones(*a.clip, *b.clip, settings_.transition.pairOnly));
+      bd.soa = soaTransition(bd.segment);
       TransitionInfo info;
       info.from = a.instance;
       info.to = b.instance;
@@ -331,16 +388,8 @@ const TransitionInfo* Blender::transitionOf(uint32_t instance) const {
   return &infos_[size_t(infoOfInstance_[instance])];
 }
 
-void Blender::sampleSegment(Segment& s, double t, Transform* out) {
-  double ct = (t - s.start) * s.rate;
-  ct = std::clamp(ct, 0.0, double(s.clip->length()));
-  s.clip->sample(float(ct), settings_.interpolation, s.cursor, out);
-  if (rootBone_ >= 0) out[rootBone_] = s.root.apply(out[rootBone_]);
-}
-
-void Blender::evalChain(Chain& c, double t, Transform* out) {
-  const size_t n = c.segs.size();
-  if (n == 0) return;
+Blender::Step Blender::locate(Chain& c, double t) {
+  const size_t n = c.segs.size();  // > 0
   // The segment whose span [start(i), start(i+1)) holds t: the cached one, its neighbours, else search.
   size_t i = std::min(c.cursor, n - 1);
   auto holds = [&](size_t k) { return (k == 0 || c.segs[k].start <= t) && (k + 1 == n || t < c.segs[k + 1].start); };
@@ -354,45 +403,137 @@ void Blender::evalChain(Chain& c, double t, Transform* out) {
     }
     c.cursor = i;
   }
-  const Boundary* w = nullptr;
+  Step step;
+  step.segment = i;
   size_t k = 0;
   if (i > 0 && c.bounds[i - 1].seconds > 0.0 && t < c.bounds[i - 1].end && t >= c.bounds[i - 1].begin) {
-    w = &c.bounds[i - 1];
+    step.window = &c.bounds[i - 1];
     k = i - 1;
   } else if (i < c.bounds.size() && c.bounds[i].seconds > 0.0 && t >= c.bounds[i].begin && t < c.bounds[i].end) {
-    w = &c.bounds[i];
+    step.window = &c.bounds[i];
     k = i;
   }
-  if (!w) {
-    sampleSegment(c.segs[i], t, out);
-    return;
-  }
-  const BlendWeights bw = blendWeights(w->mode, w->weight, float((t - w->begin) / w->seconds));
-  const size_t base = bw.base == BlendBase::First    ? k
-                      : bw.base == BlendBase::Second ? k + 1
-                                                     : (bw.param < 0.5f ? k : k + 1);
-  sampleSegment(c.segs[base], t, out);
-  Transform* tr = scratchTransition_.data();
-  w->segment.sample(bw.param, settings_.interpolation.rotation, tr);
-  for (int b : w->segment.bones) blendInto(out[b], tr[b], bw.transition, settings_.interpolation.rotation);
+  if (!step.window) return step;
+  const Boundary& w = *step.window;
+  step.weights = blendWeights(w.mode, w.weight, float((t - w.begin) / w.seconds));
+  const BlendWeights& bw = step.weights;
+  step.segment = bw.base == BlendBase::First ? k : bw.base == BlendBase::Second ? k + 1 : (bw.param < 0.5f ? k : k + 1);
+  return step;
 }
 
-void Blender::pose(double t, Transform* out) {
+SoaCursor& Blender::cursorFor(Chain& c, size_t segment) {
+  ++c.clock;
+  for (Chain::CursorSlot& k : c.cursors)
+    if (k.segment == segment) {
+      k.used = c.clock;
+      return k.cursor;
+    }
+  Chain::CursorSlot& k = c.cursors[0].used <= c.cursors[1].used ? c.cursors[0] : c.cursors[1];
+  k.segment = segment;
+  k.used = c.clock;
+  k.cursor.bind(c.segs[segment].clip);
+  return k.cursor;
+}
+
+void Blender::sampleSegment(Chain& c, size_t i, double t, SoaPose& out) {
+  Segment& s = c.segs[i];
+  double ct = (t - s.start) * s.rate;
+  ct = std::clamp(ct, 0.0, double(s.clip->length()));
+  if (s.clip->trackCount() == 0)
+    std::copy(bindSoa_.begin(), bindSoa_.end(), out.begin());
+  else
+    s.clip->sample(float(ct), settings_.interpolation, cursorFor(c, i), out);
+  if (rootSlot_ >= 0) {
+    SoaTransform& g = out[size_t(rootSlot_) / 4];
+    g.set(rootSlot_ % 4, s.root.apply(g.get(rootSlot_ % 4)));
+  }
+}
+
+void Blender::evalChain(Chain& c, double t, SoaPose& out) {
+  if (c.segs.empty()) {
+    std::copy(bindSoa_.begin(), bindSoa_.end(), out.begin());
+    return;
+  }
+  const Step step = locate(c, t);
+  sampleSegment(c, step.segment, t, out);
+  if (!step.window) return;
+  const SoaTransition& x = step.window->soa;
+  blendTransition(out, x.groups.data(), x.lanes.data(), x.from.data(), x.to.data(), x.groups.size(), step.weights.param,
+                  step.weights.transition, settings_.interpolation.rotation, blendScratch_);
+}
+
+void Blender::pose(double t, SoaPose& out) {
   t = std::clamp(t, 0.0, duration_);
-  std::copy(bind_.begin(), bind_.end(), out);
-  if (chains_.empty()) return;
+  out.resize(bindSoa_.size());
+  if (chains_.empty()) {
+    std::copy(bindSoa_.begin(), bindSoa_.end(), out.begin());
+    return;
+  }
   evalChain(chains_[0], t, out);
   for (size_t l = 1; l < chains_.size(); ++l) {
     Chain& c = chains_[l];
     if (t < c.activeBegin || t > c.activeEnd || c.segs.empty()) continue;
+    evalChain(c, t, branch_);
+    const float w = float(std::clamp(c.weight, 0.0, 1.0));  // §9 overlap rule, as applyBranch()
+    for (size_t g = 0; g < out.size(); ++g) {
+      if (c.weight < 0.0)
+        copyLanes(out[g], branch_[g], c.laneMask[g]);
+      else
+        blendGroup(out[g], branch_[g], w, c.laneMask[g], settings_.interpolation.rotation);
+    }
+  }
+}
+
+void Blender::pose(double t, Transform* out) {
+  pose(t, local_);
+  layout_.fromSoa(local_, out);
+}
+
+void Blender::modelPose(double t, SoaPose& out) {
+  pose(t, local_);
+  out.resize(local_.size());
+  layout_.localToModel(local_, out);
+}
+
+void Blender::modelPose(double t, Transform* out) {
+  modelPose(t, model_);
+  layout_.fromSoa(model_, out);
+}
+
+void Blender::referenceSampleSegment(Segment& s, double t, Transform* out) {
+  double ct = (t - s.start) * s.rate;
+  ct = std::clamp(ct, 0.0, double(s.clip->length()));
+  s.clip->referenceSample(float(ct), settings_.interpolation, s.cursor, out);
+  if (rootBone_ >= 0) out[rootBone_] = s.root.apply(out[rootBone_]);
+}
+
+void Blender::referenceEvalChain(Chain& c, double t, Transform* out) {
+  if (c.segs.empty()) return;
+  const Step step = locate(c, t);
+  referenceSampleSegment(c.segs[step.segment], t, out);
+  if (!step.window) return;
+  Transform* tr = scratchTransition_.data();
+  step.window->segment.sample(step.weights.param, settings_.interpolation.rotation, tr);
+  for (int b : step.window->segment.bones)
+    blendInto(out[b], tr[b], step.weights.transition, settings_.interpolation.rotation);
+}
+
+void Blender::referencePose(double t, Transform* out) {
+  t = std::clamp(t, 0.0, duration_);
+  std::copy(bind_.begin(), bind_.end(), out);
+  if (chains_.empty()) return;
+  referenceEvalChain(chains_[0], t, out);
+  for (size_t l = 1; l < chains_.size(); ++l) {
+    Chain& c = chains_[l];
+    if (t < c.activeBegin || t > c.activeEnd || c.segs.empty()) continue;
     std::copy(bind_.begin(), bind_.end(), scratchBranch_.begin());
-    evalChain(c, t, scratchBranch_.data());
+    referenceEvalChain(c, t, scratchBranch_.data());
     applyBranch(out, scratchBranch_.data(), c.mask, c.weight, settings_.interpolation.rotation);
   }
 }
 
-void Blender::modelPose(double t, Transform* out) {
-  pose(t, scratchModelLocal_.data());
+void Blender::referenceModelPose(double t, Transform* out) {
+  referencePose(t, scratchModelLocal_.data());
   layout_.localToModel(scratchModelLocal_.data(), out);
 }
 
@@ -400,8 +541,9 @@ void Blender::clipPose(uint32_t clipRef, double clipTime, Transform* out) {
   std::copy(bind_.begin(), bind_.end(), out);
   if (clipRef >= clips_.size()) return;
   const BoundClip& c = clips_[clipRef];
-  SampleCursor cursor = c.makeCursor();  // single-clip preview: not the hot path
-  c.sample(float(std::clamp(clipTime, 0.0, double(c.length()))), settings_.interpolation, cursor, out);
+  SoaCursor cursor;  // single-clip preview: not the hot path
+  c.sample(float(std::clamp(clipTime, 0.0, double(c.length()))), settings_.interpolation, cursor, branch_);
+  layout_.fromSoa(branch_, out);
 }
 
 void Blender::annotate(Timeline& tl) const {

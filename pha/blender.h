@@ -2,14 +2,20 @@
 //
 // Build a Blender once per (timeline, skeleton, settings); then pose(t) gives the local pose and
 // modelPose(t) the model-space pose at any program time, forwards, backwards or at random, with
-// no allocation. It binds every clip to the skeleton by bone name (R11.1), fixes quaternion signs
-// (R7.8), lays out root motion (§8), builds every transition segment (R7.2), computes automatic
-// lengths (R7.3), clamps (R7.5) and, in mode 3, moves the segments to make room (R7.4).
+// no allocation (after the first call with an SoaPose of the right size). It binds every clip to the skeleton by bone
+// name (R11.1), fixes quaternion signs (R7.8), lays out root motion (§8), builds every transition segment (R7.2),
+// computes automatic lengths (R7.3), clamps (R7.5) and, in mode 3, moves the segments to make room (R7.4).
 //
 // Viewer controls: "play without transitions" = a second Blender with settings.transitions =
 // false; "play a fragment [t0, t1]" = evaluate times in [t0, t1] (pose() clamps to the program);
 // "play one low-level clip" = clipPose(). A Blender is not thread-safe (it keeps playback cursors);
 // use one per thread.
+//
+// A frame works on SoA poses (pha/soa_pose.h), four joints at a time: the clip sampled through a
+// per-player cursor (pha/sampler.h), the transition segment and branches blended
+// (pha/soa_blend.h), local-to-model (SkeletonLayout); referencePose()/referenceModelPose() keep
+// the same frame in plain scalar code, one bone at a time, as the benchmark's in-run baseline and
+// the tests' second path (docs/blending.md "Speed").
 #pragma once
 
 #include "core/diagnostics.h"
@@ -18,6 +24,7 @@
 #include "pha/pose.h"
 #include "pha/root_motion.h"
 #include "pha/sampler.h"
+#include "pha/soa_blend.h"
 #include "pha/timeline.h"
 #include "pha/transition.h"
 #include "pha/weight_function.h"
@@ -46,6 +53,9 @@ struct BlendSettings {
   /// false: clips are played back to back with no transition (R11.2 "play without transitions");
   /// root motion still accumulates.
   bool transitions = true;
+  /// How the clips' rotation keys are stored (pha/sampler.h). Exact by default; Quantized halves
+  /// the key memory within the bound documented there. Bakes use Exact.
+  RotationKeys rotationKeys = RotationKeys::Exact;
 };
 
 /// One generated transition (one per boundary between consecutive clips of a lane, and one per
@@ -96,6 +106,17 @@ class Blender {
   }
   /// The model-space pose at t (forward kinematics of pose(t)).
   void modelPose(double t, Transform* out);
+  /// pose() and modelPose() in SoA form (layout().groupCount() groups; `out` is resized), the
+  /// form the others convert from.
+  void pose(double t, SoaPose& out);
+  void modelPose(double t, SoaPose& out);
+
+  /// The scalar reference of pose()/modelPose(): the same frame one bone at a time on
+  /// Transforms (BoundClip::referenceSample, TransitionSegment::sample, blendInto, applyBranch,
+  /// SkeletonLayout's scalar localToModel). Equal to pose()/modelPose() up to rounding (tested);
+  /// the benchmark measures it as the in-run baseline. Not for playback.
+  void referencePose(double t, Transform* out);
+  void referenceModelPose(double t, Transform* out);
 
   /// The local pose of one low-level clip (Timeline::clips index) at its own clip time, without
   /// root motion or blending (R11.2 "play one low-level clip").
@@ -125,11 +146,23 @@ class Blender {
   struct Segment;
   struct Boundary;
   struct Chain;
+  struct SoaTransition;
+  /// Where a chain is at a time: the segment to sample and, inside a window, the transition.
+  struct Step {
+    size_t segment = 0;
+    const Boundary* window = nullptr;
+    BlendWeights weights;
+  };
   void buildChains();
   void layRootMotion();
   void buildBoundaries();
-  void evalChain(Chain& c, double t, Transform* out);
-  void sampleSegment(Segment& s, double t, Transform* out);
+  SoaTransition soaTransition(const TransitionSegment& segment) const;
+  Step locate(Chain& c, double t);
+  SoaCursor& cursorFor(Chain& c, size_t segment);
+  void evalChain(Chain& c, double t, SoaPose& out);
+  void sampleSegment(Chain& c, size_t segment, double t, SoaPose& out);
+  void referenceEvalChain(Chain& c, double t, Transform* out);
+  void referenceSampleSegment(Segment& s, double t, Transform* out);
 
   Timeline timeline_;  // a copy (cheap: clip files are shared), so the caller need not keep it
   Skeleton skeleton_;
@@ -138,7 +171,10 @@ class Blender {
   BlendMode mode_ = BlendMode::AcrossJoint;
   double duration_ = 0.0;
   int rootBone_ = -1;
+  int rootSlot_ = -1;
   Pose bind_;
+  SoaPose bindSoa_, local_, model_, branch_;
+  BlendScratch blendScratch_;
   std::vector<BoundClip> clips_;  // by Timeline::clips index
   std::vector<double> starts_, lengths_;
   std::vector<RootFrame> frames_;  // by instance

@@ -4,6 +4,7 @@
 #include "core/quaternion.h"
 #include "core/skeleton.h"
 #include "core/transform.h"
+#include "pha/soa_pose.h"
 
 #include <cstdint>
 #include <vector>
@@ -38,8 +39,18 @@ inline void blendInto(Transform& a, const Transform& b, float w, RotationInterpo
 /// The same for whole poses of equal size; `mask` (when not null) selects the bones to blend.
 void blendPose(Pose& a, const Pose& b, float w, RotationInterpolation r, const std::vector<uint8_t>* mask = nullptr);
 
-/// A skeleton prepared for fast forward kinematics: bones in parent-before-child order.
+/// A skeleton prepared for fast forward kinematics: bones in parent-before-child order, and
+/// placed in the slots of SoA poses (pha/soa_pose.h) so that four bones at a time can be composed.
 /// Build once per skeleton; localToModel() then allocates nothing.
+///
+/// Slots: bone b lives in slot slotOf(b), lane slotOf(b) % 4 of group slotOf(b) / 4. Every bone's
+/// parent lies in an earlier group, so a group's four bones are composed together once the
+/// groups before it are done. The groups are filled by a list schedule: each takes up to four
+/// bones whose parents are placed, those with the longest chain of descendants first; where the
+/// hierarchy leaves fewer than four ready (a chain such as the spine) the rest of the group is
+/// padding (identity). groupCount() is at least max(size() / 4, the number of bones on the
+/// longest root-to-leaf chain): 22 groups for the 71 joints of H-Anim LOA 2 (16 on its longest
+/// chain), 39 for the 146 of LOA 4 (28).
 class SkeletonLayout {
  public:
   SkeletonLayout() = default;
@@ -48,15 +59,38 @@ class SkeletonLayout {
 
   size_t size() const { return order_.size(); }
   /// Writes model-space transforms of `local` (size() entries) into `model` (size() entries,
-  /// may not alias `local`), composed as OGRE does (core/transform.h compose()).
+  /// may not alias `local`), composed as OGRE does (core/transform.h compose()), one bone at a
+  /// time. The scalar reference of the SoA localToModel() below; the analyser uses it too.
   void localToModel(const Transform* local, Transform* model) const;
 
   /// The bone and all bones below it (R9 joint masks), as a 0/1 flag per bone.
   std::vector<uint8_t> subtree(int bone) const;
 
+  /// SoA groups of a pose of this skeleton.
+  size_t groupCount() const { return groupParents_.size(); }
+  /// The slot of a bone (0 <= bone < size()).
+  int slotOf(int bone) const { return slotOfBone_[size_t(bone)]; }
+  /// The bone in a slot (0 <= slot < 4 * groupCount()), or -1 for padding.
+  int boneAt(size_t slot) const { return boneOfSlot_[slot]; }
+  /// The SoA form of `pose` (size() transforms by bone) in groupCount() groups; padding slots
+  /// hold the identity. `out` is resized.
+  void toSoa(const Transform* pose, SoaPose& out) const;
+  /// The transforms by bone of an SoA pose (size() entries written).
+  void fromSoa(const SoaPose& pose, Transform* out) const;
+  /// Model-space transforms of `local` into `model` (both groupCount() groups, not aliased),
+  /// composed as compose() does, four bones at a time with the operations in compose()'s order
+  /// (so the results equal the scalar localToModel()'s).
+  void localToModel(const SoaPose& local, SoaPose& model) const;
+
  private:
   std::vector<int> order_;   // parent before child
   std::vector<int> parent_;  // by bone index
+  std::vector<int> slotOfBone_, boneOfSlot_;
+  struct GroupParents {
+    uint32_t offset[4];  // float offset of each lane's parent in the model pose (0 for roots)
+    int roots;           // lanes that are roots or padding (bit per lane): model = local
+  };
+  std::vector<GroupParents> groupParents_;
 };
 
 }  // namespace hanim::pha

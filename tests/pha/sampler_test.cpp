@@ -125,13 +125,23 @@ TEST(Sampler, BindsByBoneNameR11_1) {
   EXPECT_EQ(b.trackOf(s.find("l_knee")), -1);
   EXPECT_EQ(r.unknownBones, std::vector<std::string>{"x_tail"});
   EXPECT_EQ(r.emptyTracks, std::vector<std::string>{"l_knee"});
-  // sample() writes only animated bones.
+  // referenceSample() writes only animated bones.
   Pose p = s.bindLocal();
   p[size_t(s.find("l_knee"))].translation = glm::vec3(7.0f);
   SampleCursor cur = b.makeCursor();
-  b.sample(1.0f, {}, cur, p.data());
+  b.referenceSample(1.0f, {}, cur, p.data());
   EXPECT_EQ(p[size_t(s.find("l_knee"))].translation, glm::vec3(7.0f));
   EXPECT_NEAR(angleDeg(p[size_t(s.find("l_shoulder"))].rotation), 90.0, 1e-3);
+  // sample() writes the whole SoA pose: the bind pose where the clip has no track.
+  const SkeletonLayout layout(s);
+  SoaPose soa;
+  layout.toSoa(p.data(), soa);
+  SoaCursor sc;
+  b.sample(1.0f, {}, sc, soa);
+  Pose q(s.bones.size());
+  layout.fromSoa(soa, q.data());
+  EXPECT_EQ(q[size_t(s.find("l_knee"))].translation, s.bones[size_t(s.find("l_knee"))].bind.translation);
+  EXPECT_NEAR(angleDeg(q[size_t(s.find("l_shoulder"))].rotation), 90.0, 1e-3);
 }
 
 }  // namespace
