@@ -69,6 +69,15 @@ class AnimationSource {
   /// Local pose of every bone of the model's skeleton at time t (seconds, clamped to [0, length]).
   /// `local` is resized to the bone count; bones the animation does not drive keep their bind pose.
   virtual void pose(double t, std::vector<Transform>& local) = 0;
+  /// The skinning matrices of the pose at t, one per bone of the model's skeleton (model-space
+  /// pose times inverse model-space bind, skinningPalette()'s maths in viewer/cpu_skinning.h),
+  /// written straight into `palette` (the figure's uniform buffer), and the model-space pose into
+  /// `model` (resized). Returns false when the source has no such path; the figure then composes
+  /// pose() itself.
+  virtual bool skinningMatrices(double t, glm::mat4* palette, std::vector<Transform>& model) {
+    (void)t, (void)palette, (void)model;
+    return false;
+  }
   virtual HudInfo info(double t) const = 0;
   virtual TimelineView timeline() const = 0;
   /// Applies new settings; a source that cannot honour one (e.g. blend modes for a single clip)

@@ -11,8 +11,13 @@ namespace hanim::viewer {
 
 void skinningPalette(const std::vector<Transform>& bindModel, const std::vector<Transform>& poseModel,
                      std::vector<glm::mat4>& palette) {
+  palette.resize(std::min(bindModel.size(), poseModel.size()));
+  skinningPalette(bindModel, poseModel, palette.data());
+}
+
+void skinningPalette(const std::vector<Transform>& bindModel, const std::vector<Transform>& poseModel,
+                     glm::mat4* palette) {
   const size_t n = std::min(bindModel.size(), poseModel.size());
-  palette.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const glm::quat r = poseModel[i].rotation * glm::inverse(bindModel[i].rotation);
     const glm::vec3 s = poseModel[i].scale / bindModel[i].scale;

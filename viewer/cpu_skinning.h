@@ -21,6 +21,9 @@ namespace hanim::viewer {
 /// `palette` is resized to min(bindModel.size(), poseModel.size()).
 void skinningPalette(const std::vector<Transform>& bindModel, const std::vector<Transform>& poseModel,
                      std::vector<glm::mat4>& palette);
+/// The same into `palette` (min(bindModel.size(), poseModel.size()) matrices written).
+void skinningPalette(const std::vector<Transform>& bindModel, const std::vector<Transform>& poseModel,
+                     glm::mat4* palette);
 
 /// The influences of one Geometry, prepared for repeated skinning.
 class SkinningRig {

@@ -164,7 +164,8 @@ void Figure::startInBindPose() {
   bindModel_ = sk.bindModel();
   local_ = sk.bindLocal();
   poseModel_ = bindModel_;
-  skinningPalette(bindModel_, poseModel_, palette_);
+  palette_.assign(sk.bones.size() + 1, glm::mat4(1.0f));  // the uniform buffer: a matrix per bone, then the identity
+  skinningPalette(bindModel_, poseModel_, palette_.data());
 }
 
 Figure::Skinned Figure::skinnedGeometry(const Geometry& g, const std::vector<BoneAssignment>& given) {
@@ -324,6 +325,7 @@ Figure::~Figure() = default;
 
 void Figure::pose(double t) {
   const Skeleton& sk = skeleton();
+  if (source_ && source_->skinningMatrices(t, palette_.data(), poseModel_)) return;
   if (source_) {
     source_->pose(t, local_);
     if (local_.size() != sk.bones.size()) local_.resize(sk.bones.size());
@@ -331,14 +333,14 @@ void Figure::pose(double t) {
   } else {
     poseModel_ = bindModel_;
   }
-  skinningPalette(bindModel_, poseModel_, palette_);
+  skinningPalette(bindModel_, poseModel_, palette_.data());
 }
 
 void Figure::skin() {
   if (mode_ == SkinningMode::Gpu) {
     const size_t bones = skeleton().bones.size();
     for (size_t a = 0; a < actors_.size(); ++a) {
-      uploadPalette(actors_[a], palette_, bones, uniformScratch_);
+      uploadPalette(actors_[a], palette_.data(), bones);
       glm::vec3 lo, hi;
       geometries_[size_t(actorGeometry_[a])].rig.skinnedBounds(palette_, lo, hi);
       if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);

@@ -115,14 +115,13 @@ class Figure {
   ViewerModel model_;
   std::unique_ptr<AnimationSource> source_;
   std::vector<Transform> bindModel_, local_, poseModel_;
-  std::vector<glm::mat4> palette_;
+  std::vector<glm::mat4> palette_;   // the uniform buffer: one skinning matrix per bone, then the identity
   std::vector<Skinned> geometries_;  // [0] = shared geometry when used
   std::vector<vtkSmartPointer<vtkActor>> actors_;
   std::vector<vtkSmartPointer<vtkPolyData>> polyData_;  // per actor
   std::vector<int> actorGeometry_;                      // per actor: index into geometries_
   SkinningMode mode_ = SkinningMode::Cpu;
   size_t overFour_ = 0;
-  std::vector<float> uniformScratch_;
   glm::vec3 bindMin_{0.0f}, bindMax_{0.0f};
   glm::mat4 placement_{1.0f};
   bool overrideWarned_ = false;

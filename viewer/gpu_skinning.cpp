@@ -116,22 +116,16 @@ std::string configureGpuSkinning(const SkinningRig& rig, size_t bones, bool norm
   if (normals) sp->AddVertexShaderReplacement("normalMatrix * normalMC", false, "normalMatrix * hanimNormalMC", true);
   // the uniform exists from the start (adding it later would change the uniform list and so
   // rebuild the shader once more)
-  std::vector<float> scratch;
-  uploadPalette(actor, {}, bones, scratch);
+  const std::vector<glm::mat4> identities(bones + 1, glm::mat4(1.0f));
+  uploadPalette(actor, identities.data(), bones);
   return {};
 }
 
-void uploadPalette(vtkActor* actor, const std::vector<glm::mat4>& palette, size_t bones, std::vector<float>& scratch) {
-  scratch.resize((bones + 1) * 16);
-  const glm::mat4 identity(1.0f);
-  for (size_t b = 0; b <= bones; ++b) {
-    const glm::mat4& m = b < bones && b < palette.size() ? palette[b] : identity;
-    // column-major, as glUniformMatrix4fv(..., GL_FALSE, ...) and GLSL expect (m[col][row])
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) scratch[b * 16 + size_t(c) * 4 + size_t(r)] = m[c][r];
-  }
+void uploadPalette(vtkActor* actor, const glm::mat4* palette, size_t bones) {
+  static_assert(sizeof(glm::mat4) == 16 * sizeof(float), "glm::mat4 is 16 contiguous floats, m[col][row]");
+  // VTK copies the values (it does not write through the pointer)
   actor->GetShaderProperty()->GetVertexCustomUniforms()->SetUniformMatrix4x4v("hanimBones", int(bones + 1),
-                                                                              scratch.data());
+                                                                              const_cast<float*>(&palette[0][0][0]));
 }
 
 }  // namespace hanim::viewer

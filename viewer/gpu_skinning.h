@@ -4,7 +4,9 @@
 // coordinates, plus two 4-component point arrays, the bone indices and weights of each vertex
 // (SkinningRig::packInfluences, the order CPU skinning sums them in). Per frame only the uniform
 // array `hanimBones` changes: one mat4 per bone, the same skinning matrices the CPU path uses
-// (skinningPalette: model-space pose x inverse bind), plus a last identity entry for unused slots.
+// (skinningPalette: model-space pose x inverse bind), plus a last identity entry for unused slots;
+// the figure keeps them in one buffer of that layout, which a PHA program's player writes
+// straight into (AnimationSource::skinningMatrices).
 // The vertex shader computes
 //   M = w.x B[i.x] + w.y B[i.y] + w.z B[i.z] + w.w B[i.w],  v' = M v,  n' = normalise(mat3(M) n)
 // and feeds v' and n' to VTK's own position and normal code, so lighting, texturing, the actor's
@@ -83,8 +85,9 @@ int gpuBoneLimit(int maxComponents);
 std::string configureGpuSkinning(const SkinningRig& rig, size_t bones, bool normals, vtkPolyData* polyData,
                                  SkinnedMapper* mapper, vtkActor* actor);
 
-/// Sets the actor's `hanimBones` uniform: `palette` padded with identities to `bones` entries,
-/// then the identity entry. `scratch` avoids an allocation per frame.
-void uploadPalette(vtkActor* actor, const std::vector<glm::mat4>& palette, size_t bones, std::vector<float>& scratch);
+/// Sets the actor's `hanimBones` uniform from the uniform buffer `palette`: `bones` + 1
+/// matrices, the last the identity (glm::mat4 is column-major, as glUniformMatrix4fv(...,
+/// GL_FALSE, ...) and GLSL expect), handed to VTK as they are.
+void uploadPalette(vtkActor* actor, const glm::mat4* palette, size_t bones);
 
 }  // namespace hanim::viewer

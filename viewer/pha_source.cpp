@@ -8,6 +8,7 @@
 #include "pha/blender.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
+#include "pha/skinning_matrices.h"
 #include "viewer/x3d_clip_tool.h"
 
 #include <algorithm>
@@ -67,6 +68,40 @@ class PhaSource : public AnimationSource {
     if (root_ >= 0 && size_t(root_) < local.size()) local[size_t(root_)].translation += rootOffset_;
   }
 
+  // pose() in the blender's SoA form, composed and turned into skinning matrices four bones at a
+  // time, the matrices written straight into the figure's uniform buffer.
+  bool skinningMatrices(double t, glm::mat4* palette, std::vector<Transform>& model) override {
+    const pha::SkeletonLayout& layout = blender_->layout();
+    blender_->pose(t, local_);
+    for (size_t g = 0; g < local_.size(); ++g) {  // the retargeting of pose(), on the SoA pose
+      pha::SoaTransform& l = local_[g];
+      const pha::SoaTransform& b = bindSoa_[g];
+      for (int k = 0; k < 4; ++k) {
+        if (int(g * 4) + k != rootSlot_) {
+          l.tx[k] = b.tx[k];
+          l.ty[k] = b.ty[k];
+          l.tz[k] = b.tz[k];
+        }
+        l.sx[k] = b.sx[k];
+        l.sy[k] = b.sy[k];
+        l.sz[k] = b.sz[k];
+      }
+    }
+    if (rootSlot_ >= 0) {
+      pha::SoaTransform& r = local_[size_t(rootSlot_) / 4];
+      const int k = rootSlot_ % 4;
+      r.tx[k] += rootOffset_.x;
+      r.ty[k] += rootOffset_.y;
+      r.tz[k] += rootOffset_.z;
+    }
+    model_.resize(local_.size());
+    layout.localToModel(local_, model_);
+    skinning_.write(model_, palette);
+    model.resize(blender_->boneCount());
+    layout.fromSoa(model_, model.data());
+    return true;
+  }
+
   // The instance of lane 0 whose (mode-3 adjusted) interval holds t.
   uint32_t instanceAt(double t) const {
     uint32_t best = pha::kNone, first = pha::kNone;
@@ -121,6 +156,10 @@ class PhaSource : public AnimationSource {
 
   void configure(const PlaySettings& settings) override {
     blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, blendSettings(settings));
+    blender_->layout().toSoa(bind_.data(), bindSoa_);
+    skinning_ = pha::SkinningMatrices(blender_->layout(), skeleton_);
+    const int root = blender_->rootBone();  // root_ is the same bone (set after the first configure())
+    rootSlot_ = root >= 0 ? blender_->layout().slotOf(root) : -1;
   }
 
   std::vector<std::string> watchedFiles() const override {
@@ -138,6 +177,9 @@ class PhaSource : public AnimationSource {
   int root_ = -1;
   glm::vec3 rootOffset_{0.0f};
   std::unique_ptr<pha::Blender> blender_;
+  pha::SoaPose bindSoa_, local_, model_;  // the model's bind pose; the last pose, local and model space
+  pha::SkinningMatrices skinning_;
+  int rootSlot_ = -1;
 };
 
 }  // namespace
