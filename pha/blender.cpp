@@ -14,6 +14,20 @@ namespace hanim::pha {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A frame's working poses. One set per thread, shared by every Blender the thread runs (a frame
+// leaves nothing in them): a crowd of players then keeps one set hot in the cache instead of a
+// set per figure.
+struct FrameScratch {
+  SoaPose local, model, branch;
+  BlendScratch blend;
+};
+FrameScratch& frameScratch(size_t groups) {
+  static thread_local FrameScratch s;
+  s.local.resize(groups);
+  s.model.resize(groups);
+  s.branch.resize(groups);
+  return s;
+}
 const BoundClip& holdClip() {
   static const BoundClip empty;  // no tracks: the bind pose (a parallel seen from its parent lane)
   return empty;
@@ -91,11 +105,22 @@ Blender::Blender(const Timeline& timeline, const Skeleton& skeleton, BlendSettin
         rootBone_ = int(i);
         break;
       }
+  BoundClipCache* cache = settings_.clipCache.get();
+  if (cache && (!sameSkeleton(cache->skeleton(), skeleton_) || cache->rotationKeys() != settings_.rotationKeys))
+    throw std::invalid_argument("the clip cache is for another skeleton or rotation key format");
   clips_.reserve(timeline_.clips.size());
   for (const ClipRef& ref : timeline_.clips) {
     if (!ref.clip) throw std::invalid_argument("timeline is not linked: clip '" + ref.name + "' has no data");
     BoundClip::BindReport report;
-    clips_.emplace_back(*ref.clip, skeleton_, layout_, &report, settings_.rotationKeys);
+    if (cache) {
+      const BoundClipCache::Entry& e =
+          cache->bind(*ref.clip, ref.file < timeline_.files.size() ? timeline_.files[ref.file].data : nullptr);
+      clips_.push_back(e.clip);
+      report = e.report;
+    } else {
+      clips_.push_back(
+          std::make_shared<const BoundClip>(*ref.clip, skeleton_, layout_, &report, settings_.rotationKeys));
+    }
     if (!report.unknownBones.empty()) {
       std::string names;
       for (const std::string& n : report.unknownBones) names += (names.empty() ? "" : ", ") + n;
@@ -120,15 +145,14 @@ Blender::Blender(const Timeline& timeline, const Skeleton& skeleton, BlendSettin
   scratchTransition_ = bind_;
   scratchModelLocal_ = bind_;
   layout_.toSoa(bind_.data(), bindSoa_);
-  local_ = model_ = branch_ = bindSoa_;
   rootSlot_ = rootBone_ >= 0 ? layout_.slotOf(rootBone_) : -1;
   buildChains();
   layRootMotion();
   buildBoundaries();
   size_t tracks = 0, groups = 0;
-  for (const BoundClip& c : clips_) {
-    tracks = std::max(tracks, c.trackCount());
-    groups = std::max(groups, c.animatedGroups());
+  for (const auto& c : clips_) {
+    tracks = std::max(tracks, c->trackCount());
+    groups = std::max(groups, c->animatedGroups());
   }
   for (Chain& c : chains_) {
     c.laneMask.assign(layout_.groupCount(), 0);
@@ -173,7 +197,7 @@ void Blender::buildChains() {
 
   auto instanceSegment = [&](uint32_t i) {
     Segment s;
-    s.clip = &clips_[inst[i].clip];
+    s.clip = clips_[inst[i].clip].get();
     s.instance = i;
     s.start = inst[i].start;
     s.seconds = inst[i].seconds;
@@ -459,7 +483,7 @@ void Blender::evalChain(Chain& c, double t, SoaPose& out) {
   if (!step.window) return;
   const SoaTransition& x = step.window->soa;
   blendTransition(out, x.groups.data(), x.lanes.data(), x.from.data(), x.to.data(), x.groups.size(), step.weights.param,
-                  step.weights.transition, settings_.interpolation.rotation, blendScratch_);
+                  step.weights.transition, settings_.interpolation.rotation, frameScratch(out.size()).blend);
 }
 
 void Blender::pose(double t, SoaPose& out) {
@@ -473,31 +497,35 @@ void Blender::pose(double t, SoaPose& out) {
   for (size_t l = 1; l < chains_.size(); ++l) {
     Chain& c = chains_[l];
     if (t < c.activeBegin || t > c.activeEnd || c.segs.empty()) continue;
-    evalChain(c, t, branch_);
+    SoaPose& branch = frameScratch(out.size()).branch;
+    evalChain(c, t, branch);
     const float w = float(std::clamp(c.weight, 0.0, 1.0));  // §9 overlap rule, as applyBranch()
     for (size_t g = 0; g < out.size(); ++g) {
       if (c.weight < 0.0)
-        copyLanes(out[g], branch_[g], c.laneMask[g]);
+        copyLanes(out[g], branch[g], c.laneMask[g]);
       else
-        blendGroup(out[g], branch_[g], w, c.laneMask[g], settings_.interpolation.rotation);
+        blendGroup(out[g], branch[g], w, c.laneMask[g], settings_.interpolation.rotation);
     }
   }
 }
 
 void Blender::pose(double t, Transform* out) {
-  pose(t, local_);
-  layout_.fromSoa(local_, out);
+  SoaPose& local = frameScratch(bindSoa_.size()).local;
+  pose(t, local);
+  layout_.fromSoa(local, out);
 }
 
 void Blender::modelPose(double t, SoaPose& out) {
-  pose(t, local_);
-  out.resize(local_.size());
-  layout_.localToModel(local_, out);
+  SoaPose& local = frameScratch(bindSoa_.size()).local;
+  pose(t, local);
+  out.resize(local.size());
+  layout_.localToModel(local, out);
 }
 
 void Blender::modelPose(double t, Transform* out) {
-  modelPose(t, model_);
-  layout_.fromSoa(model_, out);
+  SoaPose& model = frameScratch(bindSoa_.size()).model;
+  modelPose(t, model);
+  layout_.fromSoa(model, out);
 }
 
 void Blender::referenceSampleSegment(Segment& s, double t, Transform* out) {
@@ -540,10 +568,11 @@ void Blender::referenceModelPose(double t, Transform* out) {
 void Blender::clipPose(uint32_t clipRef, double clipTime, Transform* out) {
   std::copy(bind_.begin(), bind_.end(), out);
   if (clipRef >= clips_.size()) return;
-  const BoundClip& c = clips_[clipRef];
+  const BoundClip& c = *clips_[clipRef];
   SoaCursor cursor;  // single-clip preview: not the hot path
-  c.sample(float(std::clamp(clipTime, 0.0, double(c.length()))), settings_.interpolation, cursor, branch_);
-  layout_.fromSoa(branch_, out);
+  SoaPose& pose = frameScratch(bindSoa_.size()).branch;
+  c.sample(float(std::clamp(clipTime, 0.0, double(c.length()))), settings_.interpolation, cursor, pose);
+  layout_.fromSoa(pose, out);
 }
 
 void Blender::annotate(Timeline& tl) const {

@@ -9,7 +9,8 @@
 // Viewer controls: "play without transitions" = a second Blender with settings.transitions =
 // false; "play a fragment [t0, t1]" = evaluate times in [t0, t1] (pose() clamps to the program);
 // "play one low-level clip" = clipPose(). A Blender is not thread-safe (it keeps playback cursors);
-// use one per thread.
+// use one per thread. (Its working poses during a call are per thread, shared by the Blenders the
+// thread runs.)
 //
 // A frame works on SoA poses (pha/soa_pose.h), four joints at a time: the clip sampled through a
 // per-player cursor (pha/sampler.h), the transition segment and branches blended
@@ -21,6 +22,7 @@
 #include "core/diagnostics.h"
 #include "core/skeleton.h"
 #include "pha/blend_mode.h"
+#include "pha/clip_cache.h"
 #include "pha/pose.h"
 #include "pha/root_motion.h"
 #include "pha/sampler.h"
@@ -29,6 +31,7 @@
 #include "pha/transition.h"
 #include "pha/weight_function.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -56,6 +59,10 @@ struct BlendSettings {
   /// How the clips' rotation keys are stored (pha/sampler.h). Exact by default; Quantized halves
   /// the key memory within the bound documented there. Bakes use Exact.
   RotationKeys rotationKeys = RotationKeys::Exact;
+  /// Bind the clips through this cache, shared with other Blenders (a crowd on one clip library,
+  /// pha/clip_cache.h); null = each Blender binds its own. Its skeleton must be the Blender's and
+  /// its RotationKeys this `rotationKeys` (else the constructor throws std::invalid_argument).
+  std::shared_ptr<BoundClipCache> clipCache;
 };
 
 /// One generated transition (one per boundary between consecutive clips of a lane, and one per
@@ -173,9 +180,8 @@ class Blender {
   int rootBone_ = -1;
   int rootSlot_ = -1;
   Pose bind_;
-  SoaPose bindSoa_, local_, model_, branch_;
-  BlendScratch blendScratch_;
-  std::vector<BoundClip> clips_;  // by Timeline::clips index
+  SoaPose bindSoa_;
+  std::vector<std::shared_ptr<const BoundClip>> clips_;  // by Timeline::clips index
   std::vector<double> starts_, lengths_;
   std::vector<RootFrame> frames_;  // by instance
   std::vector<Chain> chains_;      // lane 0 first

@@ -10,7 +10,8 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__SSE2__) || defined(_M_X64)
+// HANIM_PHA_PORTABLE_SIMD forces the plain C++ lanes (to test them on an x86-64 machine).
+#if (defined(__SSE2__) || defined(_M_X64)) && !defined(HANIM_PHA_PORTABLE_SIMD)
 #include <emmintrin.h>
 #define HANIM_PHA_SSE2 1
 #endif

@@ -121,4 +121,45 @@ TEST(BlenderSoa, ClipPoseMatchesTheScalarSampler) {
   }
 }
 
+// A crowd on one clip library: Blenders of different programs bind each clip once through a
+// shared cache and pose exactly as Blenders that bind their own; a cache for another skeleton or
+// key format is refused.
+TEST(BlenderSoa, ClipCacheSharesBindingsBetweenPlayers) {
+  std::mt19937 rng(31);
+  const Skeleton s = randomSkeleton(rng, 20);
+  TimelineBuilder b1, b2;
+  std::vector<Clip> library;
+  for (int i = 0; i < 3; ++i) library.push_back(randomClip(rng, s, "lib" + std::to_string(i)));
+  // two programs over the same clip data: one file shared by both timelines
+  Timeline t1 = [&] {
+    for (const Clip& c : library) b1.clip(c);
+    b1.play(0, 1.0);
+    b1.play(2, 0.8, 0.3);
+    b1.play(1, 1.2);
+    return b1.build();
+  }();
+  Timeline t2 = t1;  // the same clip file, another program: the clips in another order and timing
+  std::swap(t2.instances[0].clip, t2.instances[2].clip);
+  auto cache = std::make_shared<BoundClipCache>(s);
+  BlendSettings shared;
+  shared.clipCache = cache;
+  Blender a(t1, s, shared), b(t2, s, shared), ownA(t1, s), ownB(t2, s);
+  EXPECT_EQ(cache->size(), 3u);  // bound once for both
+  Pose x(s.bones.size()), y(s.bones.size());
+  for (double t = 0.0; t <= a.duration(); t += 0.05) {
+    a.modelPose(t, x.data());
+    ownA.modelPose(t, y.data());
+    for (size_t i = 0; i < x.size(); ++i) ASSERT_EQ(x[i], y[i]) << i << " at " << t;
+    b.modelPose(t, x.data());
+    ownB.modelPose(t, y.data());
+    for (size_t i = 0; i < x.size(); ++i) ASSERT_EQ(x[i], y[i]) << i << " at " << t;
+  }
+  BlendSettings quantized = shared;
+  quantized.rotationKeys = RotationKeys::Quantized;
+  EXPECT_THROW(Blender(t1, s, quantized), std::invalid_argument);
+  Skeleton other = s;
+  other.bones[1].bind.translation.x += 1.0f;
+  EXPECT_THROW(Blender(t1, other, shared), std::invalid_argument);
+}
+
 }  // namespace
