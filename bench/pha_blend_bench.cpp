@@ -1,12 +1,20 @@
-// Per-frame cost of blending during a transition: our Blender (clip + transition segment,
-// mode 2, then local-to-model) and a raw cross-fade kernel (two clips + transition segment + two
-// blends + local-to-model), against OGRE 1.12's own AnimationState blending of two animations on
-// the same skeleton (libOgreMain, headless) as the baseline. Skeletons: H-Anim LOA 2 (71 joints)
-// and LOA 4 (146 joints) from core/hanim_tables.h. Every joint is animated with 31 keys per clip.
+// Per-frame cost of blending during a transition (clip + transition segment, mode 2, then
+// local-to-model), LOA 2 (71 joints) and LOA 4 (146 joints) skeletons from core/hanim_tables.h,
+// every joint animated with 31 keys per clip:
+//   BM_BlenderTransitionFrame     Blender::modelPose (SoA, SIMD), Transforms out
+//   BM_BlenderTransitionFrameSoa  the same into an SoA pose (no conversion at the end)
+//   BM_BlenderQuantizedFrame      modelPose with quantised rotation keys
+//   BM_ReferenceTransitionFrame   Blender::referenceModelPose: the same frame in scalar code (the
+//                                 in-run baseline the SoA path is measured against)
+//   BM_CrossFadeKernel[Reference] two clips + transition segment + two blends + local-to-model
+//   BM_SkinningMatrices           modelPose (SoA) + the skinning matrices (pha/skinning_matrices.h)
+//   BM_OgreTwoAnimationBlend      OGRE 1.12 blending two AnimationStates (libOgreMain, headless)
 // Counters: ns_per_joint. Results: bench/README.md.
-#include "core/hanim_tables.h"
+#include "bench/blend_fixture.h"
 #include "core/quaternion.h"
 #include "pha/blender.h"
+#include "pha/skinning_matrices.h"
+#include "pha/soa_blend.h"
 
 #include <OGRE/Ogre.h>
 #include <benchmark/benchmark.h>
@@ -16,50 +24,10 @@
 
 using namespace hanim;
 using namespace hanim::pha;
+using hanim::bench::animatedClip;
+using hanim::bench::loaSkeleton;
 
 namespace {
-
-Skeleton loaSkeleton(int loa) {
-  Skeleton s;
-  const auto joints = jointsAtLoa(loa);
-  for (const JointInfo* j : joints) {
-    Bone b;
-    b.name = j->name;
-    s.bones.push_back(b);
-  }
-  for (size_t i = 0; i < joints.size(); ++i) {
-    const std::string parent = expectedParent(joints[i]->name, loa).value_or("");
-    s.bones[i].parent = parent.empty() ? -1 : s.find(parent);
-    const int p = s.bones[i].parent;
-    glm::dvec3 off(0.0, 0.05, 0.0);
-    if (p >= 0 && joints[i]->defaultCenter.present && joints[size_t(p)]->defaultCenter.present)
-      off = joints[i]->defaultCenter.value - joints[size_t(p)]->defaultCenter.value;
-    s.bones[i].bind.translation = glm::vec3(off);
-  }
-  return s;
-}
-
-// Every bone turns about its own axis with a phase; the root also translates. 31 keys over 1 s.
-Clip animatedClip(const Skeleton& s, const char* name, double phase) {
-  Clip c;
-  c.name = name;
-  c.length = 1.0f;
-  for (size_t b = 0; b < s.bones.size(); ++b) {
-    Track t;
-    t.bone = s.bones[b].name;
-    const glm::vec3 axis = glm::normalize(glm::vec3(std::sin(b * 1.3 + phase), std::cos(b * 0.7), 0.5f));
-    for (int k = 0; k <= 30; ++k) {
-      Key key;
-      key.time = k / 30.0f;
-      key.pose.translation = s.bones[b].bind.translation;
-      if (b == 0) key.pose.translation.z += 0.02f * k;
-      key.pose.rotation = quatFromAxisAngle(axis, float(0.6 * std::sin(phase + k * 0.2 + b)));
-      t.keys.push_back(key);
-    }
-    c.tracks.push_back(t);
-  }
-  return c;
-}
 
 struct Fixture {
   Skeleton skeleton;
@@ -101,6 +69,12 @@ struct Fixture {
 // Times inside the mode-2 window [0.75, 1.25], stepping at 60 fps and wrapping.
 double windowTime(int64_t frame) { return 0.75 + 0.5 * double(frame % 30) / 30.0; }
 
+void perJoint(benchmark::State& state, size_t joints) {
+  state.counters["joints"] = double(joints);
+  state.counters["ns_per_joint"] =
+      benchmark::Counter(double(joints), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_BlenderTransitionFrame(benchmark::State& state) {
   Fixture f(int(state.range(0)));
   Blender p(f.timeline, f.skeleton);
@@ -110,28 +84,118 @@ void BM_BlenderTransitionFrame(benchmark::State& state) {
     p.modelPose(windowTime(frame++), model.data());
     benchmark::DoNotOptimize(model.data());
   }
-  state.counters["joints"] = double(p.boneCount());
-  state.counters["ns_per_joint"] = benchmark::Counter(
-      double(p.boneCount()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  perJoint(state, p.boneCount());
+}
+
+void BM_BlenderTransitionFrameSoa(benchmark::State& state) {
+  Fixture f(int(state.range(0)));
+  Blender p(f.timeline, f.skeleton);
+  SoaPose model;
+  int64_t frame = 0;
+  for (auto _ : state) {
+    p.modelPose(windowTime(frame++), model);
+    benchmark::DoNotOptimize(model.data());
+  }
+  perJoint(state, p.boneCount());
+}
+
+void BM_BlenderQuantizedFrame(benchmark::State& state) {
+  Fixture f(int(state.range(0)));
+  BlendSettings settings;
+  settings.rotationKeys = RotationKeys::Quantized;
+  Blender p(f.timeline, f.skeleton, settings);
+  std::vector<Transform> model(p.boneCount());
+  int64_t frame = 0;
+  for (auto _ : state) {
+    p.modelPose(windowTime(frame++), model.data());
+    benchmark::DoNotOptimize(model.data());
+  }
+  perJoint(state, p.boneCount());
+}
+
+void BM_ReferenceTransitionFrame(benchmark::State& state) {
+  Fixture f(int(state.range(0)));
+  Blender p(f.timeline, f.skeleton);
+  std::vector<Transform> model(p.boneCount());
+  int64_t frame = 0;
+  for (auto _ : state) {
+    p.referenceModelPose(windowTime(frame++), model.data());
+    benchmark::DoNotOptimize(model.data());
+  }
+  perJoint(state, p.boneCount());
+}
+
+void BM_SkinningMatrices(benchmark::State& state) {
+  Fixture f(int(state.range(0)));
+  Blender p(f.timeline, f.skeleton);
+  const SkinningMatrices skin(p.layout(), f.skeleton);
+  SoaPose model;
+  std::vector<glm::mat4> palette(p.boneCount());
+  int64_t frame = 0;
+  for (auto _ : state) {
+    p.modelPose(windowTime(frame++), model);
+    skin.write(model, palette.data());
+    benchmark::DoNotOptimize(palette.data());
+  }
+  perJoint(state, p.boneCount());
 }
 
 // Two clips sampled, the transition segment sampled, both blends applied, then local-to-model:
-// the most work a frame can need (a cross-fade of both clips under a transition).
+// the most work a frame can need (a cross-fade of both clips under a transition). SoA.
 void BM_CrossFadeKernel(benchmark::State& state) {
+  Fixture f(int(state.range(0)));
+  const SkeletonLayout layout(f.skeleton);
+  const BoundClip a(f.file->clips[0], f.skeleton, layout), b(f.file->clips[1], f.skeleton, layout);
+  SoaPose pa, pb, model;
+  const Pose bind = f.skeleton.bindLocal();
+  layout.toSoa(bind.data(), pa);
+  pb = model = pa;
+  SoaCursor ca, cb;
+  Pose last = bind, first = bind;
+  SampleCursor ra = a.makeCursor(), rb = b.makeCursor();
+  a.referenceSample(1.0f, {}, ra, last.data());
+  b.referenceSample(0.0f, {}, rb, first.data());
+  const TransitionSegment seg = TransitionSegment::between(last, first, pairedBones(a, b, false));
+  SoaPose from, to;
+  Pose segFrom = bind, segTo = bind;
+  for (size_t i = 0; i < seg.bones.size(); ++i) {
+    segFrom[size_t(seg.bones[i])] = seg.from[i];
+    segTo[size_t(seg.bones[i])] = seg.to[i];
+  }
+  layout.toSoa(segFrom.data(), from);
+  layout.toSoa(segTo.data(), to);
+  int64_t frame = 0;
+  for (auto _ : state) {
+    const float x = float(frame++ % 30) / 30.0f;
+    a.sample(0.75f + 0.25f * x, {}, ca, pa);
+    b.sample(0.25f * x, {}, cb, pb);
+    const float wt = peakWeight(WeightFunction::Cosine, x), wb = risingWeight(WeightFunction::Cosine, x);
+    for (size_t g = 0; g < pa.size(); ++g) {
+      blendGroup(pa[g], pb[g], wb, 15, RotationInterpolation::Nlerp);
+      blendTransitionGroup(pa[g], from[g], to[g], x, wt, 15, RotationInterpolation::Nlerp);
+    }
+    layout.localToModel(pa, model);
+    benchmark::DoNotOptimize(model.data());
+  }
+  perJoint(state, f.skeleton.bones.size());
+}
+
+// The same kernel in the scalar reference code (one bone at a time on Transforms).
+void BM_CrossFadeKernelReference(benchmark::State& state) {
   Fixture f(int(state.range(0)));
   const BoundClip a(f.file->clips[0], f.skeleton), b(f.file->clips[1], f.skeleton);
   const SkeletonLayout layout(f.skeleton);
   Pose pa = f.skeleton.bindLocal(), pb = pa, pt = pa, model = pa;
   SampleCursor ca = a.makeCursor(), cb = b.makeCursor();
   Pose last = pa, first = pa;
-  a.sample(1.0f, {}, ca, last.data());
-  b.sample(0.0f, {}, cb, first.data());
+  a.referenceSample(1.0f, {}, ca, last.data());
+  b.referenceSample(0.0f, {}, cb, first.data());
   const TransitionSegment seg = TransitionSegment::between(last, first, pairedBones(a, b, false));
   int64_t frame = 0;
   for (auto _ : state) {
     const float x = float(frame++ % 30) / 30.0f;
-    a.sample(0.75f + 0.25f * x, {}, ca, pa.data());
-    b.sample(0.25f * x, {}, cb, pb.data());
+    a.referenceSample(0.75f + 0.25f * x, {}, ca, pa.data());
+    b.referenceSample(0.25f * x, {}, cb, pb.data());
     seg.sample(x, RotationInterpolation::Nlerp, pt.data());
     const float wt = peakWeight(WeightFunction::Cosine, x), wb = risingWeight(WeightFunction::Cosine, x);
     for (size_t i = 0; i < pa.size(); ++i) {
@@ -141,8 +205,7 @@ void BM_CrossFadeKernel(benchmark::State& state) {
     layout.localToModel(pa.data(), model.data());
     benchmark::DoNotOptimize(model.data());
   }
-  state.counters["ns_per_joint"] = benchmark::Counter(
-      double(pa.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  perJoint(state, pa.size());
 }
 
 // OGRE 1.12: the same skeleton and two animations (keys as deltas from the bind pose, as OGRE
@@ -211,14 +274,18 @@ void BM_OgreTwoAnimationBlend(benchmark::State& state) {
     skel->_updateTransforms();
     benchmark::DoNotOptimize(skel->getBone(Ogre::ushort(f.skeleton.bones.size() - 1))->_getDerivedPosition());
   }
-  state.counters["ns_per_joint"] = benchmark::Counter(
-      double(f.skeleton.bones.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  perJoint(state, f.skeleton.bones.size());
   Ogre::SkeletonManager::getSingleton().remove(skel);
 }
 
 }  // namespace
 
 BENCHMARK(BM_BlenderTransitionFrame)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BlenderTransitionFrameSoa)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BlenderQuantizedFrame)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReferenceTransitionFrame)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinningMatrices)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CrossFadeKernel)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CrossFadeKernelReference)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_OgreTwoAnimationBlend)->Arg(2)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
