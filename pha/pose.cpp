@@ -105,6 +105,7 @@ void SkeletonLayout::fromSoa(const SoaPose& pose, Transform* out) const {
 
 void SkeletonLayout::localToModel(const SoaPose& local, SoaPose& model) const {
   using namespace simd;
+  if (groupParents_.empty()) return;      // an empty pose's data() may be null
   const float* M = model.data()->data();  // the groups are contiguous: group g at M + 40 g
   for (size_t g = 0; g < groupParents_.size(); ++g) {
     const GroupParents& gp = groupParents_[g];
