@@ -8,6 +8,7 @@
 #include "pha/blender.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
+#include "pha/retarget.h"
 #include "pha/skinning_matrices.h"
 #include "viewer/x3d_clip_tool.h"
 
@@ -36,24 +37,8 @@ pha::BlendSettings blendSettings(const PlaySettings& s) {
 class PhaSource : public AnimationSource {
  public:
   PhaSource(pha::Program program, pha::Timeline timeline, const Skeleton& skeleton, const PlaySettings& settings)
-      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton), bind_(skeleton.bindLocal()) {
+      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton) {
     configure(settings);
-    // R3.7 retargeting: the clips' keys are absolute local poses of the skeleton they were made
-    // on. Only the root may translate, so every other bone keeps this model's own bone offsets
-    // (a clip made on a shorter figure must not shrink the model), and the root's trajectory is
-    // moved by the difference of the two skeletons' root bind positions (pelvis height). Scales
-    // stay the model's.
-    root_ = blender_->rootBone();
-    if (root_ >= 0) {
-      const std::string& name = skeleton_.bones[size_t(root_)].name;
-      for (const pha::ClipFile& f : timeline_.files) {
-        if (!f.data) continue;
-        const int b = f.data->skeleton.find(name);
-        if (b < 0) continue;
-        rootOffset_ = bind_[size_t(root_)].translation - f.data->skeleton.bones[size_t(b)].bind.translation;
-        break;
-      }
-    }
   }
 
   double length() const override { return blender_->duration(); }
@@ -61,11 +46,7 @@ class PhaSource : public AnimationSource {
   void pose(double t, std::vector<Transform>& local) override {
     local.resize(blender_->boneCount());
     blender_->pose(t, local.data());
-    for (size_t i = 0; i < local.size() && i < bind_.size(); ++i) {
-      if (int(i) != root_) local[i].translation = bind_[i].translation;
-      local[i].scale = bind_[i].scale;  // clips do not scale; a model may (JinLOA4's root: 0.0225)
-    }
-    if (root_ >= 0 && size_t(root_) < local.size()) local[size_t(root_)].translation += rootOffset_;
+    retarget_->apply(local.data(), local.size());  // R3.7: the model keeps its proportions
   }
 
   // pose() in the blender's SoA form, composed and turned into skinning matrices four bones at a
@@ -73,27 +54,7 @@ class PhaSource : public AnimationSource {
   bool skinningMatrices(double t, glm::mat4* palette, std::vector<Transform>& model) override {
     const pha::SkeletonLayout& layout = blender_->layout();
     blender_->pose(t, local_);
-    for (size_t g = 0; g < local_.size(); ++g) {  // the retargeting of pose(), on the SoA pose
-      pha::SoaTransform& l = local_[g];
-      const pha::SoaTransform& b = bindSoa_[g];
-      for (int k = 0; k < 4; ++k) {
-        if (int(g * 4) + k != rootSlot_) {
-          l.tx[k] = b.tx[k];
-          l.ty[k] = b.ty[k];
-          l.tz[k] = b.tz[k];
-        }
-        l.sx[k] = b.sx[k];
-        l.sy[k] = b.sy[k];
-        l.sz[k] = b.sz[k];
-      }
-    }
-    if (rootSlot_ >= 0) {
-      pha::SoaTransform& r = local_[size_t(rootSlot_) / 4];
-      const int k = rootSlot_ % 4;
-      r.tx[k] += rootOffset_.x;
-      r.ty[k] += rootOffset_.y;
-      r.tz[k] += rootOffset_.z;
-    }
+    retarget_->apply(layout, local_);  // R3.7, as in pose()
     model_.resize(local_.size());
     layout.localToModel(local_, model_);
     skinning_.write(model_, palette);
@@ -156,10 +117,8 @@ class PhaSource : public AnimationSource {
 
   void configure(const PlaySettings& settings) override {
     blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, blendSettings(settings));
-    blender_->layout().toSoa(bind_.data(), bindSoa_);
+    retarget_ = std::make_unique<pha::Retarget>(timeline_, skeleton_, blender_->rootBone());
     skinning_ = pha::SkinningMatrices(blender_->layout(), skeleton_);
-    const int root = blender_->rootBone();  // root_ is the same bone (set after the first configure())
-    rootSlot_ = root >= 0 ? blender_->layout().slotOf(root) : -1;
   }
 
   std::vector<std::string> watchedFiles() const override {
@@ -173,13 +132,10 @@ class PhaSource : public AnimationSource {
   pha::Program program_;
   pha::Timeline timeline_;
   Skeleton skeleton_;
-  std::vector<Transform> bind_;  // the model's bind pose, local
-  int root_ = -1;
-  glm::vec3 rootOffset_{0.0f};
   std::unique_ptr<pha::Blender> blender_;
-  pha::SoaPose bindSoa_, local_, model_;  // the model's bind pose; the last pose, local and model space
+  std::unique_ptr<pha::Retarget> retarget_;
+  pha::SoaPose local_, model_;  // the last pose, local and model space
   pha::SkinningMatrices skinning_;
-  int rootSlot_ = -1;
 };
 
 }  // namespace
