@@ -5,13 +5,11 @@
 #include "viewer/pha_source.h"
 #include "viewer/cpu_skinning.h"
 
+#include "pha/simd.h"
+
 #include "tests/viewer/viewer_fixture.h"
 
 #include <gtest/gtest.h>
-
-#ifdef HANIM_VIEWER_HAS_PHA
-#include "pha/simd.h"
-#endif
 
 namespace hanim::viewer {
 namespace {
@@ -23,7 +21,6 @@ TEST(PhaSource, SkinningMatricesEqualThoseOfThePose) {
   const WalkingMira mira = convertMira(dir.path());
   if (!mira.skip.empty()) GTEST_SKIP() << mira.skip;
   ASSERT_EQ(mira.error, "");
-#ifdef HANIM_VIEWER_HAS_PHA
 #ifdef HANIM_PHA_SSE2
   const float same = 0.0f;  // the same IEEE operations in the same order (pha/simd.h)
 #else
@@ -60,7 +57,6 @@ TEST(PhaSource, SkinningMatricesEqualThoseOfThePose) {
     }
     EXPECT_LE(worst, same) << settings.interpolation.label();
   }
-#endif
 }
 
 }  // namespace
