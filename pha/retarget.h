@@ -8,6 +8,8 @@
 
 #include "core/skeleton.h"
 #include "core/transform.h"
+#include "pha/pose.h"
+#include "pha/soa_pose.h"
 #include "pha/timeline.h"
 
 #include <vector>
@@ -23,6 +25,9 @@ class Retarget {
 
   /// Rewrites a local pose of the model in place (`count` bones; extra bones are left alone).
   void apply(Transform* local, size_t count) const;
+  /// The same rewrite on a local pose of the model in `layout`'s SoA form (padding slots and
+  /// bones past the model's are left alone).
+  void apply(const SkeletonLayout& layout, SoaPose& local) const;
 
   int rootBone() const { return root_; }
   /// Model root bind translation minus the clips' root bind translation.

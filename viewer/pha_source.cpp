@@ -8,6 +8,7 @@
 #include "pha/linker.h"
 #include "pha/loader.h"
 #include "pha/retarget.h"
+#include "pha/skinning_matrices.h"
 #include "viewer/x3d_clip_tool.h"
 
 #include <algorithm>
@@ -43,6 +44,20 @@ class PhaSource : public AnimationSource {
     local.resize(blender_->boneCount());
     blender_->pose(t, local.data());
     retarget_->apply(local.data(), local.size());  // R3.7: the model keeps its proportions
+  }
+
+  // pose() in the blender's SoA form, composed and turned into skinning matrices four bones at a
+  // time, the matrices written straight into the figure's uniform buffer.
+  bool skinningMatrices(double t, glm::mat4* palette, std::vector<Transform>& model) override {
+    const pha::SkeletonLayout& layout = blender_->layout();
+    blender_->pose(t, local_);
+    retarget_->apply(layout, local_);  // R3.7, as in pose()
+    model_.resize(local_.size());
+    layout.localToModel(local_, model_);
+    skinning_.write(model_, palette);
+    model.resize(blender_->boneCount());
+    layout.fromSoa(model_, model.data());
+    return true;
   }
 
   // The instance of lane 0 whose (mode-3 adjusted) interval holds t.
@@ -100,6 +115,7 @@ class PhaSource : public AnimationSource {
   void configure(const PlaySettings& settings) override {
     blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, blendSettings(settings));
     retarget_ = std::make_unique<pha::Retarget>(timeline_, skeleton_, blender_->rootBone());
+    skinning_ = pha::SkinningMatrices(blender_->layout(), skeleton_);
   }
 
   std::vector<std::string> watchedFiles() const override {
@@ -115,6 +131,8 @@ class PhaSource : public AnimationSource {
   Skeleton skeleton_;
   std::unique_ptr<pha::Blender> blender_;
   std::unique_ptr<pha::Retarget> retarget_;
+  pha::SoaPose local_, model_;  // the last pose, local and model space
+  pha::SkinningMatrices skinning_;
 };
 
 }  // namespace

@@ -83,4 +83,48 @@ TEST(Retarget, WithoutARootNoBoneTranslates) {
   EXPECT_EQ(pose[1].translation, glm::vec3(0, 0.6f, 0));
 }
 
+TEST(Retarget, R3_7_OnAnSoaPoseTheSameRewriteAsInBoneOrder) {
+  // Five bones in three SoA groups (root; sacroiliac; its three children), seven padding slots: the SoA form, rewritten
+  // and read back, is the bone-order rewrite exactly; padding keeps what it held.
+  Timeline tl;
+  auto clips = std::make_shared<SkeletonFile>();
+  clips->skeleton = twoBones({0, 1.0f, 0}, {0, 0.5f, 0});
+  ClipFile f;
+  f.data = clips;
+  tl.files.push_back(f);
+  Skeleton model = twoBones({0, 1.2f, 0}, {0, 0.6f, 0}, glm::vec3(1.1f));
+  for (int i = 0; i < 3; ++i) {
+    Bone b;
+    b.name = "b" + std::to_string(i);
+    b.parent = 1;  // three children of the sacroiliac
+    b.bind.translation = {0.1f * float(i), 0.2f, 0.0f};
+    b.bind.scale = glm::vec3(0.9f + 0.05f * float(i));
+    model.bones.push_back(b);
+  }
+  const Retarget r(tl, model, 0);
+  const SkeletonLayout layout(model);
+  ASSERT_EQ(layout.groupCount(), 3u);
+  Transform pose[5];
+  for (int i = 0; i < 5; ++i) {
+    pose[i].translation = {float(i) + 0.5f, -1.0f, 2.0f};
+    pose[i].rotation = glm::angleAxis(0.1f * float(i + 1), glm::normalize(glm::vec3(1, float(i), 0.5f)));
+    pose[i].scale = glm::vec3(3.0f);
+  }
+  SoaPose soa;
+  layout.toSoa(pose, soa);
+  for (size_t s = 0; s < 12; ++s)
+    if (layout.boneAt(s) < 0) soa[s / 4].tx[s % 4] = 7.0f;  // padding: must stay
+  r.apply(layout, soa);
+  r.apply(pose, 5);
+  Transform back[5];
+  layout.fromSoa(soa, back);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(back[i].translation, pose[i].translation) << i;
+    EXPECT_EQ(back[i].rotation, pose[i].rotation) << i;
+    EXPECT_EQ(back[i].scale, pose[i].scale) << i;
+  }
+  for (size_t s = 0; s < 12; ++s)
+    if (layout.boneAt(s) < 0) EXPECT_EQ(soa[s / 4].tx[s % 4], 7.0f) << s;
+}
+
 }  // namespace
