@@ -4,6 +4,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace hanim::x3d {
@@ -187,9 +188,13 @@ class HumanoidBuilder {
   }
 
   /// Joints below `n` (a segment or grouping node of joint `parent`, reached through `via`): they
-  /// join the skeleton under `parent`. Shapes and other leaves are the parent's geometry.
-  void addNestedJoints(const Node& n, int parent, std::vector<const Node*> via) {
-    if (via.size() > 64) return;  // far deeper than any figure; a USE cycle is cut by the loader
+  /// join the skeleton under `parent`. Shapes and other leaves are the parent's geometry. Each node
+  /// is walked once: a DEF'd group USEd again (a DAG, which can hold 2^N paths) is not walked
+  /// again, and when it holds joints a warning names the place that is ignored. Returns whether
+  /// joints were found below `n`.
+  bool addNestedJoints(const Node& n, int parent, std::vector<const Node*> via) {
+    if (via.size() > 64) return false;  // far deeper than any figure; a USE cycle is cut by the loader
+    bool found = false;
     for (const Node* c : n.childrenIn("children")) {
       if (isJointNode(*c)) {
         // named after the node directly under the joint: the segment, or the grouping node
@@ -205,13 +210,32 @@ class HumanoidBuilder {
                    "hierarchy.joint-in-segment")
             .node = c->def;
         addJoint(*c, parent, via);
+        found = true;
       } else if (c->type != "Shape") {
+        const Node* target = c->use ? c->use : c;
+        if (const auto it = walked_.find(target); it != walked_.end()) {
+          if (it->second)
+            warn(*c,
+                 c->type + " '" + target->def +
+                     "' holding joints is reached twice in the skeleton (USE); its joints join at the first place "
+                     "only",
+                 "hanim.structure");
+          found = found || it->second;
+          continue;
+        }
+        walked_[target] = false;
         std::vector<const Node*> deeper = via;
         deeper.push_back(c);
-        addNestedJoints(*c, parent, deeper);
+        const bool below = addNestedJoints(*c, parent, deeper);
+        walked_[target] = below;
+        found = found || below;
       }
     }
+    return found;
   }
+
+ private:
+  std::map<const Node*, bool> walked_;  ///< nodes addNestedJoints has walked: whether joints were below
 };
 
 }  // namespace

@@ -90,3 +90,36 @@ TEST(NestedJoint, AJointInASegmentJoinsTheSkeletonWithItsShapesAndSites) {
   EXPECT_LT(skullAt, siteAt);
   EXPECT_NE(view.out.find("h:via=\""), std::string::npos);
 }
+
+// A segment holding a DAG of USEd groups (2^16 paths through 16 DEFs, under the expansion limit) is
+// walked once per node: the
+// conversion ends at once, and a group holding a joint USEd twice puts the joint at its first
+// place, with a warning naming the second.
+TEST(NestedJoint, UsedGroupsInASegmentAreWalkedOnceEach) {
+  std::string groups = "<Group DEF='g0'><Shape><Box/></Shape></Group>";
+  for (int i = 1; i <= 16; ++i)
+    groups += "<Group DEF='g" + std::to_string(i) + "'><Group USE='g" + std::to_string(i - 1) + "'/><Group USE='g" +
+              std::to_string(i - 1) + "'/></Group>";
+  const std::string file = std::string(R"(<?xml version='1.0' encoding='UTF-8'?>
+<X3D profile='Immersive' version='4.0'><Scene>
+<HAnimHumanoid DEF='hanim_n' name='n' version='2.0'>
+  <HAnimJoint DEF='hanim_humanoid_root' containerField='skeleton' name='humanoid_root'>
+    <HAnimSegment DEF='hanim_sacrum' name='sacrum'>)") +
+                           "<Group DEF='dag'>" + groups + R"(</Group>
+      <Group DEF='withJoint'><HAnimJoint DEF='hanim_sacroiliac' name='sacroiliac'/></Group>
+      <Group USE='withJoint'/>
+    </HAnimSegment>
+  </HAnimJoint>
+</HAnimHumanoid></Scene></X3D>
+)";
+  TempDir dir;
+  writeText(dir.file("dag.x3d"), file);
+  const RunResult r = run({kTool, dir.file("dag.x3d"), "-o", dir.path(), "--clips-only", "--report", "json"});
+  EXPECT_LE(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("joint 'sacroiliac' is inside segment 'sacrum'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Group 'withJoint' holding joints is reached twice in the skeleton (USE); its joints join at "
+                       "the first place only [hanim.structure]"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("\"joints\": 2"), std::string::npos) << r.out;
+}
