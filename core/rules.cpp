@@ -344,6 +344,9 @@ const std::vector<Rule>& rules() {
       // Viewer (pha-view)
       {"mannequin.skeleton", Severity::Warning, "pha-view", "project", "a skeleton the mannequin cannot be built from",
        "viewer.md#decisions-where-the-spec-is-silent"},
+      {"view.display", Severity::Error, "pha-view", "project",
+       "no X display, one that cannot be opened or lacks GLX, or an X error while drawing (exit status 2)",
+       "viewer.md#no-display-needed-for-pictures"},
   };
   return table;
 }

@@ -10,8 +10,11 @@ file(GLOB HANIM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(FILTER HANIM_VIEWER_SOURCES EXCLUDE REGEX "_main\\.cpp$")
 if(HANIM_VIEWER_SOURCES)
   add_library(hanim_viewer STATIC ${HANIM_VIEWER_SOURCES})
-  find_package(OpenGL REQUIRED COMPONENTS OpenGL)  # glFlush (gpu_skinning.cpp): the GLVND library VTK uses
-  target_link_libraries(hanim_viewer PUBLIC hanim_core ${VTK_LIBRARIES} OpenGL::OpenGL)
+  # glFlush (gpu_skinning.cpp): the GLVND library VTK uses; GLX and Xlib: the display check and
+  # the X error handlers (x_display.cpp)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+  find_package(X11 REQUIRED)
+  target_link_libraries(hanim_viewer PUBLIC hanim_core ${VTK_LIBRARIES} OpenGL::OpenGL OpenGL::GLX X11::X11)
   if(TARGET hanim_pha)
     target_link_libraries(hanim_viewer PUBLIC hanim_pha)
   endif()

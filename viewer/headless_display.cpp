@@ -70,8 +70,7 @@ std::string ensureDisplay() {
   if (number.empty()) {
     ::kill(pid, SIGTERM);
     ::waitpid(pid, nullptr, 0);
-    return "no X display: DISPLAY is not set and Xvfb could not be started (install the xvfb package, or run "
-           "under xvfb-run -a)";
+    return "no X display: DISPLAY is not set and Xvfb could not be started (install the xvfb package)";
   }
   g_server = pid;
   std::atexit(stopServer);

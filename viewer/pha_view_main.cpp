@@ -9,6 +9,7 @@
 #include "viewer/pha_source.h"
 #include "viewer/view_options.h"
 #include "viewer/viewer.h"
+#include "viewer/x_display.h"
 
 #include <malloc.h>
 
@@ -134,18 +135,18 @@ std::optional<int> resolveSettings(const CommandLine& cli, Diagnostics& report, 
   return std::nullopt;
 }
 
-/// 3. An X display: a private Xvfb for off-screen work when DISPLAY is unset.
+/// 3. An X display: a private Xvfb for off-screen work when DISPLAY is unset; then the display
+/// checked (it opens, it has GLX and a visual VTK can draw in) and Xlib's errors made a message.
+/// Every display failure is one `[view.display]` error with exit status 2, never a signal.
 std::optional<int> prepareDisplay(const CommandLine& cli) {
   const bool headless = cli.offscreen || cli.bench;
-  if (const std::string why = headless ? ensureDisplay() : std::string(); !why.empty()) {
-    std::cerr << "pha-view: " << why << "\n";
-    return 2;
+  std::string problem = headless ? ensureDisplay() : std::string();
+  if (problem.empty()) problem = displayProblem();
+  if (!problem.empty()) {
+    std::cerr << displayFailureMessage("pha-view", problem, headless) << "\n";
+    return kDisplayExitStatus;
   }
-  if (!headless && !std::getenv("DISPLAY")) {
-    std::cerr << "pha-view: no X display (DISPLAY is not set); use --offscreen --screenshot/--frames, or run under "
-                 "xvfb-run -a\n";
-    return 2;
-  }
+  installXErrorHandlers("pha-view", headless);
   return std::nullopt;
 }
 
@@ -206,7 +207,7 @@ void chooseSources(Viewer& viewer, const CommandLine& cli, const ViewSettings& s
   if (program.empty() && clip.empty() && viewer.figure(0).source())
     report.note("", 0, 0,
                 "no program or --clip given: playing the model's first animation '" +
-                    viewer.figure(0).source()->info(0).clip + "'");
+                    viewer.figure(0).model().skeleton.clips[0].name + "'");
 }
 
 /// 7. Speed, play range, the start, and the camera on the figures.
