@@ -38,27 +38,50 @@ struct TimelineBlock {
   double start = 0.0;  ///< seconds from the program's start
   double end = 0.0;    ///< seconds, >= start
   std::string label;   ///< clip name as written in the program
+  /// The strip row (0 = top): the main sequence is on row 0; the branches of a parallel (R9)
+  /// that play at the same time are on rows of their own (the lowest rows free over their time).
+  int row = 0;
+  int lane = 0;  ///< the timeline lane it plays in (0 = the main sequence, else a branch)
 };
 
 /// A transition on the timeline strip: the interval in which it is blended in (R7.4).
 struct TimelineBand {
   double start = 0.0, end = 0.0;  ///< seconds
+  int row = 0;                    ///< the row of its lane (TimelineBlock::row)
 };
 
 struct TimelineView {
   std::vector<TimelineBlock> clips;
   std::vector<TimelineBand> transitions;
+  /// Number of rows: 1 + the largest row of a block (1 when there are no blocks).
+  int rows() const {
+    int r = 0;
+    for (const TimelineBlock& b : clips) r = b.row > r ? b.row : r;
+    return r + 1;
+  }
+};
+
+/// One clip the HUD names at a time: the main sequence's, or one branch's of a parallel.
+struct HudClip {
+  int branch = 0;                 ///< 0 = the main sequence; else the 1-based branch of its parallel (R9)
+  std::string joints;             ///< a branch's joints as written in the program; "" = every joint
+  std::string clip;               ///< the clip (qualified name) whose segment holds t
+  std::vector<std::string> path;  ///< its call path, outermost first (D6.4)
+  bool held = false;              ///< the branch has ended and holds its last clip's end pose
 };
 
 /// What the HUD shows about the animation at a time.
 struct HudInfo {
-  std::string program;            ///< PHA file (or clip file for --clip)
-  std::string procedure;          ///< entry procedure ("main"); empty for a single clip
-  std::string clip;               ///< clip playing at t (the one whose segment holds t)
-  std::vector<std::string> path;  ///< call path of that clip, outermost first (D6.4)
-  double tick = 0.0;              ///< t in ticks of the entry module (t / tickLength); t for a clip
-  double tickLength = 0.0;        ///< seconds per tick; 0 = no ticks (a single clip)
-  std::string transition;         ///< transition in progress at t ("left_step -> right_step 35%"); empty = none
+  std::string program;    ///< PHA file (or clip file for --clip)
+  std::string procedure;  ///< entry procedure ("main"); empty for a single clip
+  /// Every clip playing at t: the main sequence's one, or during a parallel one per branch of the
+  /// innermost parallel playing (in branch order).
+  std::vector<HudClip> playing;
+  double tick = 0.0;        ///< t in ticks of the entry module (t / tickLength); t for a clip
+  double tickLength = 0.0;  ///< seconds per tick; 0 = no ticks (a single clip)
+  /// Every transition in progress at t ("left_step -> right_step  35%  (0.21 s, auto)"), prefixed
+  /// with "branch N: " for a branch's.
+  std::vector<std::string> transitions;
 };
 
 class AnimationSource {

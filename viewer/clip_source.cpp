@@ -39,7 +39,7 @@ void ClipSource::pose(double t, std::vector<Transform>& local) {
 HudInfo ClipSource::info(double t) const {
   HudInfo h;
   h.program = file_;
-  h.clip = clip_.name;
+  h.playing.push_back({0, "", clip_.name, {}, false});
   h.tick = std::clamp(t, 0.0, double(clip_.length));
   return h;
 }

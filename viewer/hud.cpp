@@ -1,5 +1,6 @@
 #include "viewer/hud.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace hanim::viewer {
@@ -28,26 +29,86 @@ std::string formatHud(const HudInfo& info, const PlaybackClock& clock, const Pla
                       const std::string& status, const std::string& error) {
   std::string s;
   s += "Program: " + (info.program.empty() ? std::string("(none)") : info.program);
-  if (!info.procedure.empty()) s += "   procedure " + info.procedure;
-  s += "\nClip: " + (info.clip.empty() ? std::string("-") : info.clip);
-  if (!info.path.empty()) {
-    s += "   path ";
-    for (size_t i = 0; i < info.path.size(); ++i) s += (i ? " > " : "") + info.path[i];
-  }
-  s += "\n";
-  if (info.tickLength > 0.0) s += fmt("Tick %.2f   ", info.tick);
-  s += fmt("Time %.2f / %.2f s", clock.time(), clock.length());
-  if (clock.from() > 0.0 || clock.to() < clock.length()) s += fmt("   fragment [%.2f, %.2f]", clock.from(), clock.to());
+  if (!info.procedure.empty()) s += "\nProcedure: " + info.procedure;
+  s += fmt("\nTime %.2f / %.2f s", clock.time(), clock.length());
+  if (info.tickLength > 0.0) s += fmt("   Tick %.2f", info.tick);
+  if (clock.from() > 0.0 || clock.to() < clock.length())
+    s += fmt("\nFragment [%.2f, %.2f] s", clock.from(), clock.to());
   s += fmt("\nSpeed x%.3g", clock.speed());
   s += clock.backwards() ? "  backwards" : "  forwards";
   if (clock.paused()) s += "  PAUSED";
-  s += std::string("\nBlend mode ") + modeName(settings.blendMode) + "   Interpolation " +
-       settings.interpolation.label() + "   Transitions " + (settings.transitions ? "on" : "off");
-  s += "\nTransition: " + (info.transition.empty() ? std::string("-") : info.transition);
+  s += std::string("\nBlend mode ") + modeName(settings.blendMode);
+  s += "\nInterpolation " + settings.interpolation.label();
+  s += std::string("\nTransitions ") + (settings.transitions ? "on" : "off");
+  auto pathText = [](const std::vector<std::string>& path) {
+    std::string p;
+    for (size_t i = 0; i < path.size(); ++i) p += (i ? " > " : "") + path[i];
+    return p;
+  };
+  const bool branches = !info.playing.empty() && info.playing[0].branch > 0;
+  if (info.playing.empty()) {
+    s += "\nClip: -";
+  } else if (!branches) {
+    s += "\nClip: " + info.playing[0].clip;
+    if (!info.playing[0].path.empty()) s += "\n  path " + pathText(info.playing[0].path);
+  } else {
+    // the call path the branches share (the procedure with the parallel)
+    std::vector<std::string> common = info.playing[0].path;
+    for (const HudClip& c : info.playing) {
+      size_t n = 0;
+      while (n < common.size() && n < c.path.size() && common[n] == c.path[n]) ++n;
+      common.resize(n);
+    }
+    s += "\nParallel: " + std::to_string(info.playing.size()) + " branches";
+    if (!common.empty()) s += "\n  path " + pathText(common);
+    for (const HudClip& c : info.playing) {
+      const size_t dot = c.clip.rfind('.');
+      s += "\nBranch " + std::to_string(c.branch) + ": " + (dot == std::string::npos ? c.clip : c.clip.substr(dot + 1));
+      if (c.held) s += " (held)";
+      s += "  [" + (c.joints.empty() ? std::string("all joints") : c.joints) + "]";
+    }
+  }
+  if (info.transitions.empty()) s += "\nTransition: -";
+  for (const std::string& t : info.transitions) s += "\nTransition: " + t;
   if (!status.empty()) s += "\n" + status;
   if (!error.empty()) s += "\nRELOAD FAILED (keeping the last good program):\n" + error;
   s += "\nH: help";
   return s;
+}
+
+std::string wrapText(const std::string& text, size_t columns) {
+  columns = std::max<size_t>(columns, 8);
+  std::string out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    bool first = true;
+    while (true) {
+      const std::string indent = first ? "" : "    ";
+      const size_t room = columns - indent.size();
+      if (line.size() <= room) {
+        out += indent + line;
+        break;
+      }
+      // the last space that leaves a line of at most `room` characters, else a hard break
+      size_t cut = line.rfind(' ', room);
+      if (cut == std::string::npos || cut == 0) cut = room;
+      out += indent + line.substr(0, cut) + "\n";
+      line = line.substr(cut);
+      while (!line.empty() && line[0] == ' ') line.erase(0, 1);
+      first = false;
+      if (line.empty()) {
+        out.pop_back();
+        break;
+      }
+    }
+    if (end == text.size()) break;
+    out += "\n";
+    start = end + 1;
+  }
+  return out;
 }
 
 std::string keyHelpText() {

@@ -9,11 +9,18 @@
 
 namespace hanim::viewer {
 
-/// Lines: program and procedure; clip and call path; tick and time / length; speed, direction,
-/// pause; blend mode, interpolation, transitions on/off; the transition in progress; then
-/// `status` (the last key's effect) and `error` (a failed reload's diagnostic) when not empty.
+/// Lines: program; procedure; time / length and tick; the fragment; speed, direction, pause;
+/// blend mode; interpolation; transitions on/off; the clip playing and its call path, or inside a
+/// parallel the path the branches share and one line per branch (`Branch N: CLIP  [JOINTS]`,
+/// "(held)" once a branch has ended); one line per transition in progress; then `status` (the
+/// last key's effect) and `error` (a failed reload's diagnostic) when not empty.
 std::string formatHud(const HudInfo& info, const PlaybackClock& clock, const PlaySettings& settings,
                       const std::string& status, const std::string& error);
+
+/// `text` with every line longer than `columns` (at least 8) characters broken at its last space
+/// that fits (or, for a longer word, after `columns` characters); continuation lines are
+/// indented by 4 spaces. Lines that fit are kept as they are.
+std::string wrapText(const std::string& text, size_t columns);
 
 /// The key help shown by H (docs/viewer.md lists the same).
 std::string keyHelpText();

@@ -9,6 +9,7 @@
 #include "pha/linker.h"
 #include "pha/loader.h"
 #include "pha/retarget.h"
+#include "viewer/program_lanes.h"
 #include "viewer/x3d_clip_tool.h"
 
 #include <algorithm>
@@ -48,28 +49,26 @@ class PhaSource : public AnimationSource {
     retarget_->apply(local.data(), local.size());  // R3.7: the model keeps its proportions
   }
 
-  // The instance of lane 0 whose (mode-3 adjusted) interval holds t.
-  uint32_t instanceAt(double t) const {
-    uint32_t best = pha::kNone, first = pha::kNone;
-    for (uint32_t i = 0; i < timeline_.instances.size(); ++i) {
-      if (timeline_.instances[i].lane != 0) continue;  // lane 0 instances are in time order
-      if (first == pha::kNone) first = i;
-      if (blender_->instanceStart(i) > t + 1e-9) break;
-      best = i;
-    }
-    return best == pha::kNone ? first : best;
-  }
-
   HudInfo info(double t) const override {
     HudInfo h;
     h.program = timeline_.program;
     h.procedure = timeline_.procedure;
     h.tickLength = timeline_.tickLength;
     h.tick = timeline_.tickLength > 0.0 ? t / timeline_.tickLength : 0.0;
-    const uint32_t i = instanceAt(t);
-    if (i != pha::kNone) {
-      h.clip = timeline_.refOf(timeline_.instances[i]).name;
-      h.path = timeline_.pathOf(timeline_.instances[i]);
+    for (const uint32_t lane : lanes_->playingLanes(t)) {
+      bool held = false;
+      const uint32_t i = lanes_->instanceAt(lane, t, &held);
+      if (i == pha::kNone) continue;
+      HudClip c;
+      if (lane != 0 && lane < timeline_.lanes.size()) {
+        const pha::Lane& l = timeline_.lanes[lane];
+        c.branch = int(l.branch) + 1;
+        for (const std::string& j : l.joints) c.joints += (c.joints.empty() ? "" : " ") + j;
+      }
+      c.clip = timeline_.refOf(timeline_.instances[i]).name;
+      c.path = timeline_.pathOf(timeline_.instances[i]);
+      c.held = held;
+      h.playing.push_back(std::move(c));
     }
     for (const pha::TransitionInfo& tr : blender_->transitions()) {
       if (tr.seconds <= 0.0 || t < tr.begin || t > tr.end) continue;
@@ -79,30 +78,36 @@ class PhaSource : public AnimationSource {
         const size_t dot = n.rfind('.');
         return dot == std::string::npos ? n : n.substr(dot + 1);
       };
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s -> %s  %.0f%%  (%.2f s, %s)", nameOf(tr.from).c_str(), nameOf(tr.to).c_str(),
-                    100.0 * (t - tr.begin) / tr.seconds, tr.seconds, pha::originName(tr.origin));
-      h.transition = buf;
-      break;
+      const std::string branch = tr.lane && tr.lane < timeline_.lanes.size()
+                                     ? "branch " + std::to_string(timeline_.lanes[tr.lane].branch + 1) + ": "
+                                     : std::string();
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "%s%s -> %s  %.0f%%  (%.2f s, %s)", branch.c_str(), nameOf(tr.from).c_str(),
+                    nameOf(tr.to).c_str(), 100.0 * (t - tr.begin) / tr.seconds, tr.seconds, pha::originName(tr.origin));
+      h.transitions.push_back(buf);
     }
     return h;
   }
 
   TimelineView timeline() const override {
     TimelineView v;
+    const std::vector<int>& rows = lanes_->rows();
     for (uint32_t i = 0; i < timeline_.instances.size(); ++i) {
-      if (timeline_.instances[i].lane != 0) continue;  // branches of a parallel: the main lane only
+      const uint32_t lane = timeline_.instances[i].lane;
       const double s = blender_->instanceStart(i);
-      v.clips.push_back({s, s + blender_->instanceSeconds(i), timeline_.refOf(timeline_.instances[i]).name});
+      v.clips.push_back({s, s + blender_->instanceSeconds(i), timeline_.refOf(timeline_.instances[i]).name,
+                         lane < rows.size() ? rows[lane] : 0, int(lane)});
     }
     for (const pha::TransitionInfo& tr : blender_->transitions())
-      if (tr.lane == 0 && tr.seconds > 0.0) v.transitions.push_back({tr.begin, tr.end});
+      if (tr.seconds > 0.0) v.transitions.push_back({tr.begin, tr.end, tr.lane < rows.size() ? rows[tr.lane] : 0});
     return v;
   }
 
   void configure(const PlaySettings& settings) override {
+    lanes_.reset();
     blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, blendSettings(settings));
     retarget_ = std::make_unique<pha::Retarget>(timeline_, skeleton_, blender_->rootBone());
+    lanes_ = std::make_unique<ProgramLanes>(timeline_, *blender_);
   }
 
   std::vector<std::string> watchedFiles() const override {
@@ -118,6 +123,7 @@ class PhaSource : public AnimationSource {
   Skeleton skeleton_;
   std::unique_ptr<pha::Blender> blender_;
   std::unique_ptr<pha::Retarget> retarget_;
+  std::unique_ptr<ProgramLanes> lanes_;  // refers to timeline_ and *blender_
 };
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace hanim::viewer {
 
@@ -89,19 +90,54 @@ double TimelineStrip::timeAt(double fraction) const {
   return std::clamp(x, 0.0, 1.0) * length_;
 }
 
-void TimelineStrip::setTimeline(const TimelineView& view, double length, double windowWidthPixels) {
+double TimelineStrip::xOf(double t) const { return kMargin + (1.0 - 2 * kMargin) * std::clamp(t / length_, 0.0, 1.0); }
+
+std::pair<double, double> TimelineStrip::rowSpan(int row, int rows) {
+  rows = std::max(rows, 1);
+  const double h = (kY1 - kY0) / rows, top = kY1 - row * h;
+  return {top - h + (rows > 1 ? 0.02 : 0.0), top};  // a thin gap between rows
+}
+
+std::vector<TimelineBlock> TimelineStrip::blocksAt(double t) const {
+  std::vector<TimelineBlock> out;
+  for (size_t i = 0; i < view_.clips.size(); ++i) {
+    const TimelineBlock& b = view_.clips[i];
+    bool lastOfRow = true;
+    for (size_t k = 0; k < view_.clips.size() && lastOfRow; ++k)
+      if (k != i && view_.clips[k].row == b.row && view_.clips[k].start >= b.end - 1e-9) lastOfRow = false;
+    if (t >= b.start - 1e-9 && (t < b.end - 1e-9 || (lastOfRow && t <= b.end + 1e-9))) out.push_back(b);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const TimelineBlock& a, const TimelineBlock& b) { return a.row < b.row; });
+  return out;
+}
+
+std::vector<std::string> TimelineStrip::labels() const {
+  std::vector<std::string> out;
+  for (const auto& l : labels_) out.push_back(l->GetInput() ? l->GetInput() : "");
+  return out;
+}
+
+void TimelineStrip::setTimeline(const TimelineView& view, double length, double windowWidthPixels,
+                                double windowHeightPixels) {
   length_ = length > 0.0 ? length : 1.0;
-  auto xOf = [&](double t) { return kMargin + (1.0 - 2 * kMargin) * std::clamp(t / length_, 0.0, 1.0); };
+  view_ = view;
+  const int rows = view.rows();
+  // one colour per row, two shades alternating along it
+  const unsigned char shade[4][2][3] = {{{70, 110, 170}, {95, 140, 200}},
+                                        {{60, 135, 110}, {85, 165, 135}},
+                                        {{125, 90, 165}, {150, 115, 195}},
+                                        {{150, 120, 60}, {180, 150, 85}}};
   {
     vtkNew<vtkPoints> pts;
     vtkNew<vtkCellArray> cells;
     vtkNew<vtkUnsignedCharArray> colours;
     colours->SetNumberOfComponents(3);
-    for (size_t i = 0; i < view.clips.size(); ++i) {
-      const TimelineBlock& b = view.clips[i];
-      addQuad(pts, cells, xOf(b.start), xOf(b.end), kY0, kY1);
-      const unsigned char shade[2][3] = {{70, 110, 170}, {95, 140, 200}};
-      colours->InsertNextTypedTuple(shade[i % 2]);
+    std::vector<int> perRow(size_t(rows), 0);
+    for (const TimelineBlock& b : view.clips) {
+      const auto [y0, y1] = rowSpan(b.row, rows);
+      addQuad(pts, cells, xOf(b.start), xOf(b.end), y0, y1);
+      colours->InsertNextTypedTuple(shade[b.row % 4][perRow[size_t(b.row)]++ % 2]);
     }
     vtkNew<vtkPolyData> pd;
     pd->SetPoints(pts);
@@ -116,7 +152,9 @@ void TimelineStrip::setTimeline(const TimelineView& view, double length, double 
       // a zero-length band still shows as a thin mark
       double x0 = xOf(b.start), x1 = xOf(b.end);
       if (x1 - x0 < 0.002) x1 = x0 + 0.002;
-      addQuad(pts, cells, x0, x1, kY0 + 0.1, kY1 - 0.1);
+      const auto [y0, y1] = rowSpan(b.row, rows);
+      const double inset = 0.15 * (y1 - y0);
+      addQuad(pts, cells, x0, x1, y0 + inset, y1 - inset);
     }
     vtkNew<vtkPolyData> pd;
     pd->SetPoints(pts);
@@ -126,6 +164,8 @@ void TimelineStrip::setTimeline(const TimelineView& view, double length, double 
   for (auto& l : labels_) renderer_->RemoveActor2D(l);
   labels_.clear();
   const double fontPx = 11.0;
+  const double rowPx = (rowSpan(0, rows).second - rowSpan(0, rows).first) * kHeight * windowHeightPixels;
+  if (rowPx < fontPx + 2) return;  // rows too low for text
   for (const TimelineBlock& b : view.clips) {
     if (labels_.size() >= 400) break;
     // the last component of a dotted clip name is what distinguishes blocks
@@ -137,17 +177,16 @@ void TimelineStrip::setTimeline(const TimelineView& view, double length, double 
     t->SetInput(text.c_str());
     t->GetTextProperty()->SetFontSize(int(fontPx));
     t->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+    t->GetTextProperty()->SetVerticalJustificationToCentered();
     t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    t->SetPosition(xOf(b.start) + 0.003, 0.42);
+    const auto [y0, y1] = rowSpan(b.row, rows);
+    t->SetPosition(xOf(b.start) + 0.003, 0.5 * (y0 + y1));
     renderer_->AddActor2D(t);
     labels_.push_back(t);
   }
-  blocks_ = view.clips.size();
-  bands_ = view.transitions.size();
 }
 
 void TimelineStrip::setCursor(double t, double from, double to) {
-  auto xOf = [&](double s) { return kMargin + (1.0 - 2 * kMargin) * std::clamp(s / length_, 0.0, 1.0); };
   const double x = xOf(t);
   cursorPoints_->SetPoint(0, x - 0.0015, 0.0, 0);
   cursorPoints_->SetPoint(1, x + 0.0015, 0.0, 0);

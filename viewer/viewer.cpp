@@ -105,6 +105,14 @@ vtkSmartPointer<vtkActor> groundActor(bool grid) {
   return a;
 }
 
+// The HUD panel: room for kHudColumns characters of Courier (advance 0.6 em) at the font size,
+// at most kHudMaxFraction of the window's width; longer lines are wrapped.
+constexpr size_t kHudColumns = 34;
+constexpr double kHudMaxFraction = 0.4;
+constexpr double kCourierAdvance = 0.6;
+int hudFontSize(int windowHeight) { return std::clamp(windowHeight / 48, 10, 18); }
+int hudPadding(int font) { return std::max(6, font / 2); }
+
 constexpr double kGroundColour[3] = {0.78, 0.79, 0.8};
 constexpr double kGroundAmbient = 0.3, kGroundDiffuse = 0.7;
 
@@ -118,7 +126,6 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
   if (options_.offscreen) window_->SetOffScreenRendering(1);
 
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  renderer_->SetViewport(0.0, TimelineStrip::kHeight, 1.0, 1.0);
   // a plain sky: VTK's gradient background is a full-window fill that cost ~1 ms of the 16 ms
   // frame budget on llvmpipe (bench/README.md), while a plain colour is a cheap clear
   renderer_->SetBackground(0.74, 0.8, 0.88);
@@ -141,14 +148,18 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
   renderer_->AddActor(ground_);
   renderer_->AddActor(groundActor(true));
 
-  const int font = std::max(10, options_.height / 48);
+  // The HUD: monospaced text in a panel of its own left of the 3D view, so it never covers the
+  // figures (layoutOverlays sizes it).
+  hudPanel_ = vtkSmartPointer<vtkRenderer>::New();
+  hudPanel_->SetBackground(0.16, 0.17, 0.2);
+  hudPanel_->InteractiveOff();
   hud_ = vtkSmartPointer<vtkTextActor>::New();
-  hud_->GetTextProperty()->SetFontSize(font);
-  hud_->GetTextProperty()->SetColor(0.05, 0.05, 0.1);
+  hud_->GetTextProperty()->SetFontFamilyToCourier();
+  hud_->GetTextProperty()->SetColor(0.92, 0.93, 0.95);
   hud_->GetTextProperty()->SetVerticalJustificationToTop();
   hud_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  hud_->SetPosition(0.01, 0.985);
-  renderer_->AddActor2D(hud_);
+  hudPanel_->AddActor2D(hud_);
+  const int font = hudFontSize(options_.height);
   help_ = vtkSmartPointer<vtkTextActor>::New();
   help_->SetInput(keyHelpText().c_str());
   help_->GetTextProperty()->SetFontSize(font);
@@ -164,7 +175,9 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
   renderer_->AddActor2D(help_);
 
   window_->AddRenderer(renderer_);
+  window_->AddRenderer(hudPanel_);
   window_->AddRenderer(strip_.renderer());
+  layoutOverlays();
 
   interactor_ = vtkSmartPointer<vtkRenderWindowInteractor>::New();
   interactor_->SetRenderWindow(window_);
@@ -172,6 +185,26 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
   style->viewer = this;
   style->SetDefaultRenderer(renderer_);
   interactor_->SetInteractorStyle(style);
+}
+
+void Viewer::layoutOverlays() {
+  const int* ws = window_->GetSize();
+  const int w = std::max(1, ws[0]), h = std::max(1, ws[1]);
+  layoutSize_[0] = w;
+  layoutSize_[1] = h;
+  const int font = hudFontSize(h), pad = hudPadding(font);
+  const double advance = kCourierAdvance * font;
+  const int want = int(std::ceil(double(kHudColumns) * advance)) + 2 * pad;
+  const int panel = std::min(want, int(kHudMaxFraction * w));
+  panelFraction_ = double(panel) / double(w);
+  hudColumns_ = size_t(std::max(8.0, std::floor(double(panel - 2 * pad) / advance)));
+  const double bottom = TimelineStrip::kHeight;
+  hudPanel_->SetViewport(0.0, bottom, panelFraction_, 1.0);
+  renderer_->SetViewport(panelFraction_, bottom, 1.0, 1.0);
+  hud_->GetTextProperty()->SetFontSize(font);
+  const double panelHeight = (1.0 - bottom) * h;
+  hud_->SetPosition(double(pad) / panel, 1.0 - double(pad) / panelHeight);
+  hudShown_.clear();  // wrapped again at the next update
 }
 
 Viewer::~Viewer() {
@@ -226,7 +259,7 @@ void Viewer::rebuildTimeline() {
       view = f->source()->timeline();
       break;
     }
-  strip_.setTimeline(view, clock_.length(), double(window_->GetSize()[0]));
+  strip_.setTimeline(view, clock_.length(), double(window_->GetSize()[0]), double(window_->GetSize()[1]));
 }
 
 void Viewer::setSettings(const PlaySettings& s) { applySettings(s, ""); }
@@ -268,7 +301,8 @@ void Viewer::frameCamera() {
   if (figures_.empty()) lo = glm::vec3(-0.5f, 0.0f, -0.5f), hi = glm::vec3(0.5f, 1.8f, 0.5f);
   const glm::vec3 c = 0.5f * (lo + hi), size = hi - lo;
   const int* ws = window_->GetSize();
-  const double aspect = double(ws[0]) / std::max(1.0, double(ws[1]) * (1.0 - TimelineStrip::kHeight));
+  const double aspect =
+      double(ws[0]) * (1.0 - panelFraction_) / std::max(1.0, double(ws[1]) * (1.0 - TimelineStrip::kHeight));
   const double halfAngle = 15.0 * M_PI / 180.0;
   const double halfHeight = 1.15 * std::max(0.5 * size.y, 0.5 * size.x / aspect);
   const double dist = std::max(halfHeight / std::tan(halfAngle) + 0.5 * size.z, 0.5);
@@ -326,11 +360,16 @@ void Viewer::updateFrame() {
   // machine, bench/README.md). Frames of the running loop refresh it at most 10 times a second
   // (the tick/time figures change every frame, faster than anyone reads); everything else
   // (keys, clicks, captures) shows the exact text at once.
+  const int* ws = window_->GetSize();
+  if (ws[0] != layoutSize_[0] || ws[1] != layoutSize_[1]) {  // the window was resized
+    layoutOverlays();
+    rebuildTimeline();
+  }
   const auto now = Clock::now();
   if (!throttleHud_ || now - hudShownAt_ >= std::chrono::milliseconds(100)) {
     const std::string text = hudText();
     if (text != hudShown_) {
-      hud_->SetInput(text.c_str());
+      hud_->SetInput(wrapText(text, hudColumns_).c_str());
       hudShown_ = text;
     }
     hudShownAt_ = now;
@@ -518,6 +557,7 @@ bool Viewer::handleKey(const std::string& keysym) {
 
 void Viewer::setOverlaysVisible(bool visible) {
   hud_->SetVisibility(visible ? 1 : 0);
+  hudPanel_->SetDraw(visible ? 1 : 0);
   strip_.renderer()->SetDraw(visible ? 1 : 0);
 }
 
@@ -637,8 +677,26 @@ PixelBox Viewer::projectedFigureBox() {
 PixelBox Viewer::viewBox() const {
   const int* ws = window_->GetSize();
   const int stripPx = int(std::lround(TimelineStrip::kHeight * ws[1]));
-  return {0, 0, ws[0] - 1, ws[1] - 1 - stripPx};
+  const int panelPx = int(std::lround(panelFraction_ * ws[0]));
+  return {panelPx, 0, ws[0] - 1, ws[1] - 1 - stripPx};
 }
+
+PixelBox Viewer::hudPanelBox() const {
+  const int* ws = window_->GetSize();
+  const int stripPx = int(std::lround(TimelineStrip::kHeight * ws[1]));
+  const int panelPx = int(std::lround(panelFraction_ * ws[0]));
+  return {0, 0, panelPx - 1, ws[1] - 1 - stripPx};
+}
+
+PixelBox Viewer::hudTextBox() {
+  render();
+  double b[4];
+  hud_->GetBoundingBox(hudPanel_, b);  // display pixels of the panel's renderer: x0 x1 y0 y1
+  const int h = window_->GetSize()[1];
+  return {int(std::floor(b[0])), h - 1 - int(std::ceil(b[3])), int(std::ceil(b[1])), h - 1 - int(std::floor(b[2]))};
+}
+
+std::string Viewer::hudShownText() const { return hud_->GetInput() ? hud_->GetInput() : ""; }
 
 void Viewer::run() {
   if (options_.offscreen) return;

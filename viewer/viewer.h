@@ -136,6 +136,7 @@ class Viewer {
   bool reload();
   const std::string& errorText() const { return error_; }
   const std::string& statusText() const { return status_; }
+  /// The HUD text (formatHud), before it is wrapped to the panel.
   std::string hudText() const;
   bool helpVisible() const { return helpVisible_; }
   /// Key F: whether the camera follows the figures' root motion horizontally (default on), so a
@@ -157,8 +158,18 @@ class Viewer {
   /// The pixel box (in capture() coordinates) of every skinned vertex projected through the
   /// current camera: where the figures must appear.
   PixelBox projectedFigureBox();
-  /// The 3D view's pixel rectangle in capture() coordinates (the window above the strip).
+  /// The 3D view's pixel rectangle in capture() coordinates (right of the HUD panel, above the
+  /// strip).
   PixelBox viewBox() const;
+  /// The HUD panel's pixel rectangle in capture() coordinates (left of the 3D view, above the
+  /// strip): kHudColumns (34) characters of the HUD font wide, at most 40 % of the window.
+  PixelBox hudPanelBox() const;
+  /// Where the HUD text is drawn (renders first), capture() coordinates.
+  PixelBox hudTextBox();
+  /// The HUD text as drawn: hudText() wrapped to the panel's width (as of the last update).
+  std::string hudShownText() const;
+  /// Characters per HUD line in the panel.
+  size_t hudColumns() const { return hudColumns_; }
 
   /// Runs the interactive loop until the window is closed or Esc/Q is pressed.
   void run();
@@ -181,6 +192,7 @@ class Viewer {
 
  private:
   void placeFigures();
+  void layoutOverlays();
   void lightGround();
   void rebuildTimeline();
   void refreshClockLength();
@@ -190,7 +202,11 @@ class Viewer {
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
+  vtkSmartPointer<vtkRenderer> hudPanel_;
   vtkSmartPointer<vtkTextActor> hud_, help_;
+  double panelFraction_ = 0.0;  // HUD panel width / window width
+  size_t hudColumns_ = 34;
+  int layoutSize_[2] = {0, 0};  // the window size the overlays were laid out for
   vtkSmartPointer<vtkActor> ground_;
   bool groundShaderLit_ = false;
   TimelineStrip strip_;

@@ -113,7 +113,8 @@ TEST(LiveReload, PhaProgramDurationEditRelinksAndASyntaxErrorKeepsTheOldProgram)
   EXPECT_NEAR(v->clock().length(), 3.0, 1e-9);  // the last good program plays on
   const HudInfo info = v->figure(0).source()->info(0.1);
   EXPECT_EQ(info.procedure, "main");
-  EXPECT_NE(info.clip.find("walk"), std::string::npos);
+  ASSERT_EQ(info.playing.size(), 1u);
+  EXPECT_NE(info.playing[0].clip.find("walk"), std::string::npos);
 }
 #endif
 
