@@ -346,7 +346,7 @@ const std::vector<Rule>& rules() {
        "viewer.md#decisions-where-the-spec-is-silent"},
       {"view.display", Severity::Error, "pha-view", "project",
        "no X display, one that cannot be opened or lacks GLX, or an X error while drawing (exit status 2)",
-       "viewer.md#no-display-needed-for-pictures"},
+       "viewer.md#display-problems"},
   };
   return table;
 }
