@@ -6,5 +6,8 @@ target_link_libraries(hanim_pha PUBLIC hanim_core)
 # The JSON writers (timeline_format.cpp, analyze.cpp); nlohmann_json is header-only and no public
 # header of the library includes it.
 target_link_libraries(hanim_pha PRIVATE nlohmann_json::nlohmann_json)
+# The plot's PNG (plot_canvas.cpp) is deflated by zlib.
+find_package(ZLIB REQUIRED)
+target_link_libraries(hanim_pha PRIVATE ZLIB::ZLIB)
 
 add_subdirectory(cli)

@@ -11,7 +11,8 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   ogre-1.12-tools libogre-1.12-dev
   xvfb xauth clang-format
-  libpng-dev
+  libpng-dev zlib1g-dev
+  libfreetype-dev fonts-dejavu-core
   view3dscene
   clang libclang-rt-14-dev
 )
