@@ -61,6 +61,7 @@ ProgramAnalysis analyzeProgram(const Timeline& tl, const Skeleton& skeleton, con
   r.fps = fps;
   for (const TransitionInfo& info : blended.transitions()) {
     TransitionAnalysis ta;
+    ta.number = int(r.transitions.size() + 1);
     ta.info = info;
     ta.fromClip = clipName(tl, info.from);
     ta.toClip = clipName(tl, info.to);
@@ -133,6 +134,21 @@ ProgramAnalysis analyzeProgram(const Timeline& tl, const Skeleton& skeleton, con
   return r;
 }
 
+void trimAnalysis(ProgramAnalysis& a, double from, double to) {
+  if (!(to > from)) return;
+  if (!a.trimmed) a.allTransitions = a.transitions.size();
+  a.trimmed = true;
+  a.from = from;
+  a.to = to;
+  std::vector<TransitionAnalysis> kept;
+  for (TransitionAnalysis& t : a.transitions) {
+    const bool inside =
+        t.info.seconds > 0.0 ? t.info.end >= from && t.info.begin <= to : t.info.joint >= from && t.info.joint <= to;
+    if (inside) kept.push_back(std::move(t));
+  }
+  a.transitions = std::move(kept);
+}
+
 std::string analysisJson(const ProgramAnalysis& a, const Timeline& tl) {
   using nlohmann::ordered_json;
   auto round = [](double v) { return std::round(v * 1e6) / 1e6; };
@@ -145,9 +161,11 @@ std::string analysisJson(const ProgramAnalysis& a, const Timeline& tl) {
       {"degPerSecond", round(a.maxAngularSpeed)}, {"joint", a.maxSpeedJoint}, {"time", round(a.maxSpeedTime)}};
   j["maxFrameTurnDeg"] = round(a.maxFrameTurnDeg);
   j["rootPathLength"] = round(a.rootPathLength);
+  if (a.trimmed) j["range"] = {{"from", round(a.from)}, {"to", round(a.to)}, {"transitions", a.allTransitions}};
   ordered_json ts = ordered_json::array();
   for (const TransitionAnalysis& t : a.transitions) {
     ordered_json o;
+    o["number"] = t.number;
     o["from"] = t.fromClip;
     o["to"] = t.toClip;
     o["lane"] = t.info.lane;
@@ -181,12 +199,16 @@ std::string analysisTable(const ProgramAnalysis& a) {
                 "%.3f s sampled at %g fps; max angular speed %.1f deg/s (%s at %.3f s); root path %.3f m\n", a.seconds,
                 a.fps, a.maxAngularSpeed, a.maxSpeedJoint.c_str(), a.maxSpeedTime, a.rootPathLength);
   s += line;
+  if (a.trimmed) {
+    std::snprintf(line, sizeof line, "transitions in [%.3f, %.3f] s: %zu of %zu\n", a.from, a.to, a.transitions.size(),
+                  a.allTransitions);
+    s += line;
+  }
   s += "     #     joint   length  origin    gap mean/max deg   vel. jump with/without deg/s   from -> to\n";
-  int n = 0;
   for (const TransitionAnalysis& t : a.transitions) {
-    std::snprintf(line, sizeof line, "%6d %9.3f %8.3f  %-8s %7.1f %7.1f      %9.1f %9.1f             %s -> %s%s\n", ++n,
-                  t.info.joint, t.info.seconds, originName(t.info.origin), t.gapMeanDeg, t.gapMaxDeg, t.jumpWith,
-                  t.jumpWithout, t.fromClip.empty() ? "(parallel)" : t.fromClip.c_str(),
+    std::snprintf(line, sizeof line, "%6d %9.3f %8.3f  %-8s %7.1f %7.1f      %9.1f %9.1f             %s -> %s%s\n",
+                  t.number, t.info.joint, t.info.seconds, originName(t.info.origin), t.gapMeanDeg, t.gapMaxDeg,
+                  t.jumpWith, t.jumpWithout, t.fromClip.empty() ? "(parallel)" : t.fromClip.c_str(),
                   t.toClip.empty() ? "(parallel)" : t.toClip.c_str(), t.info.lane ? " [branch]" : "");
     s += line;
   }

@@ -27,6 +27,9 @@ struct JointTransitionFigures {
 };
 
 struct TransitionAnalysis {
+  /// 1-based position in Blender::transitions(): the table's "#" and the number the plot draws
+  /// at the window (pha/analyze_plot.h); kept when the analysis is trimmed to a time range.
+  int number = 0;
   TransitionInfo info;                         ///< where, how long, origin (pha/blender.h)
   std::string fromClip, toClip;                ///< qualified clip names ("" for a parallel's hold)
   double gapMeanDeg = 0.0;                     ///< mean pose gap over the paired bones (R7.3's delta), degrees
@@ -47,11 +50,23 @@ struct ProgramAnalysis {
   double maxFrameTurnDeg = 0.0;  ///< largest rotation of any joint between two consecutive frames, degrees
   double rootPathLength = 0.0;   ///< metres travelled by the root bone (model space, 3D polyline)
   std::vector<TransitionAnalysis> transitions;  ///< one per Blender::transitions() entry, same order
+  /// Set by trimAnalysis: the time range [from, to] (seconds) the transitions were kept for, and
+  /// how many the whole program has.
+  bool trimmed = false;
+  double from = 0.0, to = 0.0;
+  size_t allTransitions = 0;
 };
 
 /// Analyses a program on `skeleton` (the model). `fps` > 0 (default 120). Throws as Blender does.
 ProgramAnalysis analyzeProgram(const Timeline& timeline, const Skeleton& skeleton, const BlendSettings& settings,
                                double fps = 120.0);
+
+/// Keeps the transitions that lie in the time range [from, to] (seconds; `to` <= `from` keeps
+/// all): those whose window [begin, end] meets it, or for a transition without length whose
+/// joint lies in it. Numbers stay those of the whole program, so a trimmed table and the plot of
+/// the same range agree. The per-program figures (speed, frame turn, root path) are left as
+/// computed for the whole program.
+void trimAnalysis(ProgramAnalysis& analysis, double from, double to);
 
 /// The JSON text of an analysis (docs/blending.md describes the fields), with a trailing newline.
 std::string analysisJson(const ProgramAnalysis& a, const Timeline& timeline);

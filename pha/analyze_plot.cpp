@@ -6,116 +6,37 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 
 namespace hanim::pha {
 
 namespace {
 
-uint32_t crc32(const unsigned char* p, size_t n, uint32_t c = 0xffffffffu) {
-  static uint32_t table[256];
-  static bool init = false;
-  if (!init) {
-    for (uint32_t i = 0; i < 256; ++i) {
-      uint32_t v = i;
-      for (int k = 0; k < 8; ++k) v = v & 1 ? 0xedb88320u ^ (v >> 1) : v >> 1;
-      table[i] = v;
-    }
-    init = true;
-  }
-  for (size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xff] ^ (c >> 8);
-  return c;
+const uint32_t kColours[8] = {0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd, 0xff7f0e, 0x8c564b, 0xe377c2, 0x17becf};
+constexpr uint32_t kInk = 0x202020, kGreyInk = 0x505050;
+constexpr uint32_t kMainWindow = 0x9ecae1, kBranchWindow = 0xffd9a0;
+constexpr uint32_t kMainNumber = 0x1f4e79, kBranchNumber = 0x9c4a10;
+constexpr uint32_t kJointLine = 0x808080;
+
+std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+std::string number(const char* f, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
 }
 
-void be32(std::string& s, uint32_t v) {
-  for (int i = 3; i >= 0; --i) s += char((v >> (8 * i)) & 0xff);
-}
-
-void chunk(std::string& out, const char* type, const std::string& data) {
-  be32(out, uint32_t(data.size()));
-  std::string td = std::string(type, 4) + data;
-  out += td;
-  be32(out, crc32(reinterpret_cast<const unsigned char*>(td.data()), td.size()) ^ 0xffffffffu);
-}
-
-struct Canvas {
-  int w, h;
-  std::vector<unsigned char> px;
-  Canvas(int w_, int h_) : w(w_), h(h_), px(size_t(w_) * size_t(h_) * 3, 255) {}
-  void set(int x, int y, uint32_t c, double a = 1.0) {
-    if (x < 0 || y < 0 || x >= w || y >= h) return;
-    unsigned char* p = &px[(size_t(y) * size_t(w) + size_t(x)) * 3];
-    const unsigned char rgb[3] = {(unsigned char)(c >> 16), (unsigned char)(c >> 8), (unsigned char)c};
-    for (int i = 0; i < 3; ++i) p[i] = (unsigned char)std::lround(p[i] * (1.0 - a) + rgb[i] * a);
-  }
-  void rect(int x0, int y0, int x1, int y1, uint32_t c, double a = 1.0) {
-    for (int y = std::max(0, y0); y <= std::min(h - 1, y1); ++y)
-      for (int x = std::max(0, x0); x <= std::min(w - 1, x1); ++x) set(x, y, c, a);
-  }
-  void line(double x0, double y0, double x1, double y1, uint32_t c) {  // 2-px wide, simple DDA
-    const int n = int(std::ceil(std::max(std::fabs(x1 - x0), std::fabs(y1 - y0)))) + 1;
-    for (int i = 0; i <= n; ++i) {
-      const double x = x0 + (x1 - x0) * i / n, y = y0 + (y1 - y0) * i / n;
-      set(int(std::lround(x)), int(std::lround(y)), c);
-      set(int(std::lround(x)), int(std::lround(y)) + 1, c, 0.5);
-    }
-  }
-  // 3x5 digits and '.', scaled by 2.
-  void text(int x, int y, const std::string& s, uint32_t c) {
-    static const char* glyph[11] = {"111101101101111", "010110010010111", "111001111100111", "111001111001111",
-                                    "101101111001001", "111100111001111", "111100111101111", "111001001001001",
-                                    "111101111101111", "111101111001111", "000000000000010"};
-    for (char ch : s) {
-      const int g = ch == '.' ? 10 : (ch >= '0' && ch <= '9' ? ch - '0' : -1);
-      if (g >= 0)
-        for (int r = 0; r < 5; ++r)
-          for (int k = 0; k < 3; ++k)
-            if (glyph[g][r * 3 + k] == '1') rect(x + 2 * k, y + 2 * r, x + 2 * k + 1, y + 2 * r + 1, c);
-      x += 8;
-    }
+// Horizontal intervals already taken on one row of labels.
+struct Row {
+  std::vector<std::pair<int, int>> taken;
+  bool free(int x0, int x1) const {
+    for (const auto& [a, b] : taken)
+      if (x0 <= b && a <= x1) return false;
+    return true;
   }
 };
 
-const uint32_t kColours[8] = {0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd, 0xff7f0e, 0x8c564b, 0xe377c2, 0x17becf};
-
 }  // namespace
-
-std::string encodePng(int width, int height, const std::vector<unsigned char>& rgb) {
-  std::string out("\x89PNG\r\n\x1a\n", 8);
-  std::string ihdr;
-  be32(ihdr, uint32_t(width));
-  be32(ihdr, uint32_t(height));
-  ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8-bit RGB, no interlace
-  chunk(out, "IHDR", ihdr);
-  // Raw scanlines (filter 0) in stored deflate blocks of at most 65535 bytes, zlib-wrapped.
-  std::string raw;
-  raw.reserve(size_t(height) * (size_t(width) * 3 + 1));
-  for (int y = 0; y < height; ++y) {
-    raw += '\0';
-    raw.append(reinterpret_cast<const char*>(&rgb[size_t(y) * size_t(width) * 3]), size_t(width) * 3);
-  }
-  std::string z("\x78\x01", 2);
-  for (size_t off = 0; off < raw.size() || off == 0;) {
-    const size_t n = std::min<size_t>(65535, raw.size() - off);
-    const bool last = off + n >= raw.size();
-    z += char(last ? 1 : 0);
-    z += char(n & 0xff);
-    z += char(n >> 8);
-    z += char(~n & 0xff);
-    z += char((~n >> 8) & 0xff);
-    z.append(raw, off, n);
-    off += n;
-    if (last) break;
-  }
-  uint32_t a = 1, b = 0;
-  for (unsigned char c : raw) {
-    a = (a + c) % 65521;
-    b = (b + a) % 65521;
-  }
-  be32(z, (b << 16) | a);
-  chunk(out, "IDAT", z);
-  chunk(out, "IEND", "");
-  return out;
-}
 
 Plot plotProgram(const Timeline& tl, const Skeleton& skeleton, const BlendSettings& settings, const PlotOptions& o) {
   const int W = std::max(200, o.width), H = std::max(200, o.height);
@@ -123,8 +44,8 @@ Plot plotProgram(const Timeline& tl, const Skeleton& skeleton, const BlendSettin
   BlendSettings off = settings;
   off.transitions = false;
   Blender hard(tl, skeleton, off);
-  const double t0 = o.to > o.from ? std::max(0.0, o.from) : 0.0;
-  const double t1 = o.to > o.from ? std::min(blended.duration(), o.to) : blended.duration();
+  const double t0 = o.to > o.from ? std::clamp(o.from, 0.0, blended.duration()) : 0.0;
+  const double t1 = o.to > o.from ? std::clamp(o.to, t0, blended.duration()) : blended.duration();
   const double fps = o.fps > 0.0 ? o.fps : 120.0;
   const int n = std::max(2, int(std::ceil((t1 - t0) * fps)) + 1);
   const Pose bind = skeleton.bindLocal();
@@ -156,36 +77,126 @@ Plot plotProgram(const Timeline& tl, const Skeleton& skeleton, const BlendSettin
   for (size_t b : chosen)
     for (int k = 0; k < n; ++k) maxDeg = std::max({maxDeg, with[b][size_t(k)], without[b][size_t(k)]});
   maxDeg = std::ceil(maxDeg / 10.0) * 10.0;
+  for (size_t b : chosen) {
+    out.joints.push_back(skeleton.bones[b].name);
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "#%06x", kColours[out.colours.size()]);
+    out.colours.push_back(buf);
+  }
+
+  const PlotFont& R = plotRegularFont();
+  const PlotFont& B = plotBoldFont();
+  const int lineR = R.ascent + R.descent;
   Canvas c(W, H);
-  const int left = 50, right = W - 10, gap = 30;
-  const int panelH = (H - 3 * gap) / 2;
+
+  // Horizontal layout: rotated axis label, tick labels, the plot area.
+  const int left = 4 + lineR + 6 + textWidth(R, "180") + 6, right = W - 14;
+  out.plotLeft = left;
+  out.plotRight = right;
+  out.t0 = t0;
+  out.t1 = t1;
+  auto X = [&](double t) { return left + (right - left) * (t - t0) / std::max(1e-9, t1 - t0); };
+
+  // Title: the program (and procedure) and the model; file names only when the paths do not fit.
+  const std::string procedure = tl.procedure.empty() ? std::string() : " (procedure " + tl.procedure + ")";
+  auto titleOf = [&](const std::string& program, const std::string& model) {
+    return "Joint angles of " + (program.empty() ? std::string("the program") : program) + procedure +
+           (model.empty() ? std::string() : " on " + model);
+  };
+  out.title = titleOf(tl.program, o.model);
+  if (textWidth(B, out.title) > right - left) out.title = titleOf(fileName(tl.program), fileName(o.model));
+  int y = 6 + B.ascent;
+  c.text(left, y, out.title, B, kInk, "title");
+  y += B.descent + 6 + R.ascent;
+
+  // Legend: one swatch and name per joint, then what the marks mean; wrapped onto more lines.
+  bool branchWindows = false;
+  for (const TransitionInfo& ti : blended.transitions()) branchWindows = branchWindows || (ti.lane && ti.seconds > 0.0);
+  struct Item {
+    std::string name;
+    int kind;  // 0: joint line, 1: main window, 2: branch window, 3: joint between clips
+    uint32_t colour;
+  };
+  std::vector<Item> items;
+  for (size_t i = 0; i < chosen.size(); ++i) items.push_back({out.joints[i], 0, kColours[i]});
+  items.push_back({"transition window (number as in the table)", 1, kMainWindow});
+  if (branchWindows) items.push_back({"transition of a parallel branch", 2, kBranchWindow});
+  items.push_back({"joint between clips", 3, kJointLine});
+  int x = left;
+  for (const Item& it : items) {
+    const int w = 20 + 5 + textWidth(R, it.name);
+    if (x > left && x + w > right) {
+      x = left;
+      y += lineR + 3;
+    }
+    const int mid = y - R.ascent / 2 + 1;
+    if (it.kind == 0) {
+      c.rect(x, mid - 1, x + 19, mid + 1, it.colour);
+    } else if (it.kind == 3) {
+      c.rect(x + 9, y - R.ascent + 2, x + 10, y, it.colour);
+    } else {
+      c.rect(x, y - R.ascent + 2, x + 19, y, it.colour, 0.8);
+    }
+    c.text(x + 25, y, it.name, R, kInk, "legend");
+    x += w + 18;
+  }
+  y += R.descent + 8;
+
+  // Vertical layout: for each panel a band for its name and the transition numbers (two rows),
+  // then its frame; tick labels under each frame; the time axis label at the bottom.
+  const int band = 2 * (lineR + 1), ticks = lineR + 8;
+  const int bottomMargin = ticks + lineR + 6;
+  const int frameH = std::max(20, (H - y - bottomMargin - 2 * band - ticks) / 2);
   for (int panel = 0; panel < 2; ++panel) {
-    const int top = gap + panel * (panelH + gap), bottom = top + panelH;
-    auto X = [&](double t) { return left + (right - left) * (t - t0) / std::max(1e-9, t1 - t0); };
+    out.panelTop[panel] = y + band + panel * (frameH + ticks + band);
+    out.panelBottom[panel] = out.panelTop[panel] + frameH;
+  }
+
+  // Y ticks: the smallest step whose labels are at least a line apart.
+  double degStep = 90.0;
+  for (double s : {5.0, 10.0, 15.0, 30.0, 45.0, 60.0, 90.0})
+    if (frameH * s / maxDeg >= lineR + 2) {
+      degStep = s;
+      break;
+    }
+  // X ticks: the smallest step whose labels do not touch.
+  const double span = std::max(1e-9, t1 - t0);
+  double timeStep = 600.0;
+  for (double s : {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 30.0, 60.0, 120.0, 300.0, 600.0}) {
+    const std::string widest = number(s < 1.0 ? "%.1f" : "%.0f", t1);
+    if ((right - left) * s / span >= textWidth(R, widest) + 14) {
+      timeStep = s;
+      break;
+    }
+  }
+  const char* timeFormat = timeStep < 0.1 ? "%.2f" : timeStep < 1.0 ? "%.1f" : "%.0f";
+
+  const std::string modeText = "mode " + std::to_string(int(blended.mode()));
+  const std::string panelNames[2] = {"blended (" + modeText + ", " + weightFunctionName(settings.weight) + " weights)",
+                                     "without transitions"};
+  for (int panel = 0; panel < 2; ++panel) {
+    const int top = out.panelTop[panel], bottom = out.panelBottom[panel];
     auto Y = [&](double d) { return bottom - (bottom - top) * d / maxDeg; };
     c.rect(left, top, right, bottom, 0xfafafa);
-    if (panel == 0)  // transition windows shaded, joints marked
-      for (const TransitionInfo& ti : blended.transitions()) {
-        if (ti.seconds > 0.0)
-          c.rect(int(X(ti.begin)), top, int(X(ti.end)), bottom, ti.lane ? 0xffd9a0 : 0x9ecae1, 0.55);
-        c.rect(int(X(ti.joint)), top, int(X(ti.joint)), bottom, 0x808080, 0.6);
-      }
-    else
-      for (const TransitionInfo& ti : hard.transitions())
-        c.rect(int(X(ti.joint)), top, int(X(ti.joint)), bottom, 0x808080, 0.6);
-    for (double d = 0.0; d <= maxDeg + 1e-9; d += maxDeg >= 90.0 ? 30.0 : 10.0) {  // grid and labels
-      c.rect(left, int(Y(d)), right, int(Y(d)), 0xdddddd);
-      char buf[16];
-      std::snprintf(buf, sizeof buf, "%d", int(d));
-      c.text(4, int(Y(d)) - 5, buf, 0x404040);
+    const auto& transitions = panel == 0 ? blended.transitions() : hard.transitions();
+    for (const TransitionInfo& ti : transitions) {  // windows (blended only) and joints
+      if (panel == 0 && ti.seconds > 0.0 && ti.end >= t0 && ti.begin <= t1)
+        c.rect(int(X(std::max(ti.begin, t0))), top, int(X(std::min(ti.end, t1))), bottom,
+               ti.lane ? kBranchWindow : kMainWindow, 0.55);
+      if (ti.joint >= t0 && ti.joint <= t1) c.rect(int(X(ti.joint)), top, int(X(ti.joint)), bottom, kJointLine, 0.6);
     }
-    const double span = t1 - t0;
-    const double tick = span > 40 ? 10.0 : span > 10 ? 2.0 : span > 3 ? 0.5 : 0.1;
-    for (double t = std::ceil(t0 / tick) * tick; t <= t1 + 1e-9; t += tick) {
+    for (double d = 0.0; d <= maxDeg + 1e-9; d += degStep) {  // grid and degree labels
+      c.rect(left, int(Y(d)), right, int(Y(d)), 0xdddddd);
+      const std::string label = number("%.0f", d);
+      c.text(left - 6 - textWidth(R, label), int(Y(d)) + R.ascent / 2 - 1, label, R, kGreyInk, "tick");
+    }
+    for (double t = std::ceil(t0 / timeStep - 1e-9) * timeStep; t <= t1 + 1e-9; t += timeStep) {
       c.rect(int(X(t)), bottom, int(X(t)), bottom + 4, 0x404040);
-      char buf[16];
-      std::snprintf(buf, sizeof buf, tick < 1.0 ? "%.1f" : "%.0f", t);
-      c.text(int(X(t)) - 8, bottom + 7, buf, 0x404040);
+      const std::string label = number(timeFormat, std::fabs(t) < 1e-9 ? 0.0 : t);  // never "-0.0"
+      // centred under its tick, kept within the frame's width (clear of the degree labels)
+      const int w = textWidth(R, label);
+      const int x = std::clamp(int(X(t)) - w / 2, left, std::max(left, right - w + 1));
+      c.text(x, bottom + 5 + R.ascent, label, R, kGreyInk, "tick");
     }
     c.rect(left, top, left, bottom, 0x000000);
     c.rect(left, bottom, right, bottom, 0x000000);
@@ -195,16 +206,42 @@ Plot plotProgram(const Timeline& tl, const Skeleton& skeleton, const BlendSettin
         const double ta = t0 + (t1 - t0) * (k - 1) / (n - 1), tb = t0 + (t1 - t0) * k / (n - 1);
         c.line(X(ta), Y(data[chosen[i]][size_t(k - 1)]), X(tb), Y(data[chosen[i]][size_t(k)]), kColours[i]);
       }
-    for (size_t i = 0; i < chosen.size(); ++i)
-      c.rect(right - 20 - int(i) * 16, top + 6, right - 10 - int(i) * 16, top + 14, kColours[i]);
+    // The band above the frame: the panel's name on the upper row, the numbers of the transitions
+    // on the lower row where they fit, else on the upper one.
+    Row rows[2];
+    const int baseline[2] = {top - 3 - R.descent, top - 3 - R.descent - (lineR + 1)};
+    const PlotText name = c.text(left, baseline[1], panelNames[panel], R, kInk, "panel");
+    rows[1].taken.push_back({name.x0 - 4, name.x1 + 4});
+    // y axis label, turned, centred on the frame; shortened when the frame is too low for it
+    std::string axis = "angle from bind pose (deg)";
+    if (textWidth(R, axis) > frameH) axis = "angle (deg)";
+    if (textWidth(R, axis) <= frameH + band)
+      c.textUp(4 + R.ascent, (top + bottom) / 2 + textWidth(R, axis) / 2, axis, R, kInk, "axis");
+    for (size_t i = 0; i < blended.transitions().size(); ++i) {
+      const TransitionInfo& ti = blended.transitions()[i];
+      // the same transitions as trimAnalysis keeps: a window that meets the range, or a joint in it
+      const bool window = ti.seconds > 0.0;
+      if (window ? ti.end < t0 || ti.begin > t1 : ti.joint < t0 || ti.joint > t1) continue;
+      const double at = window ? 0.5 * (std::max(ti.begin, t0) + std::min(ti.end, t1)) : ti.joint;
+      const std::string label = std::to_string(i + 1);
+      const int w = textWidth(R, label), x0 = int(std::lround(X(at))) - w / 2;
+      for (int r = 0; r < 2; ++r) {
+        if (x0 < left - w / 2 || x0 + w > W - 1 || !rows[r].free(x0 - 2, x0 + w + 2)) continue;
+        rows[r].taken.push_back({x0, x0 + w});
+        PlotTransitionMark m;
+        m.number = int(i + 1);
+        m.time = at;
+        m.panel = panel;
+        m.label = c.text(x0, baseline[r], label, R, ti.lane ? kBranchNumber : kMainNumber, "transition");
+        out.marks.push_back(m);
+        break;
+      }
+    }
   }
-  for (size_t b : chosen) {
-    out.joints.push_back(skeleton.bones[b].name);
-    char buf[8];
-    std::snprintf(buf, sizeof buf, "#%06x", kColours[out.colours.size()]);
-    out.colours.push_back(buf);
-  }
-  out.png = encodePng(W, H, c.px);
+  const std::string timeAxis = "program time (s)";
+  c.text((left + right - textWidth(R, timeAxis)) / 2, H - 6 - R.descent, timeAxis, R, kInk, "axis");
+  out.texts = c.texts();
+  out.png = encodePng(W, H, c.pixels());
   return out;
 }
 

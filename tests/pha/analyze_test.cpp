@@ -5,11 +5,13 @@
 
 #include "core/ogre_xml.h"
 #include "tests/pha/blend_support/blend_fixtures.h"
+#include "tests/support/png_image.h"
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace hanim;
@@ -175,7 +177,6 @@ TEST(Analyze, JsonShapeAndPlot) {
   o.width = 400;
   o.height = 300;
   const Plot p = plotProgram(tl, smallSkeleton(), {}, o);
-  ASSERT_GT(p.png.size(), 400u * 300u * 3u);  // stored blocks: at least the raw pixels
   EXPECT_EQ(p.png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   // IHDR width and height, big-endian.
   auto be = [&](size_t at) {
@@ -198,6 +199,122 @@ TEST(Analyze, JsonShapeAndPlot) {
   if (r.exitCode == 0) {
     EXPECT_EQ(r.out, std::to_string(300 * (400 * 3 + 1)) + "\n");
   }
+}
+
+// What a reader needs (issue: a plot people can read): a title naming the program and the model,
+// both axes labelled with units, a legend with the joint names, the panels named, the transition
+// numbered as in the table; every text inside the picture, none over another, each drawn in ink
+// that the PNG (decoded by libpng) really holds.
+TEST(AnalyzePlot, TitleAxesLegendPanelsAndNumbers) {
+  const Timeline tl = heldPoses();
+  PlotOptions o;  // the default size, 1200 x 640
+  o.model = "small.skeleton.xml";
+  const Plot p = plotProgram(tl, smallSkeleton(), {}, o);
+  const test::RgbImage img = test::decodePng(p.png);
+  ASSERT_EQ(img.width, 1200);
+  ASSERT_EQ(img.height, 640);
+  EXPECT_LT(p.png.size(), 300u * 1024u);
+  auto texts = [&](const std::string& role) {
+    std::vector<std::string> out;
+    for (const PlotText& t : p.texts)
+      if (t.role == role) out.push_back(t.text);
+    return out;
+  };
+  ASSERT_EQ(texts("title").size(), 1u);
+  EXPECT_NE(texts("title")[0].find("small.skeleton.xml"), std::string::npos) << texts("title")[0];
+  EXPECT_NE(texts("title")[0].find("procedure main"), std::string::npos) << texts("title")[0];
+  const std::vector<std::string> axes = texts("axis");  // the angle axis once per panel, the time axis once
+  EXPECT_EQ(std::count(axes.begin(), axes.end(), "angle from bind pose (deg)"), 2);
+  EXPECT_EQ(std::count(axes.begin(), axes.end(), "program time (s)"), 1);
+  const std::vector<std::string> legend = texts("legend");
+  ASSERT_FALSE(legend.empty());
+  EXPECT_EQ(legend[0], "l_shoulder");  // the one joint that turns, named beside its colour
+  EXPECT_EQ(p.joints, std::vector<std::string>{"l_shoulder"});
+  const std::vector<std::string> panels = texts("panel");
+  ASSERT_EQ(panels.size(), 2u);
+  EXPECT_EQ(panels[0].rfind("blended", 0), 0u) << panels[0];
+  EXPECT_EQ(panels[1], "without transitions");
+  // The one transition (window [1.5, 2.5] s) is number 1, drawn over its middle in both panels.
+  ASSERT_EQ(p.marks.size(), 2u);
+  for (int panel = 0; panel < 2; ++panel) {
+    const PlotTransitionMark& m = p.marks[size_t(panel)];
+    EXPECT_EQ(m.number, 1);
+    EXPECT_EQ(m.panel, panel);
+    EXPECT_NEAR(m.time, 2.0, 1e-9);
+    const double x = p.plotLeft + (p.plotRight - p.plotLeft) * (2.0 - p.t0) / (p.t1 - p.t0);
+    EXPECT_NEAR(0.5 * (m.label.x0 + m.label.x1), x, 4.0);
+    EXPECT_LT(m.label.y1, p.panelTop[panel]);  // above its panel's frame
+    EXPECT_GT(m.label.y0, panel ? p.panelBottom[0] : 0);
+  }
+  // Every text inside the picture, no two overlapping, each with dark ink in its box.
+  for (size_t i = 0; i < p.texts.size(); ++i) {
+    const PlotText& a = p.texts[i];
+    EXPECT_GE(a.x0, 0) << a.text;
+    EXPECT_GE(a.y0, 0) << a.text;
+    EXPECT_LT(a.x1, img.width) << a.text;
+    EXPECT_LT(a.y1, img.height) << a.text;
+    for (size_t k = i + 1; k < p.texts.size(); ++k) {
+      const PlotText& b = p.texts[k];
+      const bool overlap = a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
+      EXPECT_FALSE(overlap) << "'" << a.text << "' and '" << b.text << "'";
+    }
+    int dark = 0;
+    for (int y = std::max(0, a.y0); y <= std::min(img.height - 1, a.y1); ++y)
+      for (int x = std::max(0, a.x0); x <= std::min(img.width - 1, a.x1); ++x)
+        if (img.at(x, y)[0] + img.at(x, y)[1] + img.at(x, y)[2] < 3 * 128) ++dark;
+    EXPECT_GE(dark, int(a.text.size())) << a.text;  // at least a pixel of ink per character
+  }
+}
+
+// --from/--to: the table keeps the transitions of the range, with the whole program's numbers,
+// and says how many it kept, so that the trimmed plot and table agree.
+TEST(AnalyzePlot, TrimmedTableKeepsTheNumbersOfTheWholeProgram) {
+  const Timeline tl = heldPoses();
+  ProgramAnalysis a = analyzeProgram(tl, smallSkeleton(), {}, 60.0);
+  ASSERT_EQ(a.transitions.size(), 1u);
+  EXPECT_EQ(a.transitions[0].number, 1);
+  ProgramAnalysis before = a;
+  trimAnalysis(before, 0.0, 1.0);  // the window [1.5, 2.5] lies after the range
+  EXPECT_TRUE(before.transitions.empty());
+  EXPECT_NE(analysisTable(before).find("transitions in [0.000, 1.000] s: 0 of 1"), std::string::npos)
+      << analysisTable(before);
+  trimAnalysis(a, 2.4, 3.0);  // the range meets the window's end
+  ASSERT_EQ(a.transitions.size(), 1u);
+  EXPECT_EQ(a.transitions[0].number, 1);
+  const nlohmann::json j = nlohmann::json::parse(analysisJson(a, tl));
+  EXPECT_EQ(j["range"]["transitions"], 1);
+  EXPECT_EQ(j["transitions"][0]["number"], 1);
+  PlotOptions o;
+  o.from = 0.0;
+  o.to = 1.0;
+  EXPECT_TRUE(plotProgram(tl, smallSkeleton(), {}, o).marks.empty());  // the plot of [0, 1] numbers none
+  o.from = 2.4;
+  o.to = 3.0;
+  const Plot p = plotProgram(tl, smallSkeleton(), {}, o);
+  ASSERT_FALSE(p.marks.empty());
+  EXPECT_EQ(p.marks[0].number, 1);
+  EXPECT_NEAR(p.marks[0].time, 0.5 * (2.4 + 2.5), 1e-9);  // the middle of the window's part in range
+}
+
+// `pha analyze --plot` on the sample walk and the sample humanoid: a PNG under 300 KB at the
+// default size that libpng reads, 1200 x 640.
+TEST(AnalyzePlot, SampleWalkPlotIsSmall) {
+  const std::string src = HANIM_SOURCE_DIR;
+  const std::string x3d2ogre = std::string(HANIM_BINARY_DIR) + "/converters/x3d2ogre";
+  const std::string pha = std::string(HANIM_BINARY_DIR) + "/pha/pha";
+  if (!test::fileExists(x3d2ogre) || !test::fileExists(pha) || !test::fileExists(src + "/samples/humanoids/Mira.x3d"))
+    GTEST_SKIP() << "x3d2ogre, pha or the sample humanoid is missing";
+  test::TempDir dir;
+  test::RunResult r = test::run({x3d2ogre, src + "/samples/humanoids/Mira.x3d", "-o", dir.path()});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = test::run({pha, "analyze", src + "/samples/programs/Walks.pha", "--model", dir.file("Mira.skeleton.xml"),
+                 "--plot", dir.file("walk.png")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string png = test::readText(dir.file("walk.png"));
+  EXPECT_LT(png.size(), 300u * 1024u);
+  const test::RgbImage img = test::decodePng(png);
+  EXPECT_EQ(img.width, 1200);
+  EXPECT_EQ(img.height, 640);
 }
 
 }  // namespace
