@@ -92,9 +92,13 @@ std::string wrapText(const std::string& text, size_t columns) {
         out += indent + line;
         break;
       }
-      // the last space that leaves a line of at most `room` characters, else a hard break
+      // the last space that leaves a line of at most `room` characters, else after the last
+      // '/', '.' or '_' of a long name that fits, else a hard break
       size_t cut = line.rfind(' ', room);
-      if (cut == std::string::npos || cut == 0) cut = room;
+      if (cut == std::string::npos || cut == 0) {
+        const size_t mark = line.find_last_of("/._", room - 1);
+        cut = mark == std::string::npos || mark == 0 ? room : mark + 1;
+      }
       out += indent + line.substr(0, cut) + "\n";
       line = line.substr(cut);
       while (!line.empty() && line[0] == ' ') line.erase(0, 1);

@@ -8,6 +8,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkCoordinate.h>
 #include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkLight.h>
@@ -691,9 +692,11 @@ PixelBox Viewer::hudPanelBox() const {
 PixelBox Viewer::hudTextBox() {
   render();
   double b[4];
-  hud_->GetBoundingBox(hudPanel_, b);  // display pixels of the panel's renderer: x0 x1 y0 y1
+  hud_->GetBoundingBox(hudPanel_, b);  // x0 x1 y0 y1, pixels from the text's anchor (VTK 9.1)
+  const int* anchor = hud_->GetPositionCoordinate()->GetComputedDisplayValue(hudPanel_);  // bottom-left origin
   const int h = window_->GetSize()[1];
-  return {int(std::floor(b[0])), h - 1 - int(std::ceil(b[3])), int(std::ceil(b[1])), h - 1 - int(std::floor(b[2]))};
+  return {anchor[0] + int(std::floor(b[0])), h - 1 - (anchor[1] + int(std::ceil(b[3]))),
+          anchor[0] + int(std::ceil(b[1])), h - 1 - (anchor[1] + int(std::floor(b[2])))};
 }
 
 std::string Viewer::hudShownText() const { return hud_->GetInput() ? hud_->GetInput() : ""; }

@@ -6,6 +6,10 @@ if(VIEWER_TESTS AND TARGET hanim_viewer)
   if(TARGET pha-view)
     add_dependencies(viewer_tests pha-view)
   endif()
+  # hud_layout_test reads the linker's timeline through `pha timeline --json`.
+  if(TARGET pha)
+    add_dependencies(viewer_tests pha)
+  endif()
 endif()
 # The corpus test converts a real humanoid with the converter of this build.
 if(TARGET viewer_tests AND TARGET x3d2ogre)

@@ -201,6 +201,45 @@ std::vector<uint8_t> maskOf(Viewer& v, size_t i) {
   return m;
 }
 
+// A display that cannot be used is one [view.display] error and exit status 2 (docs/viewer.md
+// "Display problems"), never a signal: a display with no server, no DISPLAY for the window, and
+// an X server that goes away while the window is open (Xlib's I/O error handler).
+TEST(PhaViewCli, BadDisplayIsAClearErrorNotACrash) {
+  if (!fileExists(kWalks)) GTEST_SKIP() << "samples missing";
+  TempDir dir;
+  const std::string mesh = writeMannequin(dir.path());
+  const std::vector<std::string> base = {kPhaView, kWalks, "--model", mesh, "--size", "160x120"};
+  auto with = [&](std::vector<std::string> front, std::vector<std::string> extra) {
+    for (const std::string& a : base) front.push_back(a);
+    for (const std::string& a : extra) front.push_back(a);
+    return run(front);
+  };
+  for (const auto& extra :
+       {std::vector<std::string>{}, std::vector<std::string>{"--offscreen", "--screenshot", dir.file("p.png")}}) {
+    const auto r = with({"env", "DISPLAY=:98765"}, extra);  // no server has that number
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("pha-view: error: cannot open the X display ':98765'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("[view.display]"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fileExists(dir.file("p.png")));
+  const auto unset = with({"env", "-u", "DISPLAY"}, {});
+  EXPECT_EQ(unset.exitCode, 2) << unset.err;
+  EXPECT_NE(unset.err.find("no X display (DISPLAY is not set); use --offscreen"), std::string::npos) << unset.err;
+  // The X server stops while the window is open.
+  if (run({"sh", "-c", "command -v Xvfb"}).exitCode != 0) GTEST_SKIP() << "Xvfb missing";
+  std::string script =
+      "fd=$(mktemp); Xvfb -displayfd 3 -nolisten tcp -screen 0 320x240x24 3>\"$fd\" 2>/dev/null & X=$!\n"
+      "for i in $(seq 100); do [ -s \"$fd\" ] && break; sleep 0.1; done\n"
+      "DISPLAY=:$(cat \"$fd\") \"$@\" & P=$!\n"
+      "sleep 3; kill $X; wait $X 2>/dev/null; wait $P; s=$?; rm -f \"$fd\"; exit $s\n";
+  std::vector<std::string> argv = {"bash", "-c", script, "xio"};
+  for (const std::string& a : base) argv.push_back(a);
+  const auto lost = run(argv);
+  EXPECT_EQ(lost.exitCode, 2) << lost.err;
+  EXPECT_NE(lost.err.find("error: lost the connection to the X display"), std::string::npos) << lost.err;
+  EXPECT_NE(lost.err.find("[view.display]"), std::string::npos) << lost.err;
+}
+
 #ifdef HANIM_VIEWER_HAS_PHA
 TEST(PhaViewCorpus, ConvertedJinPlaysTheSampleWalk) {
   const std::string jin = hanim::test::corpusFile("x3d/JinLOA4.x3d");
