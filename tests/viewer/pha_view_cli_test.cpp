@@ -80,6 +80,35 @@ TEST(PhaViewCli, SampleConfigWithTheModelGivenAsOption) {
   EXPECT_TRUE(fileExists(dir.file("c.png")));
 }
 
+// The built samples (samples/build.cmake): the config's model Mira is found through
+// resources.cfg, and the same folder again as the mesh's own folder; each .material file is read
+// once, so no material is "defined again" (material.duplicate).
+TEST(PhaViewCli, TheSampleModelsMaterialsAreReadOnce) {
+  const std::string built = std::string(HANIM_BINARY_DIR) + "/samples";
+  if (!fileExists(built + "/programs/pha.config.xml") || !fileExists(built + "/humanoids/Mira.mesh.xml"))
+    GTEST_SKIP() << "built samples missing";
+  requireDisplay();
+  TempDir dir;
+  for (const std::vector<std::string>& model :
+       {std::vector<std::string>{}, std::vector<std::string>{"--model", built + "/humanoids/Mira.mesh.xml"}}) {
+    std::vector<std::string> argv = {kPhaView,
+                                     built + "/programs/pha.config.xml",
+                                     "--offscreen",
+                                     "--time",
+                                     "1",
+                                     "--screenshot",
+                                     dir.file("m.png"),
+                                     "--size",
+                                     "160x120",
+                                     "--force"};
+    argv.insert(argv.end(), model.begin(), model.end());
+    const auto r = run(argv);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.err.find("defined again"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("material.duplicate"), std::string::npos) << r.err;
+  }
+}
+
 TEST(PhaViewCli, FramesOfAFragment) {
   requireDisplay();
   TempDir dir;
