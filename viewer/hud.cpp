@@ -92,14 +92,23 @@ std::string wrapText(const std::string& text, size_t columns) {
         out += indent + line;
         break;
       }
-      // the last space that leaves a line of at most `room` characters, else after the last
-      // '/', '.' or '_' of a long name that fits, else a hard break
+      // the last space that leaves a line of at most `room` characters, unless that fills less
+      // than half of it and a long name goes on: then after the name's last '/' that fits,
+      // else its last '.' (without a space: else its last '_'); else a hard break
       size_t cut = line.rfind(' ', room);
-      if (cut == std::string::npos || cut == 0) {
-        const size_t mark = line.find_last_of("/._", room - 1);
-        cut = mark == std::string::npos || mark == 0 ? room : mark + 1;
+      if (cut == std::string::npos || cut == 0 || cut < room / 2) {
+        const bool noSpace = cut == std::string::npos || cut == 0;
+        size_t mark = std::string::npos;  // between a path's folders, a name's parts, else inside a part
+        for (const char c : {'/', '.', '_'})
+          if ((mark == std::string::npos || mark == 0) && (c != '_' || noSpace)) mark = line.find_last_of(c, room - 1);
+        if (mark != std::string::npos && mark > 0 && (cut == std::string::npos || cut == 0 || mark > cut))
+          cut = mark + 1;
+        else if (cut == std::string::npos || cut == 0)
+          cut = room;
       }
-      out += indent + line.substr(0, cut) + "\n";
+      size_t keep = cut;  // no spaces left at the end of a line
+      while (keep > 0 && line[keep - 1] == ' ') --keep;
+      out += indent + line.substr(0, keep) + "\n";
       line = line.substr(cut);
       while (!line.empty() && line[0] == ' ') line.erase(0, 1);
       first = false;

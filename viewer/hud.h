@@ -18,8 +18,10 @@ std::string formatHud(const HudInfo& info, const PlaybackClock& clock, const Pla
                       const std::string& status, const std::string& error);
 
 /// `text` with every line longer than `columns` (at least 8) characters broken at its last space
-/// that fits (for a longer word: after its last '/', '.' or '_' that fits, else after `columns`
-/// characters); continuation lines are indented by 4 spaces. Lines that fit are kept as they are.
+/// that fits; when there is none, or it fills less than half the line and a long name follows,
+/// after the name's last '/' that fits, else its last '.' (and, in a line without a space that
+/// fits, its last '_'); else after `columns` characters. Continuation lines are indented by 4
+/// spaces. Lines that fit are kept as they are.
 std::string wrapText(const std::string& text, size_t columns);
 
 /// The key help shown by H (docs/viewer.md lists the same).

@@ -34,6 +34,13 @@ TEST(HudText, WrapsAtSpacesThenAtNamePartsThenHard) {
   EXPECT_EQ(wrapText("short\nlines stay", 12), "short\nlines stay");
   EXPECT_EQ(wrapText("Blend mode 2 (across the joint)", 16), "Blend mode 2\n    (across the\n    joint)");
   EXPECT_EQ(wrapText("samples/programs/dance/Dance.pha", 20), "samples/programs/\n    dance/Dance.pha");
+  EXPECT_EQ(wrapText("Program: samples/programs/Walks.pha", 30), "Program: samples/programs/\n    Walks.pha");
+  // joint names with '_' are not cut while a space fits (4 + 31 characters do not fit in 34)
+  EXPECT_EQ(wrapText("Branch 2: wave  [r_sternoclavicular r_shoulder]", 34),
+            "Branch 2: wave\n    [r_sternoclavicular\n    r_shoulder]");
+  EXPECT_EQ(wrapText("r_sternoclavicular", 10), "r_\n    sterno\n    clavic\n    ular");  // no space: '_', then hard
+  // a space early in the line and a long name after it: the name is broken, not the space
+  EXPECT_EQ(wrapText("Clip: feet_movements1.Steps.right_step", 34), "Clip: feet_movements1.Steps.\n    right_step");
   EXPECT_EQ(wrapText("abcdefghijklmnop", 8), "abcdefgh\n    ijkl\n    mnop");  // 8, then 4 + 4
   for (const std::string& t : {std::string("Program: samples/programs/dance/Dance.pha"),
                                std::string("Branch 2: wave  [r_sternoclavicular r_shoulder]")}) {
