@@ -1,7 +1,5 @@
 #include "viewer/program_lanes.h"
 
-#ifdef HANIM_VIEWER_HAS_PHA
-
 #include <algorithm>
 
 namespace hanim::viewer {
@@ -111,5 +109,3 @@ uint32_t ProgramLanes::instanceAt(uint32_t lane, double t, bool* held) const {
 }
 
 }  // namespace hanim::viewer
-
-#endif

@@ -2,12 +2,10 @@
 // sequence, every branch of a `parallel` (pha-spec §9) a lane of its own (pha/timeline.h). Which
 // lanes play at a time, which clip each plays, and the strip row of each lane. Uses the times the
 // blender laid out (mode 3 moves instances, R7.4).
-// Available when the pha library is part of the build (pha_source.h's HANIM_VIEWER_HAS_PHA).
 #pragma once
 
 #include "viewer/pha_source.h"
 
-#ifdef HANIM_VIEWER_HAS_PHA
 #include "pha/blender.h"
 #include "pha/timeline.h"
 
@@ -49,4 +47,3 @@ class ProgramLanes {
 };
 
 }  // namespace hanim::viewer
-#endif

@@ -15,7 +15,6 @@ namespace {
 
 using hanim::test::TempDir;
 
-#ifdef HANIM_VIEWER_HAS_PHA
 // Pixels where two captures differ by more than 24 in some channel.
 std::vector<uint8_t> diffMask(const Image& a, const Image& b) {
   std::vector<uint8_t> m(size_t(a.width) * size_t(a.height), 0);
@@ -179,7 +178,6 @@ TEST(HudLanes, ParallelDanceHudAndStripAgainstTheTimeline) {
     }
   }
 }
-#endif
 
 }  // namespace
 }  // namespace hanim::viewer::test

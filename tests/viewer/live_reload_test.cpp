@@ -67,7 +67,6 @@ TEST(LiveReload, ClipFileEditChangesTheTimelineAndABrokenEditKeepsTheOldClip) {
   EXPECT_EQ(v->errorText(), "");
 }
 
-#ifdef HANIM_VIEWER_HAS_PHA
 TEST(LiveReload, PhaProgramDurationEditRelinksAndASyntaxErrorKeepsTheOldProgram) {
   requireDisplay();
   TempDir dir;
@@ -116,7 +115,6 @@ TEST(LiveReload, PhaProgramDurationEditRelinksAndASyntaxErrorKeepsTheOldProgram)
   ASSERT_EQ(info.playing.size(), 1u);
   EXPECT_NE(info.playing[0].clip.find("walk"), std::string::npos);
 }
-#endif
 
 }  // namespace
 }  // namespace hanim::viewer::test

@@ -4,7 +4,6 @@
 // blender's times are the timeline's (R7.4 mode 2 does not move clips).
 #include "viewer/program_lanes.h"
 
-#ifdef HANIM_VIEWER_HAS_PHA
 #include "tests/pha/blend_support/blend_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -67,4 +66,3 @@ TEST(ProgramLanes, BranchesPlayTogetherHoldWhenEndedAndTakeRowsOfTheirOwn) {
 
 }  // namespace
 }  // namespace hanim::viewer
-#endif
