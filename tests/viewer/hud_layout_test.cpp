@@ -73,9 +73,15 @@ TEST(HudLayout, TheHudNeverCoversTheFigure) {
       for (int x = 0; x < bare.width; ++x) {
         const size_t k = size_t(y) * size_t(bare.width) + size_t(x);
         figurePixels += figure[k];
-        if (figure[k]) ASSERT_FALSE(inside(panel, x, y)) << "figure pixel in the HUD panel at " << x << "," << y;
-        if (text[k] && !inside(panel, x, y)) ADD_FAILURE() << "HUD pixel outside its panel at " << x << "," << y;
-        if (text[k] && figure[k]) ADD_FAILURE() << "HUD over the figure at " << x << "," << y;
+        if (figure[k]) {
+          ASSERT_FALSE(inside(panel, x, y)) << "figure pixel in the HUD panel at " << x << "," << y;
+        }
+        if (text[k] && !inside(panel, x, y)) {
+          ADD_FAILURE() << "HUD pixel outside its panel at " << x << "," << y;
+        }
+        if (text[k] && figure[k]) {
+          ADD_FAILURE() << "HUD over the figure at " << x << "," << y;
+        }
         textPixels += text[k] && inside(panel, x, y);
       }
     EXPECT_GT(figurePixels, 3000u) << "t = " << t;
