@@ -135,7 +135,7 @@ TEST(HudLanes, ParallelDanceHudAndStripAgainstTheTimeline) {
   const nlohmann::json tl = nlohmann::json::parse(r.out);
   auto v = smallViewer({m.mesh}, 640, 480);
   v->setSourceFactory([&](const Figure& f, const PlaySettings& s) {
-    return programSource({dance, root, "main"}, f, s);
+    return programSource({dance, root, "main", {}}, f, s);
   });
   EXPECT_NEAR(v->clock().length(), double(tl["seconds"]), 1e-9);
   // the strip: two rows (each parallel's two branches overlap in time), one block per clip
@@ -160,11 +160,8 @@ TEST(HudLanes, ParallelDanceHudAndStripAgainstTheTimeline) {
     for (const TimelineBlock& b : blocks) rows.insert(b.row);
     EXPECT_EQ(rows.size(), blocks.size()) << "t = " << t << ": the clips playing together are on different rows";
     for (const auto& [branch, clip] : want) {
-      bool onStrip = false;
-      for (const TimelineBlock& b : blocks)
-        onStrip =
-            onStrip || b.label == clip.substr(clip.rfind('.') + 1) ||
-            clip.size() >= b.label.size() && clip.compare(clip.size() - b.label.size(), b.label.size(), b.label) == 0;
+      bool onStrip = false;  // a block under the cursor for this clip (labels: the qualified name)
+      for (const TimelineBlock& b : blocks) onStrip = onStrip || b.label == clip;
       EXPECT_TRUE(onStrip) << clip << " at t = " << t;
       const std::string name = clip.substr(clip.rfind('.') + 1);
       if (branch == 0) {
