@@ -23,4 +23,26 @@ void Retarget::apply(Transform* local, size_t count) const {
   if (root_ >= 0 && size_t(root_) < count) local[size_t(root_)].translation += rootOffset_;
 }
 
+void Retarget::apply(const SkeletonLayout& layout, SoaPose& local) const {
+  for (size_t s = 0; s < local.size() * 4; ++s) {
+    const int b = layout.boneAt(s);
+    if (b < 0 || size_t(b) >= bind_.size()) continue;
+    SoaTransform& g = local[s / 4];
+    const size_t k = s % 4;
+    const Transform& bind = bind_[size_t(b)];
+    if (b != root_) {
+      g.tx[k] = bind.translation.x;
+      g.ty[k] = bind.translation.y;
+      g.tz[k] = bind.translation.z;
+    } else {
+      g.tx[k] += rootOffset_.x;
+      g.ty[k] += rootOffset_.y;
+      g.tz[k] += rootOffset_.z;
+    }
+    g.sx[k] = bind.scale.x;
+    g.sy[k] = bind.scale.y;
+    g.sz[k] = bind.scale.z;
+  }
+}
+
 }  // namespace hanim::pha
