@@ -12,6 +12,7 @@ PKGS=(
   ogre-1.12-tools libogre-1.12-dev
   xvfb xauth clang-format
   libpng-dev zlib1g-dev
+  libfreetype-dev fonts-dejavu-core   # the plot font generator (scripts/gen-plot-font.sh)
   view3dscene            # tovrmlx3d: the tests translate between X3D encodings with it
   clang libclang-rt-14-dev
 )
