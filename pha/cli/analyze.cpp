@@ -58,10 +58,12 @@ int runAnalyze(const std::vector<std::string>& args) {
   if (const int status = loadBlendInputs(c, png, in)) return status;
   const Timeline& tl = *in.linked.timeline;
   return runBlendWork("analyse", [&] {
-    const ProgramAnalysis a = analyzeProgram(tl, in.model.skeleton, c.settings, fps);
+    ProgramAnalysis a = analyzeProgram(tl, in.model.skeleton, c.settings, fps);
+    trimAnalysis(a, plot.from, plot.to);  // --from/--to trim the table too; numbers stay the whole program's
     std::cout << (json ? analysisJson(a, tl) : analysisTable(a));
     if (png.empty()) return;
     plot.fps = fps;
+    plot.model = requireModel(c);  // the plot's title names the model
     const Plot p = plotProgram(tl, in.model.skeleton, c.settings, plot);
     writeFileAtomic(png, p.png, c.force);
     if (!json) {
