@@ -53,7 +53,9 @@ void expectAgreement(const Verdicts& v) {
     EXPECT_TRUE(v.x3dErrors.count(e)) << "the skeleton has error [" << e << "], the source only " << join(v.x3dErrors)
                                       << "\n"
                                       << v.skeletonText;
-  if (v.x3dProblems == 0) EXPECT_EQ(v.skeletonProblems, 0u) << v.skeletonText;
+  if (v.x3dProblems == 0) {
+    EXPECT_EQ(v.skeletonProblems, 0u) << v.skeletonText;
+  }
 }
 
 TEST(ValidatorAgreement, EveryCorpusFileAndSample) {
