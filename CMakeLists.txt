@@ -15,12 +15,15 @@ option(HANIM_BUILD_VIEWER "Build the VTK viewer pha-view" ON)
 option(HANIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HANIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HANIM_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+# The sanitizers of a fuzz build: ASan + UBSan for the CI runs and findings; "undefined" alone
+# runs several times faster, for long campaigns (docs/reliability.md).
+set(HANIM_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers of the fuzz build")
 
 add_compile_options(-Wall -Wextra)
 if(HANIM_FUZZ)
   # coverage instrumentation for every library; the fuzz targets link libFuzzer's main
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,${HANIM_FUZZ_SANITIZERS} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${HANIM_FUZZ_SANITIZERS})
 endif()
 if(HANIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
