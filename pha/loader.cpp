@@ -15,13 +15,6 @@ namespace {
 
 constexpr uint32_t kMissing = UINT32_MAX;
 
-std::string parentDir(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  if (slash == 0) return "/";
-  return path.substr(0, slash);
-}
-
 bool isUnder(const std::string& real, const std::string& realRoot) {
   if (realRoot == "/") return !real.empty() && real[0] == '/';
   return real.size() > realRoot.size() && real.compare(0, realRoot.size(), realRoot) == 0 &&

@@ -87,6 +87,7 @@ glm::dvec3 solePointRest(const SolePoints& sole, FootTarget::Pivot pivot) {
     case FootTarget::Pivot::Heel:
       return sole.heel;
     case FootTarget::Pivot::Ball:
+    case FootTarget::Pivot::BallJoint:
       return sole.ball;
     case FootTarget::Pivot::Toe:
       return sole.toe;

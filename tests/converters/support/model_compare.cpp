@@ -73,7 +73,9 @@ void expectSameModel(const x3d::Conversion& a, const x3d::Conversion& b, double 
     EXPECT_EQ(ba[i].parent, bb[i].parent) << ba[i].name;
     nearTransform(ba[i].bind, bb[i].bind, tol, "bone " + ba[i].name);
   }
-  if (compareClips) ASSERT_EQ(a.skeleton.clips.size(), b.skeleton.clips.size());
+  if (compareClips) {
+    ASSERT_EQ(a.skeleton.clips.size(), b.skeleton.clips.size());
+  }
   for (size_t c = 0; compareClips && c < a.skeleton.clips.size(); ++c) {
     const Clip& ca = a.skeleton.clips[c];
     const Clip& cb = b.skeleton.clips[c];

@@ -26,8 +26,6 @@ DEF hanim_fig HAnimHumanoid { name "fig" version "2.0"
 }
 )";
 
-const Diagnostic* first(const std::vector<Diagnostic>& d) { return d.empty() ? nullptr : &d.front(); }
-
 }  // namespace
 
 TEST(ValidatorVrml, FindingsAreAtTheirPlaceInTheVrmlText) {

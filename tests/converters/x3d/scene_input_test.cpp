@@ -82,7 +82,9 @@ TEST(SceneInput, GzipIsToldByItsContentUnderAnyName) {
     EXPECT_EQ(translationOf(*s), "1 2 3");
     // Places are in the inflated text: T is on line 2 of the VRML, line 1 of the XML.
     for (const Node* n : s->allNodes())
-      if (n->def == "T") EXPECT_EQ(n->place.line, c.encoding == Encoding::Xml ? 1 : 2);
+      if (n->def == "T") {
+        EXPECT_EQ(n->place.line, c.encoding == Encoding::Xml ? 1 : 2);
+      }
   }
   // Two gzip members one after the other (cat a.gz b.gz) inflate to both texts.
   const std::string two = gzip("#VRML V2.0 utf8\nDEF T Transform { ") + gzip("translation 1 2 3 }\n");

@@ -69,15 +69,23 @@ void expectAccountedFor(const x3d::Conversion& c, const Diagnostics& d, const st
     const std::string what = e.type + " '" + e.node + "' (line " + std::to_string(e.place.line) + ")";
     EXPECT_FALSE(e.in.empty()) << what;
     EXPECT_NE(e.name, "x3d.unaccounted") << what;
-    if (e.in == "bone") EXPECT_TRUE(has(bones, e.name)) << what;
-    if (e.in == "clip" || e.in == "track") EXPECT_TRUE(has(clips, e.name)) << what << " " << e.name;
-    if (e.in == "skeleton") EXPECT_EQ(e.name, c.baseName);
+    if (e.in == "bone") {
+      EXPECT_TRUE(has(bones, e.name)) << what;
+    }
+    if (e.in == "clip" || e.in == "track") {
+      EXPECT_TRUE(has(clips, e.name)) << what << " " << e.name;
+    }
+    if (e.in == "skeleton") {
+      EXPECT_EQ(e.name, c.baseName);
+    }
     if (e.in == "submesh") {
       bool found = false;
       for (const SubMesh& s : c.mesh.submeshes) found = found || s.material == e.name;
       EXPECT_TRUE(found) << what << " material " << e.name;
     }
-    if (e.in == "diagnostic") EXPECT_TRUE(hasDiagnostic(d, e)) << what << " [" << e.name << "]";
+    if (e.in == "diagnostic") {
+      EXPECT_TRUE(hasDiagnostic(d, e)) << what << " [" << e.name << "]";
+    }
   }
   for (const Diagnostic& x : d.items) EXPECT_NE(x.rule, "x3d.unaccounted") << x.format();
 }
