@@ -7,7 +7,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
   ChartsCore RenderingContext2D RenderingContextOpenGL2 ViewsContext2D)
 file(GLOB HANIM_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER HANIM_VIEWER_SOURCES EXCLUDE REGEX "_main\\.cpp$")
+list(FILTER HANIM_VIEWER_SOURCES EXCLUDE REGEX "(_main|leak_check)\\.cpp$")
 if(HANIM_VIEWER_SOURCES)
   add_library(hanim_viewer STATIC ${HANIM_VIEWER_SOURCES})
   # glFlush (gpu_skinning.cpp): the GLVND library VTK uses; GLX and Xlib: the display check and
@@ -20,6 +20,9 @@ if(HANIM_VIEWER_SOURCES)
   endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pha_view_main.cpp)
     add_executable(pha-view pha_view_main.cpp)
+    if(HANIM_SANITIZE)
+      target_sources(pha-view PRIVATE leak_check.cpp)  # see leak_check.cpp
+    endif()
     target_link_libraries(pha-view PRIVATE hanim_viewer)
     # `.x3d` clip files are converted by running the x3d2ogre program (x3d_clip_tool.h). No
     # add_dependencies on it: `cmake --graphviz` draws build-order edges like links, and the

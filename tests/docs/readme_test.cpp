@@ -6,9 +6,9 @@
 // `error:` shown there makes exit 1 the expected status. A `pha-view` without --offscreen,
 // --screenshot, --frames or --bench opens a window: it runs under xvfb-run and must still be
 // playing after four seconds. A `cmake` command runs in the repository itself (a build folder is
-// keyed to its absolute path). The two set-up commands and the "Build by hand" block are what
-// scripts/test.sh runs (CI), so they are checked against it, not run inside the suite. Every
-// relative link of README.md and docs/*.md names a file that exists.
+// keyed to its absolute path), when the build under test is the repository's build/. The two set-up commands and the
+// "Build by hand" block are what scripts/test.sh runs (CI), so they are checked against it, not run inside the suite.
+// Every relative link of README.md and docs/*.md names a file that exists.
 #include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
@@ -133,10 +133,18 @@ TEST(Readme, EveryCommandRunsAsWritten) {
     }
     if (c.section == "Build by hand") {
       // what scripts/test.sh does step by step (it runs inside CI, not inside the suite it runs)
-      if (c.text == "scripts/install-deps.sh") EXPECT_TRUE(contains(testScript, "scripts/install-deps.sh"));
-      if (contains(c.text, "ctest")) EXPECT_TRUE(contains(testScript, "ctest "));
-      if (contains(c.text, "-B build-asan")) EXPECT_TRUE(contains(testScript, "-DHANIM_SANITIZE=ON"));
-      if (contains(c.text, "cmake -S . -B build ")) EXPECT_TRUE(contains(testScript, "cmake -S . -B"));
+      bool known = false;
+      for (const auto& [command, step] :
+           std::vector<std::pair<std::string, std::string>>{{"scripts/install-deps.sh", "scripts/install-deps.sh"},
+                                                            {"ctest", "ctest "},
+                                                            {"-B build-asan", "-DHANIM_SANITIZE=ON"},
+                                                            {"cmake -S . -B build ", "cmake -S . -B"},
+                                                            {"cmake --build build", "cmake --build"}})
+        if (contains(c.text, command)) {
+          known = true;
+          EXPECT_TRUE(contains(testScript, step)) << step;
+        }
+      EXPECT_TRUE(known) << "a set-up command scripts/test.sh does not run";
       continue;
     }
     if (contains(c.text, "../shared") && sharedDir().empty()) {
@@ -150,13 +158,17 @@ TEST(Readme, EveryCommandRunsAsWritten) {
       argv = {"bash", "-c", c.text};
     // CMake keys a build folder to its absolute path: `cmake ... build` runs in the repository
     // itself (on its build/, when there is one), not through the workspace's link to it.
+    // It is run when the build under test is the repository's build/ (CI's Release run); the
+    // commands reading its graph are skipped with it otherwise (the sanitizer build elsewhere).
     std::string cwd = w.repo();
-    if (c.text.rfind("cmake ", 0) == 0) {
-      if (!fileExists(kSource + "/build/CMakeCache.txt")) {
-        std::cout << "skipped (no build/ in the repository): " << c.text << "\n";
+    std::error_code ec;
+    const bool ownBuild = fs::equivalent(kBinary, kSource + "/build", ec);
+    if (c.text.rfind("cmake ", 0) == 0 || contains(c.text, "build/graph/")) {
+      if (!ownBuild) {
+        std::cout << "skipped (the build under test is not the repository's build/): " << c.text << "\n";
         continue;
       }
-      cwd = kSource;
+      if (c.text.rfind("cmake ", 0) == 0) cwd = kSource;
     }
     const RunResult r = run(argv, cwd);
     ++ran;
