@@ -4,6 +4,7 @@ add_library(hanim_core STATIC
   clip.cpp
   diagnostics.cpp
   diagnostics_json.cpp
+  edit_distance.cpp
   gltf_writer.cpp
   hanim_tables.cpp
   material.cpp

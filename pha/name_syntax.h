@@ -4,6 +4,8 @@
 // program; pha/name_resolution.h does.
 #pragma once
 
+#include "core/edit_distance.h"
+
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,10 +21,6 @@ std::vector<std::string> splitDotted(std::string_view s);
 /// Checks a dotted module name (`load`/`include` src, D4.5). Returns "" when valid, else why not
 /// (`..`, `/`, `\`, an absolute path, an empty or ill-formed component).
 std::string dottedNameProblem(std::string_view s);
-
-/// Edit distance (insertions, deletions, substitutions, and swaps of neighbours count 1; the
-/// optimal string alignment distance): 0 for equal strings, at most max(|a|, |b|).
-size_t editDistance(std::string_view a, std::string_view b);
 
 /// The candidates nearest to `name` (at most `max`, closest first, ties in candidate order),
 /// among those within a distance that still looks like a typo: max(2, |name| / 3).

@@ -2,6 +2,7 @@
 // duplicates. The figure's `standard` names are already resolved (validator_x3d/ogre.cpp).
 #include "converters/validator/figure.h"
 
+#include "core/edit_distance.h"
 #include "core/hanim_tables.h"
 
 #include <algorithm>
@@ -21,18 +22,6 @@ Diagnostic& Figure::emit(const char* ruleId, Where where, std::string message, s
 }
 
 namespace {
-
-size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -1,5 +1,5 @@
-// pha/name_syntax: dotted names (D4.5) and the "did you mean" distance (D4.3/D4.6), on hand-worked
-// cases.
+// pha/name_syntax: dotted names (D4.5) and the "did you mean" candidates (D4.3/D4.6), on
+// hand-worked cases.
 #include "pha/name_syntax.h"
 
 #include <gtest/gtest.h>
@@ -20,15 +20,6 @@ TEST(NameSyntax, ComponentsAndDottedNames) {
   EXPECT_NE(dottedNameProblem("/abs"), "");
   EXPECT_NE(dottedNameProblem("a."), "");
   EXPECT_NE(dottedNameProblem("a.9b"), "");
-}
-
-TEST(NameSyntax, EditDistanceCountsASwapOfNeighboursOnce) {
-  EXPECT_EQ(editDistance("walk", "walk"), 0u);
-  EXPECT_EQ(editDistance("walk", "wlak"), 1u);   // a swap
-  EXPECT_EQ(editDistance("walk", "walks"), 1u);  // an insertion
-  EXPECT_EQ(editDistance("walk", "talk"), 1u);   // a substitution
-  EXPECT_EQ(editDistance("", "abc"), 3u);
-  EXPECT_EQ(editDistance("ca", "abc"), 3u);  // optimal string alignment: no edit of a swapped pair
 }
 
 TEST(NameSyntax, NearestNamesWithinTypoDistance) {
