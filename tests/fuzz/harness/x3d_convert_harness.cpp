@@ -1,23 +1,21 @@
 #include "converters/x3d2ogre/conversion.h"
 #include "tests/fuzz/harness/harness.h"
 
-#include <unistd.h>
-#include <cstdio>
-#include <cstdlib>
-#include <stdexcept>
+#include "core/process_temp_dir.h"
+
+#include <filesystem>
 #include <string>
 
 namespace hanim::fuzz {
 
 namespace {
 
-/// A private empty folder (textures are confined to it, so none is found), removed at exit.
+/// A private empty folder (textures are confined to it, so none is found): inside the process's
+/// temporary folder (core/process_temp_dir.h), removed with it at exit.
 const std::string& emptyFolder() {
   static const std::string dir = [] {
-    const char* tmp = std::getenv("TMPDIR");
-    std::string d = std::string(tmp && *tmp ? tmp : "/tmp") + "/hanim-fuzz-XXXXXX";
-    if (!::mkdtemp(d.data())) throw std::runtime_error("mkdtemp failed");
-    std::atexit([] { ::rmdir(dir.c_str()); });
+    const std::string d = processTempDir() + "/empty";
+    std::filesystem::create_directories(d);
     return d;
   }();
   return dir;

@@ -8,6 +8,7 @@
 #include "tests/pha/support/pha_fixture.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <sstream>
@@ -204,6 +205,30 @@ TEST(ToolSurface, AnOutputNameMustFitItsFormat) {
   const auto glb = run({phaBinary(), "bake", walks(), "--model", models + "/Tomas.mesh.xml", "-o", dir.file("w.glb")});
   EXPECT_EQ(glb.exitCode, 0) << glb.err;
   EXPECT_EQ(readText(dir.file("w.glb")).substr(0, 4), "glTF");
+}
+
+// --diagnostics json: the diagnostics as one JSON document on stdout (architecture.md §5), the
+// same objects in pha and pha-view; the file's place is kept (R11.4: a transition of 7 at line 2).
+TEST(ToolSurface, DiagnosticsAsJsonInPhaAndPhaView) {
+  TempDir dir;
+  hanim::test::writeText(dir.file("pha.config.xml"), "<phaConfig>\n  <transition value=\"7\"/>\n</phaConfig>\n");
+  hanim::test::writeText(dir.file("P.pha"),
+                         "<?xml version=\"1.0\"?>\n<pha tickLength=\"1\">\n<procedure name=\"main\">"
+                         "<call name=\"nowhere\" duration=\"1\"/></procedure>\n</pha>\n");
+  std::vector<std::vector<std::string>> runs = {{phaBinary(), "check", dir.file("P.pha"), "--diagnostics", "json"}};
+  if (fileExists(kPhaView)) runs.push_back({kPhaView, dir.file("P.pha"), "--diagnostics", "json"});
+  for (const std::vector<std::string>& argv : runs) {
+    const RunResult r = run(argv);
+    EXPECT_EQ(r.exitCode, 1) << argv[0] << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_GE(j["diagnostics"].size(), 1u) << r.out;
+    const nlohmann::json& d = j["diagnostics"][0];
+    EXPECT_EQ(d["severity"], "error");
+    EXPECT_EQ(d["rule"], "R11.4");
+    EXPECT_EQ(d["file"], dir.file("pha.config.xml"));
+    EXPECT_EQ(d["line"], 2);
+    EXPECT_GE(j["summary"]["errors"].get<int>(), 1);
+  }
 }
 
 }  // namespace
