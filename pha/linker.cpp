@@ -1,5 +1,7 @@
 #include "pha/linker.h"
 
+#include "pha/evaluation.h"
+#include "pha/link_graph.h"
 #include "pha/name_resolution.h"
 #include "pha/name_syntax.h"
 
@@ -20,31 +22,43 @@ uint64_t saturatingMul(uint64_t a, uint64_t b) {
 }
 uint64_t saturatingAdd(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
 
+/// Calls every call of a body, nested parallels, sequences, ifs, elses and repeats included;
+/// `conditional` says whether the call sits inside an if, else or repeat (D10.1: evaluated only
+/// when the value says so).
 template <class F>
-void forEachCall(const std::vector<Step>& steps, F&& f) {
+void forEachCall(const std::vector<Step>& steps, F&& f, bool conditional = false) {
   for (const Step& s : steps) {
     if (const Call* c = std::get_if<Call>(&s.item)) {
-      f(*c);
-    } else {
-      for (const Sequence& b : std::get<ParallelStep>(s.item).branches) forEachCall(b.steps, f);
+      f(*c, conditional);
+    } else if (const ParallelStep* p = std::get_if<ParallelStep>(&s.item)) {
+      for (const Sequence& b : p->branches) forEachCall(b.steps, f, conditional);
+    } else if (const IfStep* i = std::get_if<IfStep>(&s.item)) {
+      forEachCall(i->then, f, true);
+      forEachCall(i->otherwise, f, true);
+    } else if (const RepeatStep* r = std::get_if<RepeatStep>(&s.item)) {
+      forEachCall(r->body, f, true);
     }
   }
 }
 
+/// The ticks a branch of a parallel lasts in its parallel's ticks when the parallel has no
+/// duration: its own `duration` (language 2) or the sum of its steps.
+double branchTicks(const Sequence& b);
+
 /// R6.2: S = sum(duration * repeat) of a body, in its own ticks; a parallel counts as its
-/// `duration`, or its longest branch when it has none (R9).
+/// `duration`, or its longest branch when it has none (R9). Only calls and parallels count: a
+/// linked body holds nothing else (R10.9: S of the body as evaluated).
 double bodyTicks(const std::vector<Step>& steps) {
   double s = 0;
   for (const Step& st : steps) {
     if (const Call* c = std::get_if<Call>(&st.item)) {
       s += c->duration * double(c->repeat);
-    } else {
-      const ParallelStep& p = std::get<ParallelStep>(st.item);
-      if (p.duration) {
-        s += *p.duration;
+    } else if (const ParallelStep* p = std::get_if<ParallelStep>(&st.item)) {
+      if (p->duration) {
+        s += *p->duration;
       } else {
         double longest = 0;
-        for (const Sequence& b : p.branches) longest = std::max(longest, bodyTicks(b.steps));
+        for (const Sequence& b : p->branches) longest = std::max(longest, branchTicks(b));
         s += longest;
       }
     }
@@ -52,33 +66,36 @@ double bodyTicks(const std::vector<Step>& steps) {
   return s;
 }
 
+double branchTicks(const Sequence& b) { return b.duration ? *b.duration : bodyTicks(b.steps); }
+
 class Linker {
  public:
-  Linker(const Program& p, const LinkOptions& o, Diagnostics& d) : p_(p), o_(o), d_(d) {
-    for (uint32_t m = 0; m < p_.modules.size(); ++m) {
-      base_.push_back(uint32_t(procOf_.size()));
-      for (uint32_t i = 0; i < p_.modules[m].procedures.size(); ++i) procOf_.emplace_back(m, i);
-    }
-    state_.assign(procOf_.size(), 0);
-    poisoned_.assign(procOf_.size(), 0);
-    count_.assign(procOf_.size(), 0);
-    depth_.assign(procOf_.size(), 0);
+  Linker(const Program& p, const LinkOptions& o, Diagnostics& d) : p_(p), o_(o), d_(d), g_(p) {
+    const size_t n = g_.procOf.size();
+    state_.assign(n, 0);
+    poisoned_.assign(n, 0);
+    count_.assign(n, 0);
+    depth_.assign(n, 0);
   }
 
   std::optional<Timeline> run() {
-    // D4.11: every name of every procedure of every module read.
+    // D4.11, R10.11: every name without {} of every procedure of every module read.
     for (uint32_t m = 0; m < p_.modules.size(); ++m)
       for (const Procedure& proc : p_.modules[m].procedures)
-        forEachCall(proc.steps, [&](const Call& c) { resolved_[&c] = resolveCall(p_, m, c, d_); });
+        forEachCall(proc.steps, [&](const Call& c, bool) { resolveStatic(m, proc, c); });
+    checkInheritance();
+    checkStaticArgs();
+    markDynamic();
 
     const Module& entryModule = p_.modules[p_.entry];
-    const Procedure* entry = entryModule.find(o_.procedure);
+    const Callee entryCallee = findProcedure(p_, p_.entry, o_.procedure);  // its own or inherited (R10.13)
     uint32_t entryId = kMissing;
-    if (entry) {
-      entryId = base_[p_.entry] + uint32_t(entry - entryModule.procedures.data());
+    if (entryCallee.kind == Callee::Procedure) {
+      entryId = g_.procId(entryCallee);
     } else if (o_.requireEntry) {
       std::vector<std::string> names;
-      for (const Procedure& pr : entryModule.procedures) names.push_back(pr.name);
+      for (uint32_t b : baseChain(p_, p_.entry))
+        for (const Procedure& pr : p_.modules[b].procedures) names.push_back(pr.name);
       const auto near = nearestNames(o_.procedure, names, 3);
       d_.error(entryModule.path, entryModule.where.line, entryModule.where.column,
                "module '" + entryModule.dottedName + "' has no procedure '" + o_.procedure + "'" +
@@ -90,13 +107,24 @@ class Linker {
     }
     // R5.3 everywhere (the entry first, so its chains start at the entry), with counts and depths.
     if (entryId != kMissing) walk(entryId);
-    for (uint32_t id = 0; id < procOf_.size(); ++id) walk(id);
+    for (uint32_t id = 0; id < g_.procOf.size(); ++id) walk(id);
 
+    if (entryId == kMissing) return std::nullopt;
+    uint32_t entryBody = entryId;
+    if (g_.dynamic[entryId] || !o_.arguments.empty()) {
+      // Language 2: the entry and what it calls are evaluated for their values (pha/evaluation.h).
+      if (d_.hasErrors()) return std::nullopt;
+      auto b = evaluateEntry(g_, entryId, p_.entry, o_.arguments, o_.limits, d_, entryArguments_);
+      if (!b) return std::nullopt;
+      entryBody = *b;
+      if (!measureEvaluated(entryBody)) return std::nullopt;
+    } else if (poisoned_[entryId]) {
+      return std::nullopt;
+    }
     // The limits are judged whatever else is wrong, so one run reports them with the rest.
-    if (entryId == kMissing || poisoned_[entryId]) return std::nullopt;
-    const bool within = withinLimits(entryId);
+    const bool within = withinLimits(entryBody);
     if (!within || d_.hasErrors()) return std::nullopt;
-    return build(entryId);
+    return build(entryBody);
   }
 
  private:
@@ -107,17 +135,147 @@ class Linker {
     d_.note(at.fileName(), at.line, at.column, message, rule);
   }
 
-  // ---- recursion, counts and depths (R5.3, limits) ----
+  // ---- names, inheritance and args, checked when the modules are read (D10.1) ----
 
-  Callee calleeOf(const Call& c) const {
-    auto it = resolved_.find(&c);
-    return it == resolved_.end() ? Callee{} : it->second;
+  void resolveStatic(uint32_t m, const Procedure& proc, const Call& c) {
+    if (c.name.empty()) return;  // written with {} (resolved when expanded, R10.11) or reported
+    if (c.name.compare(0, 6, "super.") != 0) {
+      g_.resolved[&c] = resolveCall(p_, m, c, d_);
+      return;
+    }
+    // R10.13: super.v inside an override runs the next implementation up the chain.
+    const std::string name = c.name.substr(6);
+    if (!proc.isOverride) {
+      error(c.where, "'" + c.name + "': super. can only be called inside an override=\"true\" procedure", "R10.13");
+      return;
+    }
+    const uint32_t base = p_.bases[m];
+    const Callee up = base == kMissing ? Callee{} : findProcedure(p_, base, name);
+    if (up.kind != Callee::Procedure) {
+      error(c.where,
+            "'" + c.name + "': no base module of '" + p_.modules[m].dottedName + "' has a procedure '" + name + "'",
+            "R10.13");
+      return;
+    }
+    Callee ce = up;
+    ce.via = m;
+    g_.resolved[&c] = ce;
+    g_.superCalls.insert(&c);
   }
-  uint32_t procId(const Callee& c) const { return base_[c.a] + c.b; }
-  const Procedure& proc(uint32_t id) const { return p_.modules[procOf_[id].first].procedures[procOf_[id].second]; }
-  std::string qualifiedName(uint32_t id) const {
-    return qualifiedProcedureName(p_, procOf_[id].first, procOf_[id].second);
+
+  // R10.12: extends cycles; override and virtual.
+  void checkInheritance() {
+    for (uint32_t m = 0; m < p_.modules.size(); ++m) {
+      const Module& mod = p_.modules[m];
+      if (p_.bases[m] != kMissing) {
+        std::vector<uint32_t> seen{m};
+        for (uint32_t b = p_.bases[m]; b != kMissing; b = p_.bases[b]) {
+          if (b == m) {
+            std::string text;
+            for (uint32_t s : seen) text += p_.modules[s].dottedName + " -> ";
+            error(mod.extendsWhere, "extends cycle: " + text + mod.dottedName, "R10.12");
+            break;
+          }
+          if (std::find(seen.begin(), seen.end(), b) != seen.end()) break;  // a cycle further up
+          seen.push_back(b);
+        }
+      }
+      for (const Procedure& pr : mod.procedures) {
+        const uint32_t base = p_.bases[m];
+        const Callee up = base == kMissing ? Callee{} : findProcedure(p_, base, pr.name);
+        if (up.kind == Callee::Procedure) {
+          const Procedure& bp = p_.modules[up.a].procedures[up.b];
+          const std::string bn = qualifiedProcedureName(p_, up.a, up.b);
+          if (!pr.isOverride)
+            error(pr.where,
+                  "procedure '" + pr.name + "' has the name of '" + bn +
+                      "', which this module inherits; write override=\"true\" to replace it",
+                  "R10.12");
+          else if (!bp.isVirtual && !bp.isOverride)
+            error(pr.where, "procedure '" + pr.name + "' overrides '" + bn + "', which is not virtual=\"true\"",
+                  "R10.12");
+        } else if (pr.isOverride) {
+          error(pr.where,
+                "procedure '" + pr.name + "' says override=\"true\" but " +
+                    (base == kMissing && mod.extends.empty() ? "module '" + mod.dottedName + "' extends no module"
+                                                             : "no base module has a procedure '" + pr.name + "'"),
+                "R10.12");
+        }
+      }
+    }
   }
+
+  // R10.2 where the callee is known when the module is read: arg names, required params, args
+  // to clips.
+  void checkStaticArgs() {
+    for (uint32_t m = 0; m < p_.modules.size(); ++m)
+      for (const Procedure& proc : p_.modules[m].procedures)
+        forEachCall(proc.steps, [&](const Call& c, bool) {
+          auto it = g_.resolved.find(&c);
+          if (it == g_.resolved.end() || it->second.kind == Callee::Unresolved) return;
+          if (it->second.kind == Callee::Clip) {
+            if (!c.args.empty())
+              error(c.args.front().where, "'" + c.name + "' is a clip; only procedures take args", "R10.2");
+            return;
+          }
+          const uint32_t id = g_.procId(it->second);
+          const Procedure& pr = g_.proc(id);
+          std::vector<std::string> names;
+          for (const Param& p : pr.params) names.push_back(p.name);
+          for (const Arg& a : c.args) {
+            if (pr.findParam(a.name)) continue;
+            const auto near = nearestNames(a.name, names, 1);
+            error(a.where,
+                  "procedure '" + g_.qualifiedName(id) + "' has no param '" + a.name + "'" +
+                      (near.empty() ? (names.empty() ? std::string("; it takes no params")
+                                                     : "; its params are " + quotedList(names))
+                                    : "; did you mean '" + near.front() + "'?"),
+                  "R10.2");
+            if (!near.empty()) d_.items.back().suggestion = near.front();
+          }
+          for (const Param& p : pr.params) {
+            if (p.defaultValue) continue;
+            bool given = false;
+            for (const Arg& a : c.args) given = given || a.name == p.name;
+            if (!given)
+              error(c.where,
+                    "procedure '" + g_.qualifiedName(id) + "' needs param '" + p.name +
+                        "' (it has no default): pass <arg name=\"" + p.name + "\" value=\"...\"/>",
+                    "R10.2");
+          }
+        });
+  }
+
+  // A procedure is evaluated per call when it uses language 2 or calls (through any chain) one
+  // that does or a virtual procedure (whose implementation depends on the receiver, R10.13).
+  void markDynamic() {
+    const size_t n = g_.procOf.size();
+    g_.dynamic.assign(n, 0);
+    std::vector<std::vector<uint32_t>> callers(n);
+    std::vector<uint32_t> work;
+    for (uint32_t id = 0; id < n; ++id) {
+      const Procedure& pr = g_.proc(id);
+      bool dyn = pr.language2;
+      forEachCall(pr.steps, [&](const Call& c, bool) {
+        if (!c.templates.empty() || !c.args.empty()) dyn = true;
+        auto it = g_.resolved.find(&c);
+        if (it == g_.resolved.end() || it->second.kind != Callee::Procedure) return;
+        const uint32_t q = g_.procId(it->second);
+        const Procedure& callee = g_.proc(q);
+        if (callee.isVirtual || callee.isOverride) dyn = true;
+        callers[q].push_back(id);
+      });
+      if (dyn) g_.dynamic[id] = 1, work.push_back(id);
+    }
+    while (!work.empty()) {
+      const uint32_t q = work.back();
+      work.pop_back();
+      for (uint32_t c : callers[q])
+        if (!g_.dynamic[c]) g_.dynamic[c] = 1, work.push_back(c);
+    }
+  }
+
+  // ---- recursion, counts and depths of the procedures as written (R5.3, limits) ----
 
   struct Frame {
     uint32_t proc;
@@ -126,11 +284,14 @@ class Linker {
     size_t next = 0;
   };
 
+  // The calls evaluated whenever the procedure is (D10.1: not those inside if, else or repeat).
   Frame frame(uint32_t id, const Call* via) const {
     Frame f{id, via, {}, 0};
-    forEachCall(proc(id).steps, [&](const Call& c) {
-      const Callee ce = calleeOf(c);
-      if (ce.kind == Callee::Procedure) f.edges.emplace_back(&c, procId(ce));
+    forEachCall(g_.proc(id).steps, [&](const Call& c, bool conditional) {
+      if (conditional || g_.superCalls.count(&c)) return;
+      auto it = g_.resolved.find(&c);
+      if (it != g_.resolved.end() && it->second.kind == Callee::Procedure)
+        f.edges.emplace_back(&c, g_.procId(it->second));
     });
     return f;
   }
@@ -160,34 +321,32 @@ class Linker {
 
   void reportRecursion(const std::vector<Frame>& stack, const Call& call, uint32_t q) {
     std::string chain;
-    for (const Frame& f : stack) chain += qualifiedName(f.proc) + " -> ";
-    chain += qualifiedName(q);
+    for (const Frame& f : stack) chain += g_.qualifiedName(f.proc) + " -> ";
+    chain += g_.qualifiedName(q);
     error(call.where, "recursion: " + chain + "; a procedure cannot be called from inside its own expansion", "R5.3");
     for (size_t i = 1; i < stack.size(); ++i)
-      note(stack[i].via->where, qualifiedName(stack[i - 1].proc) + " calls " + qualifiedName(stack[i].proc) + " here",
-           "R5.3");
+      note(stack[i].via->where,
+           g_.qualifiedName(stack[i - 1].proc) + " calls " + g_.qualifiedName(stack[i].proc) + " here", "R5.3");
     note(call.where,
-         qualifiedName(stack.back().proc) + " calls " + qualifiedName(q) + " here, which is already being expanded",
+         g_.qualifiedName(stack.back().proc) + " calls " + g_.qualifiedName(q) +
+             " here, which is already being expanded",
          "R5.3");
   }
 
-  // Clip instances of one expansion of `steps` (saturating) and deepest procedure level below it.
-  void measure(const std::vector<Step>& steps, uint64_t& count, uint32_t& depth, bool& bad) const {
-    for (const Step& st : steps) {
-      if (const Call* c = std::get_if<Call>(&st.item)) {
-        const Callee ce = calleeOf(*c);
-        if (ce.kind == Callee::Clip) {
-          count = saturatingAdd(count, c->repeat);
-        } else if (ce.kind == Callee::Procedure) {
-          const uint32_t q = procId(ce);
-          if (state_[q] != 2 || poisoned_[q]) bad = true;
-          count = saturatingAdd(count, saturatingMul(c->repeat, count_[q]));
-          depth = std::max(depth, depth_[q]);
-        } else {
-          bad = true;
-        }
+  // Clip instances of one expansion of body `id` (saturating) and the deepest procedure level
+  // below it; `bad` when a callee could not be measured.
+  void measure(uint32_t id, uint64_t& count, uint32_t& depth, bool& bad) const {
+    for (const Call* c : g_.callsOf(id)) {
+      const Target t = g_.target(*c);
+      if (t.body != kNone) {
+        const uint32_t q = t.body;
+        if (q < g_.procOf.size() && (state_[q] != 2 || poisoned_[q])) bad = true;
+        count = saturatingAdd(count, saturatingMul(c->repeat, count_[q]));
+        depth = std::max(depth, depth_[q]);
+      } else if (t.callee.kind == Callee::Clip) {
+        count = saturatingAdd(count, c->repeat);
       } else {
-        for (const Sequence& b : std::get<ParallelStep>(st.item).branches) measure(b.steps, count, depth, bad);
+        bad = true;
       }
     }
   }
@@ -195,19 +354,83 @@ class Linker {
   void finish(uint32_t id) {
     uint64_t count = 0;
     uint32_t depth = 0;
-    bool bad = false;
-    measure(proc(id).steps, count, depth, bad);
+    bool bad = g_.dynamic[id] != 0;  // measured per evaluated body instead
+    if (!bad) measure(id, count, depth, bad);
     count_[id] = count;
     depth_[id] = depth == UINT32_MAX ? depth : depth + 1;
     poisoned_[id] = bad;
     state_[id] = 2;
   }
 
-  // Calls of a body in document order (parallels flattened), for the limit searches.
-  std::vector<const Call*> callsOf(uint32_t id) const {
-    std::vector<const Call*> r;
-    forEachCall(proc(id).steps, [&](const Call& c) { r.push_back(&c); });
-    return r;
+  // The evaluated bodies: R5.3 over every chain (a body reached again through another chain
+  // must not hold a procedure of this chain), then counts and depths bottom-up.
+  bool measureEvaluated(uint32_t entry) {
+    const size_t n = g_.bodies.size(), first = g_.procOf.size();
+    count_.resize(n, 0);
+    depth_.resize(n, 0);
+    std::vector<uint8_t> state(n, 0);
+    std::vector<std::vector<uint32_t>> below(n);  // procedures evaluated inside each body
+    std::vector<uint32_t> onStack(first, 0);
+    struct Visit {
+      uint32_t body;
+      std::vector<const Call*> calls;
+      size_t next = 0;
+    };
+    std::vector<Visit> stack;
+    auto push = [&](uint32_t b) {
+      state[b] = 1;
+      ++onStack[g_.bodies[b].proc];
+      stack.push_back(Visit{b, g_.callsOf(b), 0});
+    };
+    push(entry);
+    while (!stack.empty()) {
+      Visit& v = stack.back();
+      if (v.next < v.calls.size()) {
+        const Call* c = v.calls[v.next++];
+        const uint32_t q = g_.target(*c).body;
+        if (q == kNone || q < first) continue;  // a clip, or a body as written (walked already)
+        uint32_t repeated = kNone;
+        if (state[q] == 1 || onStack[g_.bodies[q].proc]) {
+          repeated = g_.bodies[q].proc;
+        } else if (state[q] == 2) {
+          for (uint32_t pr : below[q])
+            if (onStack[pr]) repeated = pr;
+        }
+        if (repeated != kNone) {
+          std::string text;
+          for (const Visit& s : stack) text += g_.shownName(s.body) + " -> ";
+          text += g_.shownName(q);
+          if (state[q] == 2 && g_.bodies[q].proc != repeated) text += " -> ... -> " + g_.qualifiedName(repeated);
+          error(c->where, "recursion: " + text + "; a procedure cannot be called from inside its own expansion",
+                "R5.3");
+          return false;
+        }
+        if (state[q] == 0) push(q);
+        continue;
+      }
+      const uint32_t b = v.body;
+      std::vector<uint32_t> mine;
+      for (const Call* c : v.calls) {
+        const uint32_t q = g_.target(*c).body;
+        if (q == kNone || q < first) continue;
+        mine.push_back(g_.bodies[q].proc);
+        mine.insert(mine.end(), below[q].begin(), below[q].end());
+      }
+      std::sort(mine.begin(), mine.end());
+      mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+      below[b] = std::move(mine);
+      uint64_t count = 0;
+      uint32_t depth = 0;
+      bool bad = false;
+      measure(b, count, depth, bad);
+      count_[b] = count;
+      depth_[b] = depth == UINT32_MAX ? depth : depth + 1;
+      if (bad) return false;  // a callee as written was poisoned: reported
+      state[b] = 2;
+      --onStack[g_.bodies[b].proc];
+      stack.pop_back();
+    }
+    return true;
   }
 
   bool withinLimits(uint32_t entry) {
@@ -215,19 +438,19 @@ class Linker {
     if (depth_[entry] > lim.maxDepth) {
       // Follow the deepest chain down to the call that enters level maxDepth + 1.
       uint32_t id = entry, level = 1;
-      std::string chain = qualifiedName(entry);
+      std::string chain = g_.shownName(entry);
       for (;;) {
         const Call* deepest = nullptr;
         uint32_t next = 0;
-        for (const Call* c : callsOf(id)) {
-          const Callee ce = calleeOf(*c);
-          if (ce.kind == Callee::Procedure && depth_[procId(ce)] + 1 == depth_[id]) {
-            deepest = c, next = procId(ce);
+        for (const Call* c : g_.callsOf(id)) {
+          const uint32_t q = g_.target(*c).body;
+          if (q != kNone && depth_[q] + 1 == depth_[id]) {
+            deepest = c, next = q;
             break;
           }
         }
         if (!deepest) break;  // cannot happen: depth_ came from these calls
-        chain += " -> " + qualifiedName(next);
+        chain += " -> " + g_.shownName(next);
         if (level + 1 > lim.maxDepth) {
           error(deepest->where,
                 "this call nests procedures " + std::to_string(level + 1) + " deep, over the limit of " +
@@ -249,13 +472,13 @@ class Linker {
         uint64_t running = 0;
         const Call* crossing = nullptr;
         uint32_t into = kMissing;
-        for (const Call* c : callsOf(id)) {
-          const Callee ce = calleeOf(*c);
-          const uint64_t one = ce.kind == Callee::Clip ? 1 : count_[procId(ce)];
+        for (const Call* c : g_.callsOf(id)) {
+          const uint32_t q = g_.target(*c).body;
+          const uint64_t one = q == kNone ? 1 : count_[q];
           const uint64_t all = saturatingMul(c->repeat, one);
           if (saturatingAdd(running, all) > budget) {
             crossing = c;
-            if (ce.kind == Callee::Procedure && one > budget - running) into = procId(ce);
+            if (q != kNone && one > budget - running) into = q;
             break;
           }
           running = saturatingAdd(running, all);
@@ -266,8 +489,8 @@ class Linker {
           id = into;
           continue;
         }
-        const Callee ce = calleeOf(*crossing);
-        const uint64_t one = ce.kind == Callee::Clip ? 1 : count_[procId(ce)];
+        const uint32_t q = g_.target(*crossing).body;
+        const uint64_t one = q == kNone ? 1 : count_[q];
         const uint64_t total = saturatingMul(crossing->repeat, one);
         error(crossing->where,
               "expanding this call would make " +
@@ -300,7 +523,7 @@ class Linker {
     void expandProcedure(uint32_t id, double scale, double t, uint32_t path, uint32_t lane) {
       t_ = t;
       std::vector<Frame> stack;
-      stack.push_back(Frame::ofBody(&l_.proc(id).steps, scale, path, lane));
+      stack.push_back(Frame::ofBody(l_.g_.bodies[id].steps, scale, path, lane));
       while (!stack.empty()) {
         // `f` is a copy's worth of state only until the next push_back; every branch below
         // finishes with f before pushing.
@@ -315,11 +538,11 @@ class Linker {
             const double scale = f.scale;
             const uint32_t path = f.path, lane = f.lane;
             if (const Call* c = std::get_if<Call>(&st.item)) {
-              const Callee ce = l_.calleeOf(*c);
-              if (ce.kind == Callee::Clip)
-                clipCall(*c, ce, scale, path, lane);
+              const Target t = l_.g_.target(*c);
+              if (t.body == kNone)
+                clipCall(*c, t.callee, scale, path, lane);
               else
-                stack.push_back(procedureCall(*c, ce, scale, path, lane));
+                stack.push_back(procedureCall(*c, t.body, scale, path, lane));
             } else {
               stack.push_back(parallelBegin(std::get<ParallelStep>(st.item), scale, path, lane));
             }
@@ -330,7 +553,7 @@ class Linker {
               // Each repetition starts exactly at t0 + r * D (no drift from summing the inner clips).
               t_ = f.t0 + double(f.r) * f.oneTicks;
               ++f.r;
-              const Frame inner = Frame::ofBody(&l_.proc(f.q).steps, f.inner, f.node, f.lane);
+              const Frame inner = Frame::ofBody(l_.g_.bodies[f.q].steps, f.inner, f.node, f.lane);
               stack.push_back(inner);
               break;
             }
@@ -358,7 +581,10 @@ class Linker {
               if (bi == 0) pending_[bl] = f.before;
               f.lanes.push_back(bl);
               // R9: with `duration`, every branch is rescaled to it; without, branches keep their ticks.
-              const double bscale = par.duration ? f.scale * *par.duration / bodyTicks(b.steps) : f.scale;
+              // A sequence's own `duration` (language 2) rescales it as a call rescales a procedure.
+              const double bscale = par.duration ? f.scale * *par.duration / bodyTicks(b.steps)
+                                    : b.duration ? f.scale * *b.duration / bodyTicks(b.steps)
+                                                 : f.scale;
               t_ = f.t0;
               const Frame inner = Frame::ofBody(&b.steps, bscale, f.path, bl);
               stack.push_back(inner);
@@ -373,7 +599,7 @@ class Linker {
     }
     uint32_t procName(uint32_t id) {
       auto [it, fresh] = procNames_.try_emplace(id, uint32_t(tl_.procedures.size()));
-      if (fresh) tl_.procedures.push_back(l_.qualifiedName(id));
+      if (fresh) tl_.procedures.push_back(l_.g_.qualifiedName(id));
       return it->second;
     }
     const Call* bad = nullptr;  // first call whose instance got a non-finite or zero length
@@ -412,6 +638,15 @@ class Linker {
       return uint32_t(tl_.lanes.size() - 1);
     }
     uint32_t site(const Location& where, const void* key, const std::string& callee) {
+      // The calls of evaluated bodies are copies, one per evaluation of the call as written: they
+      // share the site of the element they come from.
+      if (l_.g_.evaluated.count(static_cast<const Call*>(key)) && where.line > 0 && where.column > 0) {
+        const std::string placeKey = std::to_string(uintptr_t(where.file.get())) + ":" + std::to_string(where.line) +
+                                     ":" + std::to_string(where.column);
+        auto [it, fresh] = placeSites_.try_emplace(placeKey, uint32_t(tl_.calls.size()));
+        if (fresh) tl_.calls.push_back(CallSite{where.fileName(), where.line, where.column, callee});
+        return it->second;
+      }
       auto [it, fresh] = sites_.try_emplace(key, uint32_t(tl_.calls.size()));
       if (fresh) tl_.calls.push_back(CallSite{where.fileName(), where.line, where.column, callee});
       return it->second;
@@ -486,17 +721,18 @@ class Linker {
 
     /// A call of a procedure: rescaled by D / S (R6.2), expanded once per repetition (all share
     /// one path node). Returns the frame that does the repetitions.
-    Frame procedureCall(const Call& c, const Callee& ce, double scale, uint32_t path, uint32_t lane) {
+    Frame procedureCall(const Call& c, uint32_t body, double scale, uint32_t path, uint32_t lane) {
       Frame f;
       f.kind = Frame::Repeat;
       f.call = &c;
-      f.q = l_.procId(ce);
+      f.q = body;
       f.scale = scale;
       f.lane = lane;
       f.oneTicks = c.duration * scale;
-      f.inner = scale * c.duration / bodyTicks(l_.proc(f.q).steps);
-      f.site = site(c.where, &c, l_.qualifiedName(f.q));
-      tl_.paths.push_back(PathNode{path, procName(f.q), f.site});
+      f.inner = scale * c.duration / l_.ticksOf(body);
+      const Body& b = l_.g_.bodies[body];
+      f.site = site(c.where, &c, l_.g_.qualifiedName(b.proc));
+      tl_.paths.push_back(PathNode{path, procName(b.proc), f.site, b.args});
       f.node = uint32_t(tl_.paths.size() - 1);
       f.path = path;
       f.t0 = t_;
@@ -515,7 +751,7 @@ class Linker {
       f.index = uint32_t(tl_.parallels.size());
       tl_.parallels.push_back(Parallel{});
       double longest = 0;
-      for (const Sequence& b : par.branches) longest = std::max(longest, bodyTicks(b.steps));
+      for (const Sequence& b : par.branches) longest = std::max(longest, branchTicks(b));
       f.length = par.duration ? *par.duration : longest;  // own ticks
       f.before = pending_[lane];
       f.t0 = t_;
@@ -542,6 +778,7 @@ class Linker {
     std::unordered_map<const void*, uint32_t> sites_;
     std::unordered_map<uint64_t, uint32_t> clips_;
     std::unordered_map<uint32_t, uint32_t> procNames_;
+    std::unordered_map<std::string, uint32_t> placeSites_;
   };
 
   std::optional<Timeline> build(uint32_t entry) {
@@ -552,13 +789,13 @@ class Linker {
     tl.procedure = o_.procedure;
     tl.tickLength = mod.tickLength;  // R6.1: the entry module's
     tl.mode = o_.mode;
-    tl.ticks = bodyTicks(proc(entry).steps);
+    tl.ticks = ticksOf(entry);
     tl.seconds = tl.ticks * tl.tickLength;
     tl.instances.reserve(size_t(count_[entry]));
     for (const LoadedClipFile& f : p_.clipFiles) tl.files.push_back(ClipFile{f.dottedName, f.source, f.path, f.data});
     tl.lanes.push_back(Lane{});
     Builder b(*this, tl);
-    tl.paths.push_back(PathNode{kNone, b.procName(entry), kNone});
+    tl.paths.push_back(PathNode{kNone, b.procName(g_.bodies[entry].proc), kNone, g_.bodies[entry].args});
     b.expandProcedure(entry, 1.0, 0.0, 0, 0);
     if (b.bad) {
       char d[32];
@@ -570,15 +807,21 @@ class Linker {
       return std::nullopt;
     }
     for (ClipInstance& i : tl.instances) i.hasTransition = i.next != kNone;  // D6.2 for the last ones
+    tl.arguments = g_.arguments;
+    tl.entryArguments = entryArguments_;
     return tl;
+  }
+
+  /// S of a body (R6.2): as written, or as evaluated (R10.9).
+  double ticksOf(uint32_t body) const {
+    return body < g_.procOf.size() ? bodyTicks(g_.proc(body).steps) : g_.bodies[body].ticks;
   }
 
   const Program& p_;
   const LinkOptions& o_;
   Diagnostics& d_;
-  std::vector<uint32_t> base_;
-  std::vector<std::pair<uint32_t, uint32_t>> procOf_;
-  std::unordered_map<const Call*, Callee> resolved_;
+  LinkGraph g_;
+  Arguments entryArguments_;
   std::vector<uint8_t> state_, poisoned_;
   std::vector<uint64_t> count_;
   std::vector<uint32_t> depth_;

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace hanim::pha {
 
@@ -37,6 +39,8 @@ struct LinkOptions {
   /// Stored in Timeline::mode (1|2|3, R7.4); the linker lays out modes 1 and 2 identically.
   int mode = 2;
   LinkLimits limits;
+  /// Values of the entry procedure's params (R10.2, `--arg NAME=VALUE`, repeatable), as written.
+  std::vector<std::pair<std::string, std::string>> arguments;
 };
 
 /// Links `program`. Every problem is added to `diags` (errors with file:line:col and the rule; notes

@@ -81,6 +81,11 @@ class Loader {
         if (ld.src.empty()) continue;
         p.loadTargets[i][k] = load(p, ld);
       }
+      if (!p.modules[i].extends.empty()) {
+        // R10.12: the base is read as an included module is, and reported at `extends`.
+        const Include base{p.modules[i].extendsWhere, p.modules[i].extends};
+        p.bases[i] = include(p, base, "R10.12");
+      }
     }
     return p;
   }
@@ -107,6 +112,7 @@ class Loader {
     p.modules.push_back(std::move(*m));
     p.includeTargets.emplace_back();
     p.loadTargets.emplace_back();
+    p.bases.push_back(kMissing);
     moduleByReal_[real] = index;
     return index;
   }
@@ -131,7 +137,7 @@ class Loader {
     return c;
   }
 
-  uint32_t include(Program& p, const Include& inc) {
+  uint32_t include(Program& p, const Include& inc, const char* rule = "R4.5") {
     bool refused = false;
     std::optional<Candidate> c = find(p, inc.where, inc.src, ".pha", &refused);
     if (refused) return kMissing;
@@ -139,7 +145,7 @@ class Loader {
       error(inc.where,
             "module '" + inc.src + "' not found: there is no file '" + joinPath(p.root, relativeOf(inc.src) + ".pha") +
                 "'; " + rootHint(p.root, p.rootOrigin),
-            "R4.5");
+            rule);
       return kMissing;
     }
     if (!files_.readable(c->path)) {

@@ -58,6 +58,9 @@ struct Program {
   /// Parallel to modules[i].includes / modules[i].loads: the module / clip-file index each names,
   /// or UINT32_MAX where the target was missing or unreadable (the error was reported there).
   std::vector<std::vector<uint32_t>> includeTargets, loadTargets;
+  /// Parallel to modules: the module that modules[i] extends (R10.12), or UINT32_MAX when it extends
+  /// nothing or its base could not be read (the error was reported at `extends`).
+  std::vector<uint32_t> bases;
   /// Dotted name -> index (D4.10: two separate namespaces).
   std::map<std::string, uint32_t> moduleByName, clipFileByName;
 };

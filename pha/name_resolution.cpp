@@ -141,13 +141,12 @@ class NameResolver {
 
   void addProc(std::vector<Candidate>& out, uint32_t m, const std::string& name) const {
     if (m == kMissing || name == "main") return;  // R4.7: main is never a callee
-    const Module& mod = p_.modules[m];
-    const Procedure* pr = mod.find(name);
-    if (!pr) return;
-    Callee c{Callee::Procedure, m, uint32_t(pr - mod.procedures.data())};
+    Callee c = findProcedure(p_, m, name);        // its own, or inherited (R10.12)
+    if (c.kind != Callee::Procedure) return;
+    c.via = m;
     for (const Candidate& x : out)
-      if (x.callee == c) return;
-    out.push_back({c, mod.dottedName + "." + name});
+      if (x.callee == c && x.callee.via == c.via) return;
+    out.push_back({c, p_.modules[m].dottedName + "." + name});
   }
 
   void addClip(std::vector<Candidate>& out, uint32_t f, const std::string& name) const {
@@ -167,13 +166,15 @@ class NameResolver {
   std::vector<std::string> visibleNames(uint32_t m) const {
     std::vector<std::string> r;
     const Module& mod = p_.modules[m];
-    for (const Procedure& pr : mod.procedures)
-      if (pr.name != "main") r.push_back(pr.name), r.push_back(mod.dottedName + "." + pr.name);
+    for (uint32_t b : baseChain(p_, m))
+      for (const Procedure& pr : p_.modules[b].procedures)
+        if (pr.name != "main") r.push_back(pr.name), r.push_back(mod.dottedName + "." + pr.name);
     for (size_t k = 0; k < mod.includes.size(); ++k) {
       const uint32_t t = p_.includeTargets[m][k];
       if (t == kMissing) continue;
-      for (const Procedure& pr : p_.modules[t].procedures)
-        if (pr.name != "main") r.push_back(pr.name), r.push_back(mod.includes[k].src + "." + pr.name);
+      for (uint32_t b : baseChain(p_, t))
+        for (const Procedure& pr : p_.modules[b].procedures)
+          if (pr.name != "main") r.push_back(pr.name), r.push_back(mod.includes[k].src + "." + pr.name);
     }
     for (size_t k = 0; k < mod.loads.size(); ++k) {
       const uint32_t f = p_.loadTargets[m][k];
@@ -199,6 +200,25 @@ class NameResolver {
 
 Callee resolveCall(const Program& program, uint32_t module, const Call& call, Diagnostics& diags) {
   return NameResolver(program, diags).resolve(module, call);
+}
+
+std::vector<uint32_t> baseChain(const Program& program, uint32_t m) {
+  std::vector<uint32_t> chain;
+  while (m != kMissing && m < program.modules.size()) {
+    if (std::find(chain.begin(), chain.end(), m) != chain.end()) break;
+    chain.push_back(m);
+    m = m < program.bases.size() ? program.bases[m] : kMissing;
+  }
+  return chain;
+}
+
+Callee findProcedure(const Program& program, uint32_t m, const std::string& name) {
+  for (uint32_t b : baseChain(program, m)) {
+    const Module& mod = program.modules[b];
+    if (const Procedure* pr = mod.find(name))
+      return Callee{Callee::Procedure, b, uint32_t(pr - mod.procedures.data()), m};
+  }
+  return {};
 }
 
 std::string qualifiedProcedureName(const Program& program, uint32_t module, uint32_t procedure) {

@@ -17,6 +17,10 @@ struct Callee {
   enum Kind : uint8_t { Unresolved, Clip, Procedure } kind = Unresolved;
   uint32_t a = 0;  ///< Clip: index into Program::clipFiles; Procedure: index into Program::modules
   uint32_t b = 0;  ///< Clip: index into that file's clips; Procedure: index into that module's procedures
+  /// Procedure: the module the name was found through (R10.13's receiver): the caller's own module
+  /// for its own and inherited procedures, else the included (or qualified) module, which may be a
+  /// module that inherits the procedure from its base (R10.12). `a` is where it is defined.
+  uint32_t via = 0;
   bool operator==(const Callee& o) const { return kind == o.kind && a == o.a && b == o.b; }
 };
 
@@ -36,6 +40,14 @@ struct Callee {
 /// `include`/`load` was reported). A call with an empty name is Unresolved without a message (the
 /// parser reported it). `module` must be a valid index.
 Callee resolveCall(const Program& program, uint32_t module, const Call& call, Diagnostics& diags);
+
+/// The procedure `name` of module `m` as the module has it (R10.12): its own, else the nearest of
+/// its base chain's; {Unresolved} when none (cycles in the chain end the search).
+Callee findProcedure(const Program& program, uint32_t m, const std::string& name);
+
+/// The base chain of module `m`: m, its base, the base's base... (stops at a missing base or a
+/// cycle).
+std::vector<uint32_t> baseChain(const Program& program, uint32_t m);
 
 /// "Module.procedure": the dotted name of module `module` of `program`, a dot and the name of its
 /// procedure `procedure` (both valid indices), as messages and Timeline paths show it (D6.4).

@@ -2,6 +2,7 @@
 
 #include "pha/name_syntax.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,24 @@ namespace hanim::pha {
 const std::string& Location::fileName() const {
   static const std::string empty;
   return file ? *file : empty;
+}
+
+const Template* Call::templateOf(std::string_view attribute) const {
+  for (const Template& t : templates)
+    if (t.attribute == attribute) return &t;
+  return nullptr;
+}
+
+const Template* Sequence::templateOf(std::string_view attribute) const {
+  for (const Template& t : templates)
+    if (t.attribute == attribute) return &t;
+  return nullptr;
+}
+
+const Param* Procedure::findParam(std::string_view name) const {
+  for (const Param& p : params)
+    if (p.name == name) return &p;
+  return nullptr;
 }
 
 const Procedure* Module::find(const std::string& name) const {
@@ -103,7 +122,15 @@ class Parser {
             "R4.2");
       return m;
     }
-    checkAttributes(root, {"tickLength"});
+    checkAttributes(root, {"tickLength", "extends"});
+    if (auto base = attribute(root, "extends")) {
+      const std::string problem = dottedNameProblem(*base);
+      if (!problem.empty())
+        error(root, "extends=\"" + *base + "\": " + problem, "D4.5");
+      else
+        m.extends = *base;
+      m.extendsWhere = where(root);
+    }
     if (auto t = attribute(root, "tickLength")) {
       if (auto v = positive(root, "tickLength", *t)) m.tickLength = *v;
     } else {
@@ -279,31 +306,184 @@ class Parser {
     return *src;
   }
 
-  std::vector<std::string> joints(const xmlNode* n) {
-    std::vector<std::string> r;
-    auto text = attribute(n, "joints");
-    if (!text) return r;
-    std::string cur;
-    for (char c : *text + " ") {
-      if (isXmlSpace(c)) {
-        if (!cur.empty()) r.push_back(cur), cur.clear();
-      } else {
-        cur += c;
-      }
+  // ---- language 2: templates, expressions and scopes (R10.1-R10.8) ----
+
+  // Where the value of attribute `attr` of `n` starts (line, column of its first character), found
+  // in the document text after the element's start tag; the element's place when not found.
+  Location valueWhere(const xmlNode* n, std::string_view attr) {
+    Location at = where(n);
+    const std::string& text = doc_.text();
+    if (at.line <= 0 || size_t(at.line) > lineStarts_.size() || at.column <= 0) return at;
+    size_t pos = lineStarts_[size_t(at.line) - 1] + size_t(at.column) - 1;
+    const size_t tagEnd = text.find('>', pos);
+    for (;;) {
+      pos = text.find(attr, pos + 1);
+      if (pos == std::string::npos || pos > tagEnd) return at;
+      if (!isXmlSpace(text[pos - 1])) continue;
+      size_t q = pos + attr.size();
+      while (q < text.size() && isXmlSpace(text[q])) ++q;
+      if (q >= text.size() || text[q] != '=') continue;
+      ++q;
+      while (q < text.size() && isXmlSpace(text[q])) ++q;
+      if (q >= text.size() || (text[q] != '"' && text[q] != '\'')) continue;
+      ++q;
+      const auto line = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), q) - lineStarts_.begin();
+      return Location{file_, int(line), int(q - lineStarts_[size_t(line) - 1]) + 1};
     }
-    if (r.empty()) error(n, "joints=\"\" names no joint; leave the attribute out to drive every joint", "R9");
+  }
+
+  // The place of character `offset` of a value that starts at `at` (values rarely span lines; an
+  // entity such as &lt; counts as one character, as in the value).
+  static Location shifted(const Location& at, uint32_t offset) {
+    Location r = at;
+    if (r.column > 0) r.column += int(offset);
     return r;
   }
 
-  std::optional<double> weight(const xmlNode* n) {
-    auto text = attribute(n, "weight");
-    return text ? nonNegative(n, "weight", *text) : std::nullopt;
+  void errorAt(const Location& at, const std::string& message, const std::string& rule) {
+    diags_.error(at.fileName(), at.line, at.column, message, rule);
   }
+
+  // An attribute value that holds '{' or '}' is a template (R10.4). Returns nullopt for a plain
+  // value; a template whose pieces are all literal ("a{{b") gives its unescaped text in `literal`.
+  // Syntax errors are reported (R10.4, R10.5) and give an empty template.
+  std::optional<Template> templateOf(const xmlNode* n, const char* attr, const std::string& text,
+                                     std::string* literal) {
+    if (text.find_first_of("{}") == std::string::npos) return std::nullopt;
+    Template t;
+    t.attribute = attr;
+    t.text = text;
+    t.where = valueWhere(n, attr);
+    std::string lit;
+    size_t litStart = 0;
+    bool ok = true;
+    for (size_t i = 0; i < text.size();) {
+      const char c = text[i];
+      if ((c == '{' || c == '}') && i + 1 < text.size() && text[i + 1] == c) {
+        lit += c, i += 2;
+        continue;
+      }
+      if (c == '}') {
+        errorAt(shifted(t.where, uint32_t(i)),
+                std::string(attr) + "=\"" + text + "\": a '}' without its '{' (write }} for a literal brace)", "R10.4");
+        ok = false;
+        break;
+      }
+      if (c != '{') {
+        lit += c, ++i;
+        continue;
+      }
+      // An expression: up to the '}' that is not inside a quoted string.
+      size_t j = i + 1;
+      bool quoted = false;
+      while (j < text.size() && (quoted || text[j] != '}')) {
+        if (text[j] == '\'') quoted = !quoted;
+        ++j;
+      }
+      if (j >= text.size()) {
+        errorAt(
+            shifted(t.where, uint32_t(i)),
+            std::string(attr) + "=\"" + text + "\": the '{' here is not closed with '}' (write {{ for a literal brace)",
+            "R10.4");
+        ok = false;
+        break;
+      }
+      if (!lit.empty()) t.pieces.push_back(Template::Piece{std::move(lit), std::nullopt, uint32_t(litStart)});
+      lit.clear();
+      ExpressionError err;
+      auto e = parseExpression(std::string_view(text).substr(i + 1, j - i - 1), err);
+      if (!e) {
+        errorAt(shifted(t.where, uint32_t(i + 1 + err.offset)), std::string(attr) + "=\"" + text + "\": " + err.message,
+                "R10.5");
+        ok = false;
+      } else {
+        t.pieces.push_back(Template::Piece{{}, std::move(*e), uint32_t(i + 1)});
+      }
+      i = j + 1;
+      litStart = i;
+    }
+    if (!lit.empty()) t.pieces.push_back(Template::Piece{std::move(lit), std::nullopt, uint32_t(litStart)});
+    bool literalOnly = ok;
+    for (const Template::Piece& p : t.pieces) literalOnly = literalOnly && !p.expr;
+    if (literalOnly) {
+      *literal = t.pieces.empty() ? std::string() : t.pieces[0].literal;
+      return std::nullopt;
+    }
+    language2_ = true;
+    if (!ok) t.pieces.clear();
+    checkNames(t);
+    return t;
+  }
+
+  // A value attribute that is always a template (arg/let value, if test, repeat count): literal
+  // text becomes a one-piece template.
+  Template valueTemplate(const xmlNode* n, const char* attr, const std::string& text) {
+    std::string literal;
+    if (auto t = templateOf(n, attr, text, &literal)) return std::move(*t);
+    if (text.find_first_of("{}") == std::string::npos) literal = text;
+    Template t;
+    t.attribute = attr;
+    t.text = text;
+    t.where = valueWhere(n, attr);
+    t.pieces.push_back(Template::Piece{literal, std::nullopt, 0});
+    return t;
+  }
+
+  // Every name an expression reads must be visible where it is written (D10.1: scopes are lexical).
+  void checkNames(const Template& t) {
+    for (const Template::Piece& p : t.pieces) {
+      if (!p.expr) continue;
+      for (const auto& [name, offset] : p.expr->names) {
+        if (visible(name)) continue;
+        std::vector<std::string> all;
+        for (const auto& [n, kind] : scope_) all.push_back(n);
+        const auto near = nearestNames(name, all, 1);
+        std::string message = t.attribute + "=\"" + t.text + "\": unknown name '" + name + "'";
+        if (!near.empty())
+          message += "; did you mean '" + near.front() + "'?";
+        else if (all.empty())
+          message += "; no param, let or loop variable is visible here";
+        else
+          message += "; visible here: " + quotedList(all);
+        errorAt(shifted(t.where, p.offset + offset), message, "R10.5");
+        if (!near.empty()) diags_.items.back().suggestion = near.front();
+      }
+    }
+  }
+
+  bool visible(const std::string& name) const {
+    for (const auto& [n, kind] : scope_)
+      if (n == name) return true;
+    return false;
+  }
+
+  // R10.6: a new name must not be visible already (names are immutable; no shadowing).
+  bool bind(const xmlNode* n, const std::string& name, const char* kind, const char* rule) {
+    for (const auto& [known, knownKind] : scope_) {
+      if (known != name) continue;
+      error(n,
+            std::string(kind) + " '" + name + "' is already visible here as a " + knownKind +
+                "; names are bound once (choose another name)",
+            rule);
+      return false;
+    }
+    scope_.emplace_back(name, kind);
+    return true;
+  }
+
+  bool variableName(const xmlNode* n, const char* element, const std::string& name, const char* rule) {
+    if (isVariableName(name)) return true;
+    error(n, std::string(element) + " name '" + name + "' must match [A-Za-z_][A-Za-z0-9_]* and not be and, or or not",
+          rule);
+    return false;
+  }
+
+  // ---- procedures and bodies ----
 
   Procedure procedure(const xmlNode* n) {
     Procedure p;
     p.where = where(n);
-    checkAttributes(n, {"name"});
+    checkAttributes(n, {"name", "virtual", "override"});
     if (auto name = attribute(n, "name")) {
       if (!isNameComponent(*name)) {
         error(n, "procedure name '" + *name + "' must match [A-Za-z_][A-Za-z0-9_-]* (no dots: dots separate modules)",
@@ -314,20 +494,176 @@ class Parser {
     } else {
       error(n, "'procedure' must have a name attribute", "R4.6");
     }
-    p.steps = steps(n, "procedure");
-    if (p.steps.empty()) error(n, "procedure '" + p.name + "' holds no call; a procedure has one or more", "D4.7");
+    p.isVirtual = flag(n, "virtual");
+    p.isOverride = flag(n, "override");
+    language2_ = false;
+    scope_.clear();
+    // R10.1: params come first.
+    const xmlNode* c = n->children;
+    for (; c; c = c->next) {
+      if (c->type != XML_ELEMENT_NODE) {
+        if (c->type == XML_TEXT_NODE && c->content && !trim(reinterpret_cast<const char*>(c->content)).empty()) break;
+        continue;
+      }
+      if (nodeName(c) != "param") break;
+      param(c, p);
+    }
+    p.steps = body(n, c, "procedure");
+    if (!hasStep(p.steps)) error(n, "procedure '" + p.name + "' holds no call; a procedure has one or more", "D4.7");
+    p.language2 = language2_ || !p.params.empty();
+    scope_.clear();
     return p;
   }
 
-  std::vector<Step> steps(const xmlNode* n, const char* parent) {
+  bool flag(const xmlNode* n, const char* attr) {
+    auto v = attribute(n, attr);
+    if (!v) return false;
+    if (*v == "true") return true;
+    if (*v != "false") error(n, std::string(attr) + "=\"" + *v + "\" must be true or false", "R10.12");
+    return false;
+  }
+
+  void param(const xmlNode* n, Procedure& p) {
+    checkAttributes(n, {"name", "default"});
+    noChildren(n);
+    Param prm;
+    prm.where = where(n);
+    auto name = attribute(n, "name");
+    if (!name) {
+      error(n, "'param' must have a name attribute", "R10.1");
+      return;
+    }
+    if (!variableName(n, "param", *name, "R10.1")) return;
+    if (p.findParam(*name)) {
+      error(n, "param '" + *name + "' is declared twice in procedure '" + p.name + "'", "R10.1");
+      return;
+    }
+    prm.name = *name;
+    if (auto d = attribute(n, "default")) {
+      if (d->find_first_of("{}") != std::string::npos)
+        error(n, "default=\"" + *d + "\": a default is a literal value, not an expression", "R10.1");
+      prm.defaultValue = Value::ofLiteral(*d);
+    }
+    scope_.emplace_back(prm.name, "param");
+    p.params.push_back(std::move(prm));
+  }
+
+  static bool hasStep(const std::vector<Step>& steps) {
+    for (const Step& s : steps)
+      if (!std::holds_alternative<Let>(s.item)) return true;
+    return false;
+  }
+
+  // The steps of a body, from child `first` on; lets are visible to the end of the body.
+  std::vector<Step> body(const xmlNode* parent, const xmlNode* first, const char* parentName) {
     std::vector<Step> r;
-    forChildren(n, parent, {"call", "parallel"}, "D4.3", [&](const xmlNode* c, std::string_view name) {
-      if (name == "call")
+    const size_t scopeSize = scope_.size();
+    static const std::vector<std::string> allowed = {"call", "parallel", "let", "if", "else", "repeat"};
+    for (const xmlNode* c = first; c; c = c->next) {
+      if (c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) {
+        const char* text = reinterpret_cast<const char*>(c->content);
+        if (text && !trim(text).empty()) {
+          diags_.error(*file_, c->line > 0 ? int(c->line) : lineOf(parent), 0,
+                       "unexpected text '" + std::string(trim(text).substr(0, 40)) + "' inside '" + parentName + "'",
+                       "D4.3");
+        }
+        continue;
+      }
+      if (c->type != XML_ELEMENT_NODE) continue;
+      const std::string_view name = nodeName(c);
+      if (name == "call") {
         r.push_back(Step{call(c, false)});
-      else
+      } else if (name == "parallel") {
         r.push_back(Step{parallel(c)});
-    });
+      } else if (name == "let") {
+        if (auto l = let(c)) r.push_back(Step{std::move(*l)});
+      } else if (name == "if") {
+        r.push_back(Step{ifStep(c)});
+      } else if (name == "else") {
+        IfStep* last = r.empty() ? nullptr : std::get_if<IfStep>(&r.back().item);
+        if (!last || last->hasElse || !previousElementIs(c, "if")) {
+          error(c, "'else' must follow an 'if' directly (else if is an 'if' inside the 'else')", "R10.7");
+          continue;
+        }
+        checkAttributes(c, {});
+        last->hasElse = true;
+        last->elseWhere = where(c);
+        last->otherwise = body(c, c->children, "else");
+        if (!hasStep(last->otherwise)) error(c, "'else' holds no call; it needs one or more", "D4.7");
+      } else if (name == "repeat") {
+        r.push_back(Step{repeatStep(c)});
+      } else if (name == "param") {
+        error(c, "'param' must come first in a procedure, before any call", "R10.1");
+      } else {
+        std::string message = "'" + std::string(name) + "' is not allowed in '" + parentName + "'";
+        const std::string hint = didYouMean(name, allowed);
+        message += hint.empty() ? "; its children are " + listNames(allowed) : hint;
+        error(c, message, "D4.3");
+        if (!hint.empty()) diags_.items.back().suggestion = nearestNames(name, allowed, 1).front();
+      }
+    }
+    scope_.resize(scopeSize);
     return r;
+  }
+
+  static bool previousElementIs(const xmlNode* n, std::string_view name) {
+    for (const xmlNode* p = n->prev; p; p = p->prev)
+      if (p->type == XML_ELEMENT_NODE) return nodeName(p) == name;
+    return false;
+  }
+
+  std::optional<Let> let(const xmlNode* n) {
+    checkAttributes(n, {"name", "value"});
+    noChildren(n);
+    language2_ = true;
+    auto name = attribute(n, "name");
+    auto value = attribute(n, "value");
+    if (!name || !value) {
+      error(n, "'let' must have a name and a value attribute", "R10.6");
+      return std::nullopt;
+    }
+    if (!variableName(n, "let", *name, "R10.6")) return std::nullopt;
+    Let l;
+    l.where = where(n);
+    l.name = *name;
+    l.value = valueTemplate(n, "value", *value);  // the value cannot read the name it binds
+    if (!bind(n, l.name, "let", "R10.6")) return std::nullopt;
+    return l;
+  }
+
+  IfStep ifStep(const xmlNode* n) {
+    checkAttributes(n, {"test"});
+    language2_ = true;
+    IfStep s;
+    s.where = where(n);
+    if (auto test = attribute(n, "test"))
+      s.test = valueTemplate(n, "test", *test);
+    else
+      error(n, "'if' must have a test attribute, e.g. test=\"{style = 'limp'}\"", "R10.7");
+    s.then = body(n, n->children, "if");
+    if (!hasStep(s.then)) error(n, "'if' holds no call; it needs one or more", "D4.7");
+    return s;
+  }
+
+  RepeatStep repeatStep(const xmlNode* n) {
+    checkAttributes(n, {"count", "var"});
+    language2_ = true;
+    RepeatStep s;
+    s.where = where(n);
+    if (auto count = attribute(n, "count")) {
+      s.count = valueTemplate(n, "count", *count);
+      if (!s.count.pieces.empty() && !s.count.pieces[0].expr && !parseCount(*count))
+        error(n, "count=\"" + *count + "\" must be a whole number written with digits only (0, 3, +3)", "R10.8");
+    } else {
+      error(n, "'repeat' must have a count attribute", "R10.8");
+    }
+    const size_t scopeSize = scope_.size();
+    if (auto var = attribute(n, "var"))
+      if (variableName(n, "repeat var", *var, "R10.8") && bind(n, *var, "loop variable", "R10.6")) s.var = *var;
+    s.body = body(n, n->children, "repeat");
+    scope_.resize(scopeSize);
+    if (!hasStep(s.body)) error(n, "'repeat' holds no call; it needs one or more", "D4.7");
+    return s;
   }
 
   Call call(const xmlNode* n, bool isBranch) {
@@ -337,19 +673,32 @@ class Parser {
       checkAttributes(n, {"name", "duration", "transition", "repeat", "weight", "joints"});
     else
       checkAttributes(n, {"name", "duration", "transition", "repeat", "weight"});
-    noChildren(n);
+    std::string literal;
+    auto text = [&](const char* attr) -> std::optional<std::string> {
+      auto v = attribute(n, attr);
+      if (!v) return v;
+      if (auto t = templateOf(n, attr, *v, &literal)) {
+        c.templates.push_back(std::move(*t));
+        return std::nullopt;
+      }
+      return v->find_first_of("{}") == std::string::npos ? *v : literal;
+    };
     if (auto name = attribute(n, "name"); name && !trim(*name).empty()) {
-      c.name = std::string(trim(*name));
+      if (auto t = templateOf(n, "name", *name, &literal))
+        c.templates.push_back(std::move(*t));
+      else
+        c.name = std::string(trim(name->find_first_of("{}") == std::string::npos ? *name : literal));
+      if (c.name.compare(0, 6, "super.") == 0) language2_ = true;
     } else {
       error(n, "'call' must have a name attribute (a clip or a procedure)", "R4.8");
     }
-    if (auto d = attribute(n, "duration")) {
-      if (auto v = positive(n, "duration", *d)) c.duration = *v;
-    } else {
+    if (!attribute(n, "duration")) {
       error(n, "'call' must have a duration attribute (in ticks)", "R4.8");
+    } else if (auto d = text("duration")) {
+      if (auto v = positive(n, "duration", *d)) c.duration = *v;
     }
-    if (auto t = attribute(n, "transition")) c.transition = nonNegative(n, "transition", *t);
-    if (auto r = attribute(n, "repeat")) {
+    if (auto t = text("transition")) c.transition = nonNegative(n, "transition", *t);
+    if (auto r = text("repeat")) {
       auto v = parseCount(*r);
       if (!v) {
         error(n, "repeat=\"" + *r + "\" must be a whole number written with digits only (3, +3)", "D4.8");
@@ -359,30 +708,73 @@ class Parser {
         c.repeat = *v;
       }
     }
-    if (auto w = attribute(n, "weight")) {
-      static const char* const functions[] = {"linear", "cosine", "circular", "cubic"};
-      int f = -1;
-      for (int i = 0; i < 4; ++i)
-        if (trim(*w) == functions[i]) f = i;
-      if (f >= 0)
-        c.weightFunction = int8_t(f);
-      else if (parseDouble(*w))
-        c.weight = nonNegative(n, "weight", *w);
-      else
-        error(n,
-              "weight=\"" + *w + "\" is neither a weight function (linear, cosine, circular, cubic) nor a number" +
-                  didYouMean(trim(*w), {"linear", "cosine", "circular", "cubic"}),
-              "R7.6");
+    if (auto w = text("weight")) weightOf(n, *w, c);
+    if (isBranch) {
+      if (auto j = text("joints")) c.joints = jointList(n, *j);
     }
-    if (isBranch) c.joints = joints(n);
+    // R10.2: args.
+    for (const xmlNode* a = n->children; a; a = a->next) {
+      if (a->type == XML_TEXT_NODE || a->type == XML_CDATA_SECTION_NODE) {
+        const char* t = reinterpret_cast<const char*>(a->content);
+        if (t && !trim(t).empty())
+          diags_.error(*file_, a->line > 0 ? int(a->line) : lineOf(n), 0,
+                       "unexpected text '" + std::string(trim(t).substr(0, 40)) + "' inside 'call'", "D4.3");
+        continue;
+      }
+      if (a->type != XML_ELEMENT_NODE) continue;
+      if (nodeName(a) != "arg") {
+        std::string message = "'" + std::string(nodeName(a)) + "' is not allowed in 'call'";
+        const std::string hint = didYouMean(nodeName(a), {"arg"});
+        error(a, message + (hint.empty() ? "; its children are arg" : hint), "D4.3");
+        continue;
+      }
+      checkAttributes(a, {"name", "value"});
+      noChildren(a);
+      language2_ = true;
+      auto name = attribute(a, "name");
+      auto value = attribute(a, "value");
+      if (!name || !value) {
+        error(a, "'arg' must have a name and a value attribute", "R10.2");
+        continue;
+      }
+      bool twice = false;
+      for (const Arg& other : c.args) twice = twice || other.name == *name;
+      if (twice) {
+        error(a, "arg '" + *name + "' is passed twice in this call", "R10.2");
+        continue;
+      }
+      c.args.push_back(Arg{where(a), *name, valueTemplate(a, "value", *value)});
+    }
     return c;
+  }
+
+  void weightOf(const xmlNode* n, const std::string& w, Call& c) {
+    static const char* const functions[] = {"linear", "cosine", "circular", "cubic"};
+    int f = -1;
+    for (int i = 0; i < 4; ++i)
+      if (trim(w) == functions[i]) f = i;
+    if (f >= 0)
+      c.weightFunction = int8_t(f);
+    else if (parseDouble(w))
+      c.weight = nonNegative(n, "weight", w);
+    else
+      error(n,
+            "weight=\"" + w + "\" is neither a weight function (linear, cosine, circular, cubic) nor a number" +
+                didYouMean(trim(w), {"linear", "cosine", "circular", "cubic"}),
+            "R7.6");
   }
 
   ParallelStep parallel(const xmlNode* n) {
     ParallelStep p;
     p.where = where(n);
     checkAttributes(n, {"duration"});
-    if (auto d = attribute(n, "duration")) p.duration = positive(n, "duration", *d);
+    std::string literal;
+    if (auto d = attribute(n, "duration")) {
+      if (auto t = templateOf(n, "duration", *d, &literal))
+        p.durationT = std::move(*t);
+      else
+        p.duration = positive(n, "duration", d->find_first_of("{}") == std::string::npos ? *d : literal);
+    }
     forChildren(n, "parallel", {"sequence", "call"}, "R9", [&](const xmlNode* c, std::string_view name) {
       Sequence s;
       s.where = where(c);
@@ -390,18 +782,50 @@ class Parser {
         Call call1 = call(c, true);
         s.joints = std::move(call1.joints);
         s.weight = call1.weight;
+        for (auto it = call1.templates.begin(); it != call1.templates.end();) {
+          if (it->attribute == "joints") {
+            s.templates.push_back(std::move(*it));
+            it = call1.templates.erase(it);
+          } else {
+            ++it;
+          }
+        }
         s.steps.push_back(Step{std::move(call1)});
       } else {
-        checkAttributes(c, {"joints", "weight"});
-        s.joints = joints(c);
-        s.weight = weight(c);
-        s.steps = steps(c, "sequence");
-        if (s.steps.empty()) error(c, "'sequence' holds no call; it needs one or more", "D4.7");
+        checkAttributes(c, {"joints", "weight", "duration"});
+        auto text = [&](const char* attr) -> std::optional<std::string> {
+          auto v = attribute(c, attr);
+          if (!v) return v;
+          if (auto t = templateOf(c, attr, *v, &literal)) {
+            s.templates.push_back(std::move(*t));
+            return std::nullopt;
+          }
+          return v->find_first_of("{}") == std::string::npos ? *v : literal;
+        };
+        if (auto j = text("joints")) s.joints = jointList(c, *j);
+        if (auto w = text("weight")) s.weight = nonNegative(c, "weight", *w);
+        if (auto d = text("duration")) s.duration = positive(c, "duration", *d);
+        s.steps = body(c, c->children, "sequence");
+        if (!hasStep(s.steps)) error(c, "'sequence' holds no call; it needs one or more", "D4.7");
       }
       p.branches.push_back(std::move(s));
     });
     if (p.branches.empty()) error(n, "'parallel' holds no branch; it needs one or more sequence or call", "D4.7");
     return p;
+  }
+
+  std::vector<std::string> jointList(const xmlNode* n, const std::string& text) {
+    std::vector<std::string> r;
+    std::string cur;
+    for (char c : text + " ") {
+      if (isXmlSpace(c)) {
+        if (!cur.empty()) r.push_back(cur), cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    if (r.empty()) error(n, "joints=\"\" names no joint; leave the attribute out to drive every joint", "R9");
+    return r;
   }
 
   const XmlDocument& doc_;
@@ -410,6 +834,9 @@ class Parser {
   std::vector<size_t> lineStarts_;
   std::unordered_map<int, size_t> searchFrom_;
   std::unordered_map<const xmlNode*, int> columns_;
+  bool language2_ = false;  ///< the procedure being read uses language 2
+  /// Names visible where the parser is (R10.6): params, lets, loop variables, with their kind.
+  std::vector<std::pair<std::string, const char*>> scope_;
 };
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "core/clip.h"
 #include "core/ogre_xml.h"
+#include "pha/expression.h"
 
 #include <cstdint>
 #include <memory>
@@ -100,7 +101,12 @@ struct PathNode {
   uint32_t parent = kNone;     ///< the caller's node; kNone for the entry procedure
   uint32_t procedure = kNone;  ///< index into Timeline::procedures (its fully qualified name)
   uint32_t call = kNone;       ///< the call that expanded it (index into Timeline::calls); kNone for the entry
+  /// The arguments it was expanded with (R10.14; index into Timeline::arguments); kNone = none.
+  uint32_t args = kNone;
 };
+
+/// The arguments of one procedure expansion (R10.2), in the order of its params, defaults included.
+using Arguments = std::vector<std::pair<std::string, Value>>;
 
 /// A lane is one sequence of consecutive clips that are joined by transitions: lane 0 is the
 /// program's main sequence; every branch of a `parallel` (R9, Extension) is a lane of its own.
@@ -173,10 +179,16 @@ struct Timeline {
   std::vector<CallSite> calls;          ///< call elements referenced by instances/transitions
   std::vector<Lane> lanes;              ///< lanes[0] is the main sequence
   std::vector<Parallel> parallels;      ///< R9 groups, document order
+  std::vector<Arguments> arguments;     ///< argument sets of PathNode::args (language 2)
+  Arguments entryArguments;             ///< the entry procedure's (R10.2: defaults or --arg), JSON "arguments"
 
   /// The fully qualified procedure names from the entry down to the instance's procedure
   /// (JSON "path", e.g. {"Walks.main", "Walks.normal_walk"}).
   std::vector<std::string> pathOf(const ClipInstance& instance) const;
+  /// The path nodes from the entry down to the instance's procedure (indices into paths).
+  std::vector<uint32_t> pathNodesOf(const ClipInstance& instance) const;
+  /// "steps=6, style='limp'" for path node `node`; "" when it has no arguments.
+  std::string argumentsText(uint32_t node) const;
   const Clip& clipOf(const ClipInstance& instance) const { return *clips[instance.clip].clip; }
   const ClipRef& refOf(const ClipInstance& instance) const { return clips[instance.clip]; }
 };

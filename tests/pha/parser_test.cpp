@@ -88,7 +88,7 @@ TEST(Parser, UnknownElementsD4_3AndR4_3) {
   const Parsed c = parse("<pha tickLength=\"1\"><call name=\"a\" duration=\"1\"/></pha>");
   EXPECT_NE(firstError(c).find("'call' is not allowed in 'pha'"), std::string::npos);
   const Parsed d = parse(withCall("<call name=\"a\" duration=\"1\"><x/></call>"));
-  EXPECT_NE(firstError(d).find("'x' is not allowed in 'call'; it has no child elements [D4.3]"), std::string::npos);
+  EXPECT_NE(firstError(d).find("'x' is not allowed in 'call'; its children are arg [D4.3]"), std::string::npos);
   const Parsed e = parse(withCall("walk <call name=\"a\" duration=\"1\"/>"));
   EXPECT_NE(firstError(e).find("unexpected text 'walk'"), std::string::npos);
   const Parsed f = parse("<phaa tickLength=\"1\"/>");
