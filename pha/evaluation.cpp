@@ -175,6 +175,7 @@ class Evaluation {
       return *v;
     };
     if (t.single()) return one(t.pieces[0]);
+    if (t.pieces.size() == 1 && !t.pieces[0].expr) return Value::ofLiteral(t.pieces[0].literal);  // R10.3
     std::string text;
     for (const Template::Piece& p : t.pieces) text += p.expr ? one(p).toText() : p.literal;
     return Value::ofString(std::move(text));
@@ -274,6 +275,12 @@ class Evaluation {
     const Procedure& pr = g_.proc(cx.impl);
     targets_.clear();
     steps(cx, pr.steps, out);
+    if (entries_ > limits_.maxClipInstances) {
+      stop_ = true;
+      fail(cx, g_.bodies[id].via ? g_.bodies[id].via->where : pr.where,
+           "the program evaluates to more than " + std::to_string(limits_.maxClipInstances) + " calls (--max-clips)",
+           "limit");
+    }
     // The calls are evaluated in the order a walk of the finished body meets them.
     size_t next = 0;
     forEachEvaluatedCall(out, [&](const Call& c) { g_.evaluated[&c] = targets_[next++]; });
@@ -326,10 +333,6 @@ class Evaluation {
           }
         }
       }
-      if (entries_ > limits_.maxClipInstances)
-        fail(cx, g_.proc(cx.impl).where,
-             "the program evaluates to more than " + std::to_string(limits_.maxClipInstances) + " calls (--max-clips)",
-             "limit");
     }
     cx.names.resize(scope);
   }

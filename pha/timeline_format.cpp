@@ -16,13 +16,49 @@ double roundForOutput(double v) {
 
 namespace {
 
+nlohmann::ordered_json valueJson(const Value& v) {
+  switch (v.kind) {
+    case Value::Number:
+      return roundForOutput(v.number);
+    case Value::String:
+      return v.text;
+    case Value::Boolean:
+      return v.flag;
+  }
+  return nullptr;
+}
+
+nlohmann::ordered_json argumentsJson(const Arguments& args) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : args) a[name] = valueJson(value);
+  return a;
+}
+
+// D6.4, R10.14: each entry the procedure's fully qualified name; an expansion with arguments is
+// {"procedure": NAME, "args": {...}}.
+nlohmann::ordered_json pathJson(const Timeline& tl, const ClipInstance& in) {
+  nlohmann::ordered_json path = nlohmann::ordered_json::array();
+  for (uint32_t n : tl.pathNodesOf(in)) {
+    const PathNode& node = tl.paths[n];
+    if (node.args == kNone) {
+      path.push_back(tl.procedures[node.procedure]);
+    } else {
+      nlohmann::ordered_json e;
+      e["procedure"] = tl.procedures[node.procedure];
+      e["args"] = argumentsJson(tl.arguments[node.args]);
+      path.push_back(e);
+    }
+  }
+  return path;
+}
+
 nlohmann::ordered_json clipJson(const Timeline& tl, const ClipInstance& in) {
   using J = nlohmann::ordered_json;
   const ClipRef& ref = tl.clips[in.clip];
   J c;
   c["clip"] = ref.name;
   c["source"] = tl.files[ref.file].source;
-  c["path"] = tl.pathOf(in);
+  c["path"] = pathJson(tl, in);
   c["start"] = roundForOutput(in.start);
   c["seconds"] = roundForOutput(in.seconds);
   c["ticks"] = roundForOutput(in.ticks);
@@ -54,6 +90,7 @@ std::string timelineJson(const Timeline& tl) {
   head["ticks"] = roundForOutput(tl.ticks);
   head["seconds"] = roundForOutput(tl.seconds);
   head["mode"] = tl.mode;
+  if (!tl.entryArguments.empty()) head["arguments"] = argumentsJson(tl.entryArguments);
   // Written by hand around the clips so that each clip is one line (diffable, greppable) while
   // the whole stays one valid JSON document.
   std::string s = head.dump();
@@ -92,6 +129,13 @@ std::string timelineTable(const Timeline& tl) {
     }
     const std::string proc = tl.procedures[tl.paths[in.path].procedure];
     std::string clip = tl.clips[in.clip].name + "  [" + proc + "]";
+    // R10.14: the arguments of the procedures on the row's path.
+    std::string args;
+    for (uint32_t n : tl.pathNodesOf(in)) {
+      const std::string a = tl.argumentsText(n);
+      if (!a.empty()) args += (args.empty() ? "" : "; ") + tl.procedures[tl.paths[n].procedure] + ": " + a;
+    }
+    if (!args.empty()) clip += "  {" + args + "}";
     if (in.lane != 0) clip += "  (branch " + std::to_string(tl.lanes[in.lane].branch) + ")";
     std::snprintf(buf, sizeof buf, "%6zu %10.4f %9.4f %9.4f %8.4f  %-16s %s\n", i + 1, roundForOutput(in.start),
                   roundForOutput(in.seconds), roundForOutput(in.ticks), roundForOutput(in.rate), tr.c_str(),
