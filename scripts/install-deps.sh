@@ -6,6 +6,7 @@ set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config
   libxml2-dev libxslt1-dev xsltproc
+  libxml2-utils          # xmllint: checking PHA programs against pha/schema/pha.rng (docs/tools.md)
   libglm-dev libtinygltf-dev nlohmann-json3-dev
   libvtk9-dev
   libgtest-dev libgmock-dev libbenchmark-dev
