@@ -1,7 +1,8 @@
-# The tests of pha/ (hanim_pha) and pha/cli/ (the `pha` command line, run as a program by
-# cli/cli_test.cpp); sources mirror the library tree.
+# The tests of pha/ (hanim_pha), pha/cli/ (the `pha` command line, run as a program by
+# cli/cli_test.cpp) and pha/schema/ (the PHA schema against the parser); sources mirror the
+# library tree.
 file(GLOB PHA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.cpp)
 if(PHA_TESTS AND TARGET hanim_pha)
   hanim_test(pha_tests ${PHA_TESTS})
   # hanim_pha_cli: the in-process `.x3d` clip converter (cli::x3dClipLoader) the sample tests use
