@@ -348,7 +348,6 @@ class Evaluation {
       e.weight = b.weight;
       e.duration = b.duration;
       if (const Template* t = b.templateOf("joints")) e.joints = joints(cx, *t);
-      if (const Template* t = b.templateOf("weight")) e.weight = nonNegative(cx, *t, value(cx, *t));
       if (const Template* t = b.templateOf("duration")) e.duration = positive(cx, *t);
       steps(cx, b.steps, e.steps);
       if (e.steps.empty()) fail(cx, b.where, "no calls for these arguments: this branch evaluates to no call", "R10.9");
@@ -468,7 +467,7 @@ class Evaluation {
         fail(cx, c.where,
              "procedure '" + g_.qualifiedName(impl) + "' needs param '" + p.name +
                  "' (it has no default): pass <arg name=\"" + p.name + "\" value=\"...\"/>",
-             "R10.2");
+             "R10.1");
     }
     // R5.3/R10.10: never inside its own expansion, whatever the arguments.
     for (uint32_t b = cx.body; b != kNone; b = g_.bodies[b].parent) {

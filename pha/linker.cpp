@@ -241,7 +241,7 @@ class Linker {
               error(c.where,
                     "procedure '" + g_.qualifiedName(id) + "' needs param '" + p.name +
                         "' (it has no default): pass <arg name=\"" + p.name + "\" value=\"...\"/>",
-                    "R10.2");
+                    "R10.1");
           }
         });
   }

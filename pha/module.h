@@ -91,7 +91,7 @@ struct Sequence {
   /// ticks (R6.2), as a called procedure is; nullopt = its own ticks.
   std::optional<double> duration;
   std::vector<Step> steps;          ///< one or more
-  std::vector<Template> templates;  ///< joints, weight, duration written with `{EXPR}` (R10.4)
+  std::vector<Template> templates;  ///< joints and duration written with `{EXPR}` (R10.4)
   const Template* templateOf(std::string_view attribute) const;
 };
 

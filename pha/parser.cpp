@@ -519,7 +519,7 @@ class Parser {
     auto v = attribute(n, attr);
     if (!v) return false;
     if (*v == "true") return true;
-    if (*v != "false") error(n, std::string(attr) + "=\"" + *v + "\" must be true or false", "R10.12");
+    if (*v != "false") error(n, std::string(attr) + "=\"" + *v + "\" must be \"true\" or \"false\"", "R10.12");
     return false;
   }
 
@@ -803,7 +803,8 @@ class Parser {
           return v->find_first_of("{}") == std::string::npos ? *v : literal;
         };
         if (auto j = text("joints")) s.joints = jointList(c, *j);
-        if (auto w = text("weight")) s.weight = nonNegative(c, "weight", *w);
+        // R10.4 lists the weight of a call, not of a sequence: a sequence's weight is a number.
+        if (auto w = attribute(c, "weight")) s.weight = nonNegative(c, "weight", *w);
         if (auto d = text("duration")) s.duration = positive(c, "duration", *d);
         s.steps = body(c, c->children, "sequence");
         if (!hasStep(s.steps)) error(c, "'sequence' holds no call; it needs one or more", "D4.7");

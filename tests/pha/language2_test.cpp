@@ -321,7 +321,10 @@ TEST(Language2, StaticErrorsAreFoundWhenTheModuleIsReadD10_1) {
       << e;
   EXPECT_TRUE(contains(e, "E.pha:8:34: error: procedure 'E.walk' has no param 'stpes'; did you mean 'steps'? [R10.2]"))
       << e;
-  EXPECT_TRUE(contains(e, "E.pha:9:3: error: procedure 'E.walk' needs param 'steps' (it has no default)")) << e;
+  EXPECT_TRUE(contains(e,
+                       "E.pha:9:3: error: procedure 'E.walk' needs param 'steps' (it has no default): pass <arg "
+                       "name=\"steps\" value=\"...\"/> [R10.1]"))
+      << e;
   EXPECT_TRUE(contains(e, "E.pha:10:39: error: 'left_step' is a clip; only procedures take args [R10.2]")) << e;
   // Shadowing and misplaced else and param (R10.6, R10.7, R10.1).
   r.write("F.pha", steps("<procedure name=\"main\"><param name=\"n\" default=\"1\"/>\n"

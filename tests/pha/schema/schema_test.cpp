@@ -15,12 +15,6 @@
 namespace hanim::pha::test {
 namespace {
 
-// False while pha/parser.cpp reads version 1 only: it rejects every language-2 program (D4.3
-// on `param`, `if`, ...), so the programs under kLanguage2Dir are left out of the parser
-// agreement; the tests below still judge them with the schema alone. True once the parser reads
-// language 2 (pha-spec §10).
-constexpr bool kLanguage2ParserMerged = false;
-
 const std::string kLanguage2Dir = "tests/pha/programs/lang2/";
 const std::string kSchemaProgramsDir = "tests/pha/programs/lang2/schema";
 const std::string kGuideProgramsDir = "tests/pha/programs/lang2/guide";
@@ -43,7 +37,6 @@ TEST(PhaSchema, AgreesWithTheParserOnEveryCommittedProgramR10_15) {
   for (const std::string& relative : programs) {
     const bool isSample = relative.rfind("samples/", 0) == 0;
     samples += isSample;
-    if (!kLanguage2ParserMerged && relative.rfind(kLanguage2Dir, 0) == 0) continue;
     std::optional<XmlDocument> doc;
     try {
       doc = XmlDocument::parseFile(sourcePath(relative));

@@ -38,7 +38,8 @@ bool isStructuralFault(const Diagnostic& d) {
   if (rule == "R10.7") return true;
   // `param` comes before every step, and its name follows the variable pattern; a param named
   // twice is beyond a schema.
-  if (rule == "R10.1") return !contains(m, "twice") && !contains(m, "unique");
+  // A default is any text to the schema; that it holds no expression is the parser's to say.
+  if (rule == "R10.1") return !contains(m, "twice") && !contains(m, "unique") && !contains(m, "literal value");
   // virtual and override are "true" or "false"; what they may override is the linker's to say.
   if (rule == "R10.12") return contains(m, "\"true\" or \"false\"");
   // Everything else (names resolved, ranges D4.4, types and expressions R10.3/R10.5, shadowing
