@@ -58,7 +58,7 @@ Config readConfig(const std::string& path, Diagnostics& diags) {
     return c;
   }
   const std::string dir = parentDir(path);
-  static const std::vector<std::string> known = {"rootDir", "model", "material", "transition", "file"};
+  static const std::vector<std::string> known = {"rootDir", "model", "material", "transition", "file", "arg"};
   for (const xmlNode* n = doc.root() ? doc.root()->children : nullptr; n; n = n->next) {
     if (n->type != XML_ELEMENT_NODE) continue;
     const std::string name(nodeName(n));
@@ -70,6 +70,16 @@ Config readConfig(const std::string& path, Diagnostics& diags) {
           path, lineOf(n), doc.columnOf(n),
           "unknown setting '" + name + "' ignored" + (near.empty() ? "" : "; did you mean '" + near[0] + "'?"),
           "R11.4");
+      continue;
+    }
+    if (name == "arg") {
+      auto argName = attribute(n, "name");
+      auto argValue = attribute(n, "value");
+      if (!argName || argName->empty() || !argValue)
+        diags.error(path, lineOf(n), doc.columnOf(n),
+                    "'arg' must have a name and a value attribute: <arg name=\"steps\" value=\"6\"/> (R10.2)", "R11.4");
+      else
+        c.arguments.emplace_back(*argName, *argValue);
       continue;
     }
     const std::optional<std::string> value = settingValue(n);

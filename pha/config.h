@@ -24,6 +24,9 @@ struct Config {
   int transition = 0;                     ///< blend mode 1|2|3 (R7.4); 0 = not set
   std::string file;                       ///< the PHA file, resolved against rootDir (else the folder)
   std::vector<std::string> resourceDirs;  ///< FileSystem folders of resources.cfg beside it, resolved
+  /// `<arg name="NAME" value="VALUE"/>` (repeatable): values of the entry procedure's params
+  /// (pha-spec R10.2), as `--arg NAME=VALUE` gives them; the command line's win.
+  std::vector<std::pair<std::string, std::string>> arguments;
 };
 
 /// Reads a configuration file and the resources.cfg beside it. Problems (not XML, a `transition`

@@ -15,6 +15,18 @@ void addProgramOptions(hanim::cli::OptionTable& t, ProgramChoice& c) {
             if (v.empty()) throw hanim::cli::UsageError("--procedure needs a name");
             c.procedure = v;
           });
+  t.value(
+      "--arg", "NAME=VALUE", "a value for a param of the entry procedure (R10.2; repeatable)",
+      [&c](const std::string& v) {
+        const size_t eq = v.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw hanim::cli::UsageError("--arg takes NAME=VALUE (e.g. --arg steps=6), not '" + v + "'");
+        const std::string name = v.substr(0, eq);
+        for (const auto& [known, value] : c.arguments)
+          if (known == name) throw hanim::cli::UsageError("--arg " + name + " is given twice");
+        c.arguments.emplace_back(name, v.substr(eq + 1));
+      },
+      true);
   t.value("--mode", "1|2|3", "blend mode (R7.4; default: the configuration's transition, else 2)",
           [&c](const std::string& v) {
             if (v != "1" && v != "2" && v != "3")
@@ -30,6 +42,17 @@ void addProgramOptions(hanim::cli::OptionTable& t, ProgramChoice& c) {
   t.value("--max-depth", "N", "deepest procedure nesting (default 256, at most 10000)", [&c](const std::string& v) {
     c.limits.maxDepth = uint32_t(hanim::cli::parseInteger("--max-depth", v, 1, 10'000));
   });
+}
+
+std::vector<std::pair<std::string, std::string>> entryArguments(const Config& config, const ProgramChoice& choice) {
+  std::vector<std::pair<std::string, std::string>> r;
+  for (const auto& [name, value] : config.arguments) {
+    bool overridden = false;
+    for (const auto& [n, v] : choice.arguments) overridden = overridden || n == name;
+    if (!overridden) r.emplace_back(name, value);
+  }
+  r.insert(r.end(), choice.arguments.begin(), choice.arguments.end());
+  return r;
 }
 
 void addBlendOptions(hanim::cli::OptionTable& t, BlendSettings& s) {

@@ -5,6 +5,7 @@
 
 #include "core/cli_options.h"
 #include "pha/blender.h"
+#include "pha/config.h"
 #include "pha/linker.h"
 
 #include <string>
@@ -18,9 +19,15 @@ struct ProgramChoice {
   std::string procedure = "main";  ///< --procedure NAME (R4.7)
   int mode = 0;                    ///< --mode 1|2|3 (R7.4); 0 = the configuration's transition, else 2
   LinkLimits limits;               ///< --max-clips N, --max-depth N
+  /// --arg NAME=VALUE (repeatable): the entry procedure's params (R10.2).
+  std::vector<std::pair<std::string, std::string>> arguments;
 };
 
-/// --root, --config, --procedure, --mode, --max-clips, --max-depth, under the heading "program".
+/// The entry arguments of a link: the configuration's `<arg>`s, then --arg (which wins for a name
+/// given in both).
+std::vector<std::pair<std::string, std::string>> entryArguments(const Config& config, const ProgramChoice& choice);
+
+/// --root, --config, --procedure, --arg, --mode, --max-clips, --max-depth, under the heading "program".
 void addProgramOptions(hanim::cli::OptionTable& table, ProgramChoice& choice);
 
 /// --weight, --slerp, --spline, --pair-only, --speed-floor, --root-motion, --no-transitions,

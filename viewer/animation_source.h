@@ -74,7 +74,7 @@ struct HudClip {
   int branch = 0;                 ///< 0 = the main sequence; else the 1-based branch of its parallel (R9)
   std::string joints;             ///< a branch's joints as written in the program; "" = every joint
   std::string clip;               ///< the clip (qualified name) whose segment holds t
-  std::vector<std::string> path;  ///< its call path, outermost first (D6.4)
+  std::vector<std::string> path;  ///< its call path, outermost first (D6.4), each with its arguments (R10.14)
   bool held = false;              ///< the branch has ended and holds its last clip's end pose
 };
 

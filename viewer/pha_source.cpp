@@ -78,7 +78,11 @@ class PhaSource : public AnimationSource {
         for (const std::string& j : l.joints) c.joints += (c.joints.empty() ? "" : " ") + j;
       }
       c.clip = timeline_.refOf(timeline_.instances[i]).name;
-      c.path = timeline_.pathOf(timeline_.instances[i]);
+      // its call path, each procedure with the arguments it was expanded with (R10.14)
+      for (const uint32_t n : timeline_.pathNodesOf(timeline_.instances[i])) {
+        const std::string args = timeline_.argumentsText(n);
+        c.path.push_back(timeline_.procedures[timeline_.paths[n].procedure] + (args.empty() ? "" : "(" + args + ")"));
+      }
       c.held = held;
       h.playing.push_back(std::move(c));
     }
@@ -160,6 +164,7 @@ std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const
   opt.procedure = spec.procedure.empty() ? "main" : spec.procedure;
   opt.mode = std::clamp(settings.blendMode, 1, 3);
   opt.limits = spec.limits;
+  opt.arguments = spec.arguments;
   std::optional<pha::Timeline> tl;
   if (!diags.hasErrors()) tl = pha::link(program, opt, diags);
   if (!tl || diags.hasErrors()) throw SourceError(diags);

@@ -12,10 +12,11 @@
 namespace hanim::viewer {
 
 struct PhaProgramSpec {
-  std::string file;                ///< the .pha file
-  std::string root;                ///< ROOT (R4.4); "" = the file's folder
-  std::string procedure = "main";  ///< entry procedure (R4.7)
-  pha::LinkLimits limits;          ///< --max-clips, --max-depth
+  std::string file;                                            ///< the .pha file
+  std::string root;                                            ///< ROOT (R4.4); "" = the file's folder
+  std::string procedure = "main";                              ///< entry procedure (R4.7)
+  pha::LinkLimits limits;                                      ///< --max-clips, --max-depth
+  std::vector<std::pair<std::string, std::string>> arguments;  ///< --arg and the configuration's (R10.2)
 };
 
 /// Loads and links `spec` and binds it to `skeleton` with `settings`. `.x3d` clip files are

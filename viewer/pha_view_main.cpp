@@ -213,6 +213,7 @@ void chooseSources(Viewer& viewer, const CommandLine& cli, const ViewSettings& s
   const std::string clip = cli.clip;
   const std::string program = settings.program, root = settings.root, procedure = cli.choice.procedure;
   const pha::LinkLimits limits = cli.choice.limits;
+  const auto arguments = settings.arguments;
   viewer.setSettings(settings.play);
   viewer.setSourceFactory([=](const Figure& f, const PlaySettings& s) -> std::unique_ptr<AnimationSource> {
     if (!clip.empty()) {
@@ -220,7 +221,7 @@ void chooseSources(Viewer& viewer, const CommandLine& cli, const ViewSettings& s
       src->configure(s);
       return src;
     }
-    if (!program.empty()) return makePhaSource({program, root, procedure, limits}, f.skeleton(), s);
+    if (!program.empty()) return makePhaSource({program, root, procedure, limits, arguments}, f.skeleton(), s);
     if (!f.model().skeleton.clips.empty()) {
       const Clip& c = f.model().skeleton.clips[0];
       auto src = std::make_unique<ClipSource>(c, f.skeleton(), f.skeleton(), f.model().skeletonFile);

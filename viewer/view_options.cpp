@@ -130,6 +130,7 @@ ViewSettings mergeSettings(const CommandLine& cli, const pha::Config* config) {
   if (config) s.resourceDirs.insert(s.resourceDirs.end(), config->resourceDirs.begin(), config->resourceDirs.end());
   if (config && !cfgDir.empty()) s.resourceDirs.push_back(cfgDir);
 
+  s.arguments = pha::entryArguments(config ? *config : pha::Config{}, cli.choice);
   std::string root = !cli.choice.root.empty() ? cli.choice.root : (config ? config->rootDir : std::string());
   if (cli.program) {
     // as given when it exists, else in the root directory (R11.4)

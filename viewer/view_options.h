@@ -68,6 +68,8 @@ struct ViewSettings {
   std::vector<std::string> resourceDirs;
   std::string material;  ///< "" = each submesh's own
   PlaySettings play;
+  /// The entry procedure's arguments (R10.2): the configuration's `<arg>`s under --arg.
+  std::vector<std::pair<std::string, std::string>> arguments;
 };
 
 /// Merges command line and configuration (option wins, R11.4); `config` null = none. Model names without a folder are

@@ -80,6 +80,7 @@ Linked loadAndLink(const ProgramOptions& o, bool requireEntry, std::ostream& err
   link.requireEntry = requireEntry;
   link.mode = o.choice.mode ? o.choice.mode : (r.config.transition ? r.config.transition : 2);
   link.limits = o.choice.limits;
+  link.arguments = entryArguments(r.config, o.choice);
   r.timeline = pha::link(r.program, link, r.diagnostics);
   return finish(r.diagnostics.hasErrors() ? 1 : 0);
 }

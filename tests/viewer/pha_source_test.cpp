@@ -59,5 +59,31 @@ TEST(PhaSource, SkinningMatricesEqualThoseOfThePose) {
   }
 }
 
+// R10.14: the HUD names, for the clip playing, the arguments of the procedures on its path; the
+// entry's come from --arg (PhaProgramSpec::arguments).
+TEST(PhaSource, HudShowsTheArgumentsOfTheClipsPath) {
+  hanim::test::TempDir dir;
+  const WalkingMira mira = convertMira(dir.path());
+  if (!mira.skip.empty()) GTEST_SKIP() << mira.skip;
+  ASSERT_EQ(mira.error, "");
+  Diagnostics report;
+  const ViewerModel model = loadModel(mira.mesh, {}, report);
+  ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
+  const std::string root = std::filesystem::path(mira.program).parent_path().string();
+  const std::string program = dir.path() + "/Args.pha";
+  hanim::test::writeText(program,
+                         "<?xml version=\"1.0\"?>\n<pha tickLength=\"0.5\"><load src=\"feet_movements1.Steps\"/>\n"
+                         "<procedure name=\"walk\"><param name=\"steps\"/><repeat count=\"{steps}\">"
+                         "<call name=\"left_step\" duration=\"1\"/></repeat></procedure>\n"
+                         "<procedure name=\"main\"><param name=\"n\" default=\"2\"/><call name=\"walk\" duration=\"4\">"
+                         "<arg name=\"steps\" value=\"{n + 1}\"/></call></procedure>\n</pha>\n");
+  PhaProgramSpec spec{program, root, "main", {}, {{"n", "3"}}};
+  std::unique_ptr<AnimationSource> src = makePhaSource(spec, model.skeleton.skeleton, PlaySettings{});
+  const HudInfo info = src->info(0.1);
+  ASSERT_EQ(info.playing.size(), 1u);
+  EXPECT_EQ(info.playing[0].path, (std::vector<std::string>{"Args.main(n=3)", "Args.walk(steps=4)"}));
+  EXPECT_NEAR(src->length(), 2.0, 1e-12);  // 4 ticks x 0.5 s
+}
+
 }  // namespace
 }  // namespace hanim::viewer

@@ -89,6 +89,7 @@ std::string sampleValue(const std::string& placeholder) {
       placeholder == "DEG_PER_S")
     return "2";
   if (placeholder == "json") return "json";
+  if (placeholder == "NAME=VALUE") return "steps=6";
   return "x";
 }
 
@@ -127,7 +128,7 @@ TEST(ToolSurface, HelpListsEveryOptionTheToolAcceptsAndNoOther) {
     argv.push_back("--help");
     const std::string help = run(argv).out;
     for (const char* o :
-         {"--root", "--procedure", "--mode", "--weight", "--slerp", "--spline", "--pair-only", "--speed-floor",
+         {"--root", "--procedure", "--arg", "--mode", "--weight", "--slerp", "--spline", "--pair-only", "--speed-floor",
           "--root-motion", "--no-transitions", "--max-clips", "--max-depth", "--diagnostics", "--model"})
       EXPECT_TRUE(help.find(std::string("  ") + o + " ") != std::string::npos ||
                   help.find(std::string("  ") + o + "\n") != std::string::npos ||
@@ -228,6 +229,66 @@ TEST(ToolSurface, DiagnosticsAsJsonInPhaAndPhaView) {
     EXPECT_EQ(d["file"], dir.file("pha.config.xml"));
     EXPECT_EQ(d["line"], 2);
     EXPECT_GE(j["summary"]["errors"].get<int>(), 1);
+  }
+}
+
+// R10.2: the entry's params from --arg in every program-playing tool, from <arg> in
+// pha.config.xml under them; a required param not given is an error naming the option.
+TEST(ToolSurface, EntryArgumentsFromTheCommandLineAndTheConfiguration) {
+  Root r;
+  r.installSamples();
+  r.write("A.pha", module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"main\"><param name=\"reps\"/>"
+                          "<param name=\"side\" default=\"left\"/>\n"
+                          "  <call name=\"{side}_step\" duration=\"1\" repeat=\"{reps}\"/>\n</procedure>"));
+  const std::string a = r.path() + "/A.pha";
+  RunResult t = run({phaBinary(), "timeline", a, "--json"});
+  EXPECT_EQ(t.exitCode, 1) << t.err;
+  EXPECT_NE(t.err.find("param 'reps' of the entry procedure 'A.main' has no default; give it with --arg reps=VALUE "
+                       "[R10.2]"),
+            std::string::npos)
+      << t.err;
+  t = run({phaBinary(), "timeline", a, "--json", "--arg", "reps=2", "--arg=side=right"});
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  nlohmann::json j = nlohmann::json::parse(t.out);
+  EXPECT_EQ(j["arguments"]["reps"], 2);
+  EXPECT_EQ(j["arguments"]["side"], "right");
+  ASSERT_EQ(j["clips"].size(), 2u);
+  EXPECT_EQ(j["clips"][1]["clip"], "feet_movements1.Steps.right_step");
+  // the text table shows the arguments on every row
+  t = run({phaBinary(), "timeline", a, "--arg", "reps=1"});
+  EXPECT_NE(t.out.find("[A.main]  {A.main: reps=1, side='left'}"), std::string::npos) << t.out;
+  // pha.config.xml's <arg>, and --arg winning over it
+  r.write("pha.config.xml",
+          "<phaConfig>\n  <arg name=\"reps\" value=\"3\"/>\n  <arg name=\"side\" value=\"right\"/>\n"
+          "</phaConfig>\n");
+  t = run({phaBinary(), "timeline", a, "--json", "--arg", "side=left"});
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  j = nlohmann::json::parse(t.out);
+  EXPECT_EQ(j["clips"].size(), 3u);
+  EXPECT_EQ(j["clips"][0]["clip"], "feet_movements1.Steps.left_step");
+  // check, bake and analyze take it too; a malformed or repeated --arg is a usage error
+  EXPECT_EQ(run({phaBinary(), "check", a, "--arg", "reps=1"}).exitCode, 0);
+  const RunResult bad = run({phaBinary(), "check", a, "--arg", "reps"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--arg takes NAME=VALUE"), std::string::npos) << bad.err;
+  EXPECT_EQ(run({phaBinary(), "check", a, "--arg", "reps=1", "--arg", "reps=2"}).exitCode, 2);
+  const RunResult unknown = run({phaBinary(), "check", a, "--arg", "rpes=1"});
+  EXPECT_EQ(unknown.exitCode, 1);
+  EXPECT_NE(unknown.err.find("did you mean 'reps'?"), std::string::npos) << unknown.err;
+  TempDir out;
+  const RunResult bake =
+      run({phaBinary(), "bake", a, "--arg", "reps=2", "--model", kTomas, "-o", out.file("A.skeleton.xml")});
+  EXPECT_EQ(bake.exitCode, 0) << bake.err;
+  if (fileExists(kPhaView)) {
+    // reps from the configuration
+    const RunResult v = run({kPhaView, a, "--model", kTomas, "--arg", "side=right", "--offscreen", "--time", "0.5",
+                             "--screenshot", out.file("a.png")});
+    EXPECT_EQ(v.exitCode, 0) << v.err;
+    std::filesystem::remove(r.path() + "/pha.config.xml");
+    const RunResult missing = run({kPhaView, a, "--model", kTomas, "--arg", "side=right", "--offscreen", "--time",
+                                   "0.5", "--screenshot", out.file("b.png")});
+    EXPECT_EQ(missing.exitCode, 1) << missing.err;
+    EXPECT_NE(missing.err.find("--arg reps=VALUE"), std::string::npos) << missing.err;
   }
 }
 
