@@ -3,6 +3,10 @@
 // ROOT: Entry.pha includes M0..M999; each module has 10 procedures of 9 calls (clips of one shared
 // clip file, and p_j calls p_{j-1} once), and main calls all 10,000 procedures:
 // 10,000 + 1,000 x 10 x 9 = 100,000 calls, expanding to 1,000 x sum_j (9 + 8j) = 450,000 clips.
+// The language-2 program of the same size (pha-spec §10; target: link in no more than 1.5x the
+// version-1 time) has the same modules, each with one procedure p(j) whose loop plays 9 + 8j
+// clips with names and durations from expressions; main calls m.Mi.p with j = 0..9: 10,000 calls
+// with an arg, evaluated into 10,000 bodies, flattening to the same 450,000 clips.
 #include "core/ogre_xml.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
@@ -32,14 +36,9 @@ struct GeneratedRoot {
   }
 };
 
-std::string writeProgram() {
-  static GeneratedRoot generated;
-  std::string& root = generated.path;
-  if (!root.empty()) return root;
-  char tmpl[] = "/tmp/pha-link-bench-XXXXXX";
-  root = mkdtemp(tmpl);
+// The clip file of both programs.
+void writeClips(const std::string& root) {
   fs::create_directories(root + "/lib");
-  fs::create_directories(root + "/m");
   Skeleton sk;
   sk.bones.push_back(Bone{"humanoid_root", -1, {}});
   std::vector<Clip> clips;
@@ -54,6 +53,16 @@ std::string writeProgram() {
     clips.push_back(clip);
   }
   std::ofstream(root + "/lib/Clips.skeleton.xml") << writeSkeletonXml(sk, clips);
+}
+
+std::string writeProgram() {
+  static GeneratedRoot generated;
+  std::string& root = generated.path;
+  if (!root.empty()) return root;
+  char tmpl[] = "/tmp/pha-link-bench-XXXXXX";
+  root = mkdtemp(tmpl);
+  fs::create_directories(root + "/m");
+  writeClips(root);
   std::string entry = "<pha tickLength=\"0.5\">\n";
   std::string mainBody = "<procedure name=\"main\">\n";
   for (int i = 0; i < kModules; ++i) {
@@ -74,6 +83,51 @@ std::string writeProgram() {
   }
   std::ofstream(root + "/Entry.pha") << entry << mainBody << "</procedure>\n</pha>\n";
   return root;
+}
+
+std::string writeLanguage2Program() {
+  static GeneratedRoot generated;
+  std::string& root = generated.path;
+  if (!root.empty()) return root;
+  char tmpl[] = "/tmp/pha-link2-bench-XXXXXX";
+  root = mkdtemp(tmpl);
+  fs::create_directories(root + "/m");
+  writeClips(root);
+  std::string entry = "<pha tickLength=\"0.5\">\n";
+  std::string mainBody = "<procedure name=\"main\">\n";
+  for (int i = 0; i < kModules; ++i) {
+    const std::string name = "M" + std::to_string(i);
+    entry += "<include src=\"m." + name + "\"/>\n";
+    // clip c((i + j + k) mod 4) for loop index k = 1..9+8j, durations 1, 2, 3, 1, ...
+    std::string m =
+        "<pha tickLength=\"1\">\n<load src=\"lib.Clips\"/>\n<procedure name=\"p\"><param name=\"j\"/>\n"
+        "  <repeat count=\"{9 + 8 * j}\" var=\"k\">\n"
+        "    <let name=\"n\" value=\"{" +
+        std::to_string(i) +
+        " + j + k}\"/>\n"
+        "    <call name=\"c{n - 4 * floor(n / 4)}\" duration=\"{1 + k - 3 * floor(k / 3)}\" transition=\"0.25\"/>\n"
+        "  </repeat>\n</procedure>\n</pha>\n";
+    std::ofstream(root + "/m/" + name + ".pha") << m;
+    for (int j = 0; j < kProcedures; ++j)
+      mainBody += "  <call name=\"m." + name + ".p\" duration=\"2\"><arg name=\"j\" value=\"" + std::to_string(j) +
+                  "\"/></call>\n";
+  }
+  std::ofstream(root + "/Entry.pha") << entry << mainBody << "</procedure>\n</pha>\n";
+  return root;
+}
+
+const Program& loadedLanguage2() {
+  static Program p = [] {
+    Diagnostics d;
+    LoadOptions lo;
+    Program r = loadProgram(writeLanguage2Program() + "/Entry.pha", lo, d);
+    if (d.hasErrors()) {
+      std::fprintf(stderr, "%s", d.format().c_str());
+      std::abort();
+    }
+    return r;
+  }();
+  return p;
 }
 
 const Program& loaded() {
@@ -108,6 +162,25 @@ void BM_LinkAndFlatten(benchmark::State& state) {
   state.counters["bytes_per_clip"] = instances ? double(heap) / double(instances) : 0;
 }
 BENCHMARK(BM_LinkAndFlatten)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The language-2 program of the same size: 10,000 evaluated bodies, 450,000 clips.
+void BM_LinkAndFlattenLanguage2(benchmark::State& state) {
+  const Program& p = loadedLanguage2();
+  size_t instances = 0, heap = 0;
+  for (auto _ : state) {
+    Diagnostics d;
+    const size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
+    std::optional<Timeline> tl = link(p, {}, d);
+    heap = mallinfo2().uordblks + mallinfo2().hblkhd - before;
+    if (!tl) state.SkipWithError(d.format().c_str());
+    instances = tl ? tl->instances.size() : 0;
+    benchmark::DoNotOptimize(tl);
+  }
+  state.counters["clips"] = double(instances);
+  state.counters["timeline_MB"] = double(heap) / 1e6;
+  state.counters["bytes_per_clip"] = instances ? double(heap) / double(instances) : 0;
+}
+BENCHMARK(BM_LinkAndFlattenLanguage2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_LoadParseAndLink(benchmark::State& state) {
   const std::string root = writeProgram();

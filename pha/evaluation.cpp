@@ -31,16 +31,6 @@ double stepsTicks(const std::vector<Step>& steps) {
 
 double branchLength(const Sequence& b) { return b.duration ? *b.duration : stepsTicks(b.steps); }
 
-template <class F>
-void forEachEvaluatedCall(const std::vector<Step>& steps, F&& f) {
-  for (const Step& s : steps) {
-    if (const Call* c = std::get_if<Call>(&s.item))
-      f(*c);
-    else if (const ParallelStep* p = std::get_if<ParallelStep>(&s.item))
-      for (const Sequence& b : p->branches) forEachEvaluatedCall(b.steps, f);
-  }
-}
-
 /// Thrown to end the evaluation of a body after its first error (already reported).
 struct Abandon {};
 
@@ -273,7 +263,6 @@ class Evaluation {
       for (const auto& a : g_.arguments[g_.bodies[id].args]) cx.names.push_back(a);
     std::vector<Step>& out = g_.storage[id - g_.procOf.size()];
     const Procedure& pr = g_.proc(cx.impl);
-    targets_.clear();
     steps(cx, pr.steps, out);
     if (entries_ > limits_.maxClipInstances) {
       stop_ = true;
@@ -281,9 +270,7 @@ class Evaluation {
            "the program evaluates to more than " + std::to_string(limits_.maxClipInstances) + " calls (--max-clips)",
            "limit");
     }
-    // The calls are evaluated in the order a walk of the finished body meets them.
-    size_t next = 0;
-    forEachEvaluatedCall(out, [&](const Call& c) { g_.evaluated[&c] = targets_[next++]; });
+
     if (out.empty()) {
       const Body& b = g_.bodies[id];
       const Location at = b.via ? b.via->where : pr.where;
@@ -305,7 +292,8 @@ class Evaluation {
     const size_t scope = cx.names.size();
     for (const Step& st : in) {
       if (const Call* c = std::get_if<Call>(&st.item)) {
-        out.push_back(Step{call(cx, *c)});
+        out.emplace_back(Step{Call{}});
+        call(cx, *c, std::get<Call>(out.back().item));
         entries_ += 1;
       } else if (const ParallelStep* p = std::get_if<ParallelStep>(&st.item)) {
         out.push_back(Step{parallel(cx, *p)});
@@ -321,6 +309,7 @@ class Evaluation {
         steps(cx, v.flag ? i->then : i->otherwise, out);
       } else if (const RepeatStep* r = std::get_if<RepeatStep>(&st.item)) {
         const uint64_t n = count(cx, r->count, 0, "R10.8");
+        if (n <= limits_.maxClipInstances) out.reserve(out.size() + size_t(n) * r->body.size());
         for (uint64_t k = 1; k <= n; ++k) {
           if (!r->var.empty()) cx.names.emplace_back(r->var, Value::ofNumber(double(k)));
           steps(cx, r->body, out);
@@ -356,16 +345,15 @@ class Evaluation {
     return r;
   }
 
-  Call call(Context& cx, const Call& c) {
-    Call e;
-    e.where = c.where;
-    e.name = c.name;
+  void call(Context& cx, const Call& c, Call& e) {
+    // An evaluated call keeps only what the flattening reads: its numbers and its target; its
+    // place and name are those of the call as written (Target::origin).
     e.duration = c.duration;
     e.transition = c.transition;
     e.repeat = c.repeat;
     e.weight = c.weight;
     e.weightFunction = c.weightFunction;
-    e.joints = c.joints;
+    std::string dynamicName;  // a name written with {} (R10.11)
     for (const Template& t : c.templates) {
       if (t.attribute == "name") {
         const Value v = value(cx, t);
@@ -373,7 +361,7 @@ class Evaluation {
         while (!name.empty() && (name.back() == ' ' || name.back() == '\t')) name.pop_back();
         while (!name.empty() && (name.front() == ' ' || name.front() == '\t')) name.erase(0, 1);
         if (name.empty()) fail(cx, t.where, "name=\"" + t.text + "\" gives an empty name", "R4.8");
-        e.name = name;
+        dynamicName = std::move(name);
       } else if (t.attribute == "duration") {
         e.duration = positive(cx, t);
       } else if (t.attribute == "transition") {
@@ -390,8 +378,6 @@ class Evaluation {
           e.weightFunction = int8_t(f);
         else
           e.weight = nonNegative(cx, t, v);
-      } else if (t.attribute == "joints") {
-        e.joints = joints(cx, t);
       }
     }
     // What the name plays (R10.11): resolved when the module was read, or now.
@@ -400,15 +386,19 @@ class Evaluation {
     if (c.templateOf("name")) {
       Call probe;
       probe.where = c.templateOf("name")->where;
-      probe.name = e.name;
+      probe.name = dynamicName;
       const size_t before = d_.count(Severity::Error);
-      if (e.name.compare(0, 6, "super.") == 0)
+      if (dynamicName.compare(0, 6, "super.") == 0)
         fail(cx, probe.where, "name=\"" + c.templateOf("name")->text + "\": super. cannot be written with {}",
              "R10.13");
-      ce = resolveCall(g_.program, cx.module, probe, d_);
+      // A name made with {} resolves as written names do (R10.11); each (module, name) once.
+      auto [it, fresh] = dynamicNames_.try_emplace({cx.module, dynamicName});
+      if (fresh) it->second = resolveCall(g_.program, cx.module, probe, d_);
+      ce = it->second;
       if (ce.kind == Callee::Unresolved) {
+        dynamicNames_.erase(it);  // reported here; reported again wherever else it is made
         if (d_.count(Severity::Error) == before)
-          d_.error(probe.where.fileName(), probe.where.line, probe.where.column, "'" + e.name + "' names nothing",
+          d_.error(probe.where.fileName(), probe.where.line, probe.where.column, "'" + dynamicName + "' names nothing",
                    "R4.11");
         chain(cx.body);
         throw Abandon{};
@@ -421,13 +411,14 @@ class Evaluation {
     Target target;
     if (ce.kind == Callee::Clip) {
       if (!c.args.empty())
-        fail(cx, c.args.front().where, "'" + e.name + "' is a clip; only procedures take args", "R10.2");
+        fail(cx, c.args.front().where, "'" + dynamicName + "' is a clip; only procedures take args", "R10.2");
       target.callee = ce;
     } else {
       target.body = procedureBody(cx, c, ce, isSuper);
     }
-    targets_.push_back(target);
-    return e;
+    target.origin = &c;
+    e.target = uint32_t(g_.targets.size());
+    g_.targets.push_back(target);
   }
 
   // R10.13: the implementation and receiver of a procedure call, the arguments (R10.2), and the
@@ -495,8 +486,8 @@ class Evaluation {
   const LinkLimits& limits_;
   Diagnostics& d_;
   std::map<BodyKey, uint32_t> memo_;
+  std::map<std::pair<uint32_t, std::string>, Callee> dynamicNames_;
   std::vector<uint32_t> queue_;
-  std::vector<Target> targets_;  ///< what each call of the body being evaluated plays, in order
   uint64_t entries_ = 0;
   bool failed_ = false, stop_ = false;
 };

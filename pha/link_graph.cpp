@@ -28,11 +28,7 @@ std::string LinkGraph::shownName(uint32_t body) const {
   return r + ")";
 }
 
-Target LinkGraph::target(const Call& c) const {
-  if (!evaluated.empty()) {
-    auto it = evaluated.find(&c);
-    if (it != evaluated.end()) return it->second;
-  }
+Target LinkGraph::resolvedTarget(const Call& c) const {
   Target t;
   auto it = resolved.find(&c);
   if (it == resolved.end()) return t;

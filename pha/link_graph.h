@@ -21,6 +21,7 @@ namespace hanim::pha {
 struct Target {
   Callee callee;
   uint32_t body = kNone;
+  const Call* origin = nullptr;  ///< for a call of an evaluated body: the call as written
 };
 
 /// One body the flattening can expand.
@@ -49,8 +50,8 @@ struct LinkGraph {
   /// Bodies: [0, procOf.size()) each procedure as written (same index as its id); then the bodies
   /// evaluated for an argument set and receiver.
   std::vector<Body> bodies;
-  std::deque<std::vector<Step>> storage;              ///< the evaluated bodies' steps
-  std::unordered_map<const Call*, Target> evaluated;  ///< calls of evaluated bodies
+  std::deque<std::vector<Step>> storage;  ///< the evaluated bodies' steps
+  std::vector<Target> targets;            ///< what the calls of evaluated bodies play (Call::target)
   std::vector<Arguments> arguments;
 
   uint32_t procId(const Callee& c) const { return base[c.a] + c.b; }
@@ -62,7 +63,15 @@ struct LinkGraph {
   /// The name with its arguments, for chains: "Walks.walk(steps=6)".
   std::string shownName(uint32_t body) const;
   /// What `c`, a call of a body, plays.
-  Target target(const Call& c) const;
+  Target target(const Call& c) const {
+    if (c.target != Call::kNoTarget) return targets[c.target];
+    return resolvedTarget(c);
+  }
+  Target resolvedTarget(const Call& c) const;
+  /// Where `c` is written (an evaluated call's origin's place).
+  const Location& whereOf(const Call& c) const {
+    return c.target != Call::kNoTarget ? targets[c.target].origin->where : c.where;
+  }
   /// The calls of a body in document order (parallels flattened).
   std::vector<const Call*> callsOf(uint32_t body) const;
 };

@@ -401,7 +401,7 @@ class Linker {
           for (const Visit& s : stack) text += g_.shownName(s.body) + " -> ";
           text += g_.shownName(q);
           if (state[q] == 2 && g_.bodies[q].proc != repeated) text += " -> ... -> " + g_.qualifiedName(repeated);
-          error(c->where, "recursion: " + text + "; a procedure cannot be called from inside its own expansion",
+          error(g_.whereOf(*c), "recursion: " + text + "; a procedure cannot be called from inside its own expansion",
                 "R5.3");
           return false;
         }
@@ -452,7 +452,7 @@ class Linker {
         if (!deepest) break;  // cannot happen: depth_ came from these calls
         chain += " -> " + g_.shownName(next);
         if (level + 1 > lim.maxDepth) {
-          error(deepest->where,
+          error(g_.whereOf(*deepest),
                 "this call nests procedures " + std::to_string(level + 1) + " deep, over the limit of " +
                     std::to_string(lim.maxDepth) +
                     " (--max-depth): " + (chain.size() > 400 ? "... " + chain.substr(chain.size() - 400) : chain),
@@ -492,7 +492,7 @@ class Linker {
         const uint32_t q = g_.target(*crossing).body;
         const uint64_t one = q == kNone ? 1 : count_[q];
         const uint64_t total = saturatingMul(crossing->repeat, one);
-        error(crossing->where,
+        error(g_.whereOf(*crossing),
               "expanding this call would make " +
                   (total == UINT64_MAX ? std::string("more than 18446744073709551614") : std::to_string(total)) +
                   " clip instances (" + std::to_string(crossing->repeat) + " x " + std::to_string(one) +
@@ -637,16 +637,13 @@ class Linker {
       pending_.emplace_back();
       return uint32_t(tl_.lanes.size() - 1);
     }
+    /// The call as written that `c` comes from: the calls of evaluated bodies are copies, one per
+    /// evaluation, and share the site of their element.
+   public:
+    const Call* origin(const Call& c) const {
+      return c.target != Call::kNoTarget ? l_.g_.targets[c.target].origin : &c;
+    }
     uint32_t site(const Location& where, const void* key, const std::string& callee) {
-      // The calls of evaluated bodies are copies, one per evaluation of the call as written: they
-      // share the site of the element they come from.
-      if (l_.g_.evaluated.count(static_cast<const Call*>(key)) && where.line > 0 && where.column > 0) {
-        const std::string placeKey = std::to_string(uintptr_t(where.file.get())) + ":" + std::to_string(where.line) +
-                                     ":" + std::to_string(where.column);
-        auto [it, fresh] = placeSites_.try_emplace(placeKey, uint32_t(tl_.calls.size()));
-        if (fresh) tl_.calls.push_back(CallSite{where.fileName(), where.line, where.column, callee});
-        return it->second;
-      }
       auto [it, fresh] = sites_.try_emplace(key, uint32_t(tl_.calls.size()));
       if (fresh) tl_.calls.push_back(CallSite{where.fileName(), where.line, where.column, callee});
       return it->second;
@@ -694,7 +691,7 @@ class Linker {
     void clipCall(const Call& c, const Callee& ce, double scale, uint32_t path, uint32_t lane) {
       const double oneTicks = c.duration * scale;  // one repetition, in entry ticks (R6.2)
       const uint32_t ref = clipRef(ce);
-      const uint32_t siteId = site(c.where, &c, tl_.clips[ref].name);
+      const uint32_t siteId = site(origin(c)->where, origin(c), tl_.clips[ref].name);
       for (uint64_t r = 0; r < c.repeat; ++r) {
         ClipInstance inst;
         inst.start = t_ * tl_.tickLength;
@@ -731,7 +728,7 @@ class Linker {
       f.oneTicks = c.duration * scale;
       f.inner = scale * c.duration / l_.ticksOf(body);
       const Body& b = l_.g_.bodies[body];
-      f.site = site(c.where, &c, l_.g_.qualifiedName(b.proc));
+      f.site = site(origin(c)->where, origin(c), l_.g_.qualifiedName(b.proc));
       tl_.paths.push_back(PathNode{path, procName(b.proc), f.site, b.args});
       f.node = uint32_t(tl_.paths.size() - 1);
       f.path = path;
@@ -778,7 +775,6 @@ class Linker {
     std::unordered_map<const void*, uint32_t> sites_;
     std::unordered_map<uint64_t, uint32_t> clips_;
     std::unordered_map<uint32_t, uint32_t> procNames_;
-    std::unordered_map<std::string, uint32_t> placeSites_;
   };
 
   std::optional<Timeline> build(uint32_t entry) {
@@ -800,7 +796,7 @@ class Linker {
     if (b.bad) {
       char d[32];
       std::snprintf(d, sizeof d, "%.9g", b.bad->duration);
-      error(b.bad->where,
+      error(b.origin(*b.bad)->where,
             std::string("this call's clips get no usable length: duration=\"") + d +
                 "\" times the rescaling factors above it (R6.2) and the tick length underflows to 0 or overflows",
             "D4.4");
