@@ -4,7 +4,8 @@
 #      OgreXMLConverter), and the clip libraries with --clips-only;
 #   2. validate the humanoids and the converted skeletons with hanim-validate;
 #   3. link the original's example program (samples/programs/Walks.pha), print its timeline,
-#      bake it onto a sample humanoid (OGRE, X3D, glTF) and validate the baked X3D;
+#      bake it onto a sample humanoid (OGRE, X3D, glTF) and validate the baked X3D; the same for
+#      the language-2 samples (a morning routine with an intensity param, a dance variation);
 #   4. write a picture of the humanoid mid-walk with pha-view (off-screen, under xvfb-run).
 # Outputs go to out/ (replaced on each run).
 set -euo pipefail
@@ -39,6 +40,12 @@ step "bake it onto Mira (pha bake: OGRE, X3D, glTF) and validate the baked X3D"
 "$bin/converters/hanim-validate" "$out/bake/Walks.x3d"
 "$bin/pha/pha" bake samples/programs/Walks.pha --model "$model_mesh" -o "$out/bake/Walks.glb" --format gltf
 "$bin/pha/pha" analyze samples/programs/Walks.pha --model "$model_skel" --plot "$out/bake/Walks-analysis.png" > "$out/bake/Walks-analysis.txt"
+
+step "language 2: the morning routine at intensity 3, and a teacher's swing variation, baked and validated"
+"$bin/pha/pha" timeline samples/programs/morning/Routine.pha --arg intensity=3
+"$bin/pha/pha" bake samples/programs/morning/Routine.pha --arg intensity=3 --model "$model_mesh" -o "$out/bake/Routine-3.x3d" --format x3d
+"$bin/pha/pha" bake samples/programs/dance/My_Swing.pha --model "$model_mesh" -o "$out/bake/My_Swing.x3d" --format x3d
+"$bin/converters/hanim-validate" "$out/bake/Routine-3.x3d" "$out/bake/My_Swing.x3d"
 ls -l "$out/bake"
 
 step "picture of the humanoid mid-walk (pha-view, off-screen)"

@@ -787,3 +787,79 @@ TEST(Bake, X3dAndGlbCarryTheTexturesThatExist) {
 }
 
 }  // namespace
+
+namespace {
+
+// The language-2 samples (pha-spec §10): the morning routine at each intensity, worked out by hand
+// from Routine.pha (reps = 2 + 2i squats of max(1, 4 - i) ticks; arm circles 2 ticks x i from i = 2,
+// else a 2-tick idle; idle 2 + warm_up 16 + bow 3 + idle 4 around them), and the teacher's swing
+// variation; both baked onto Tomas to X3D, and the baked files validate clean.
+TEST(BakeSamples, Language2SamplesLinkAsWorkedOutAndBakeValidatorClean) {
+  const std::string models = convertedSamples();
+  if (models.empty() || !test::fileExists(kValidator)) GTEST_SKIP() << "x3d2ogre, pha or hanim-validate not built";
+  LoadOptions lo;
+  lo.x3dClips = pha::cli::x3dClipLoader();
+  lo.root = kSource + "/samples/programs";  // what the library gets from its pha.config.xml in the tools
+  struct Want {
+    int intensity;
+    double ticks;
+    size_t squats, circles;
+  };
+  for (const Want w : {Want{1, 2 + 16 + 4 * 3 + 2 + 3 + 4, 4, 0}, Want{2, 2 + 16 + 6 * 2 + 2 * 2 + 3 + 4, 6, 2},
+                       Want{3, 2 + 16 + 8 * 1 + 2 * 3 + 3 + 4, 8, 3}}) {
+    Diagnostics d;
+    Program p = loadProgram(kSource + "/samples/programs/morning/Routine.pha", lo, d);
+    LinkOptions o;
+    o.arguments = {{"intensity", std::to_string(w.intensity)}};
+    const auto tl = link(p, o, d);
+    ASSERT_TRUE(tl) << d.format();
+    EXPECT_DOUBLE_EQ(tl->ticks, w.ticks) << w.intensity;
+    size_t squats = 0, circles = 0;
+    for (const ClipInstance& in : tl->instances) {
+      squats += tl->refOf(in).name == "body_movements.Body.squat";
+      // the routine's own arm circles (the warm-up has some too)
+      circles += tl->refOf(in).name == "exercises.Exercises.arm_circles" &&
+                 tl->procedures[tl->paths[in.path].procedure] == "morning.Routine.main";
+      if (tl->refOf(in).name == "body_movements.Body.squat") EXPECT_DOUBLE_EQ(in.ticks, std::max(1, 4 - w.intensity));
+    }
+    EXPECT_EQ(squats, w.squats) << w.intensity;
+    EXPECT_EQ(circles, w.circles) << w.intensity;
+  }
+  // My_Swing: Swing's main (idle 2, Shim_Sham 12, bow 4) with each of the 2 rounds of Shim_Sham
+  // (Half_Break 4 + wave 2 = 6 own ticks, x 12/12) dancing the override: super's steps and turn
+  // (1 + 1 + 2 = 4 own ticks) in 3 of its 4 ticks, then a 1-tick squat.
+  Diagnostics d;
+  Program p = loadProgram(kSource + "/samples/programs/dance/My_Swing.pha", lo, d);
+  const auto tl = link(p, {}, d);
+  ASSERT_TRUE(tl) << d.format();
+  std::string seq;
+  for (const ClipInstance& in : tl->instances) {
+    const std::string& n = tl->refOf(in).name;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s%s:%g", seq.empty() ? "" : " ", n.substr(n.rfind('.') + 1).c_str(), in.ticks);
+    seq += buf;
+  }
+  EXPECT_EQ(seq,
+            "idle:2 left_step:0.75 right_step:0.75 turn_left:1.5 squat:1 wave:2 left_step:0.75 right_step:0.75 "
+            "turn_left:1.5 squat:1 wave:2 bow:4");
+  test::TempDir dir;
+  for (const auto& [program, args] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"morning/Routine.pha", {"--arg", "intensity=3"}}, {"dance/My_Swing.pha", {}}}) {
+    std::vector<std::string> argv = {kPha,
+                                     "bake",
+                                     kSource + "/samples/programs/" + program,
+                                     "--model",
+                                     models + "/Tomas.mesh.xml",
+                                     "-o",
+                                     dir.file("baked.x3d"),
+                                     "--force"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const test::RunResult bake = test::run(argv);
+    ASSERT_EQ(bake.exitCode, 0) << program << bake.err;
+    const test::RunResult v = test::run({kValidator, dir.file("baked.x3d")});
+    EXPECT_EQ(v.exitCode, 0) << program << v.out << v.err;
+    EXPECT_NE(v.out.find("0 errors, 0 warnings, 0 notes"), std::string::npos) << program << v.out;
+  }
+}
+
+}  // namespace
