@@ -17,7 +17,10 @@ namespace hanim::fuzz {
 void ogreXml(std::string_view bytes);
 /// The PHA parser (pha-spec §4) and the D4.8 number grammars.
 void phaParser(std::string_view bytes);
-/// Loader + linker + blender on an in-memory ROOT (see phaBundle below).
+/// The language-2 expression parser and evaluator (pha-spec R10.5) on one expression's text.
+void phaExpression(std::string_view bytes);
+/// Loader + linker + blender on an in-memory ROOT (see phaBundle below); language-2 programs
+/// (params, {EXPR}, let, if, repeat, extends) included.
 void phaLink(std::string_view bytes);
 /// x3d2ogre's whole conversion, stylesheets included, into memory.
 void x3dConvert(std::string_view bytes);

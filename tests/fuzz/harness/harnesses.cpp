@@ -4,8 +4,10 @@ namespace hanim::fuzz {
 
 const std::vector<Harness>& harnesses() {
   static const std::vector<Harness> all = {
-      {"ogre_xml", ogreXml},    {"pha_parser", phaParser},   {"pha_link", phaLink},     {"x3d_convert", x3dConvert},
-      {"validator", validator}, {"vrml_reader", vrmlReader}, {"gzip_input", gzipInput},
+      {"ogre_xml", ogreXml},       {"pha_parser", phaParser},
+      {"pha_link", phaLink},       {"pha_expression", phaExpression},
+      {"x3d_convert", x3dConvert}, {"validator", validator},
+      {"vrml_reader", vrmlReader}, {"gzip_input", gzipInput},
   };
   return all;
 }
