@@ -85,9 +85,9 @@ std::string writeProgram() {
   return root;
 }
 
-std::string writeLanguage2Program() {
-  static GeneratedRoot generated;
-  std::string& root = generated.path;
+std::string writeLanguage2Program(bool expressions) {
+  static GeneratedRoot generated[2];
+  std::string& root = generated[expressions].path;
   if (!root.empty()) return root;
   char tmpl[] = "/tmp/pha-link2-bench-XXXXXX";
   root = mkdtemp(tmpl);
@@ -98,15 +98,19 @@ std::string writeLanguage2Program() {
   for (int i = 0; i < kModules; ++i) {
     const std::string name = "M" + std::to_string(i);
     entry += "<include src=\"m." + name + "\"/>\n";
-    // clip c((i + j + k) mod 4) for loop index k = 1..9+8j, durations 1, 2, 3, 1, ...
-    std::string m =
+    // With expressions: clip c((i + j + k) mod 4) for loop index k = 1..9+8j, durations 1, 2, 3,
+    // 1, ... (three expressions per clip call). Without: the loop plays the module's clip with a
+    // literal duration (a loop of plain calls).
+    const std::string body =
+        expressions ? "    <let name=\"n\" value=\"{" + std::to_string(i) +
+                          " + j + k}\"/>\n"
+                          "    <call name=\"c{n - 4 * floor(n / 4)}\" duration=\"{1 + k - 3 * floor(k / 3)}\" "
+                          "transition=\"0.25\"/>\n"
+                    : "    <call name=\"c" + std::to_string(i % 4) + "\" duration=\"1\" transition=\"0.25\"/>\n";
+    const std::string m =
         "<pha tickLength=\"1\">\n<load src=\"lib.Clips\"/>\n<procedure name=\"p\"><param name=\"j\"/>\n"
-        "  <repeat count=\"{9 + 8 * j}\" var=\"k\">\n"
-        "    <let name=\"n\" value=\"{" +
-        std::to_string(i) +
-        " + j + k}\"/>\n"
-        "    <call name=\"c{n - 4 * floor(n / 4)}\" duration=\"{1 + k - 3 * floor(k / 3)}\" transition=\"0.25\"/>\n"
-        "  </repeat>\n</procedure>\n</pha>\n";
+        "  <repeat count=\"{9 + 8 * j}\" var=\"k\">\n" +
+        body + "  </repeat>\n</procedure>\n</pha>\n";
     std::ofstream(root + "/m/" + name + ".pha") << m;
     for (int j = 0; j < kProcedures; ++j)
       mainBody += "  <call name=\"m." + name + ".p\" duration=\"2\"><arg name=\"j\" value=\"" + std::to_string(j) +
@@ -116,18 +120,20 @@ std::string writeLanguage2Program() {
   return root;
 }
 
-const Program& loadedLanguage2() {
-  static Program p = [] {
+const Program& loadedLanguage2(bool expressions) {
+  static Program p[2];
+  static bool done[2] = {false, false};
+  if (!done[expressions]) {
     Diagnostics d;
     LoadOptions lo;
-    Program r = loadProgram(writeLanguage2Program() + "/Entry.pha", lo, d);
+    p[expressions] = loadProgram(writeLanguage2Program(expressions) + "/Entry.pha", lo, d);
     if (d.hasErrors()) {
       std::fprintf(stderr, "%s", d.format().c_str());
       std::abort();
     }
-    return r;
-  }();
-  return p;
+    done[expressions] = true;
+  }
+  return p[expressions];
 }
 
 const Program& loaded() {
@@ -163,9 +169,10 @@ void BM_LinkAndFlatten(benchmark::State& state) {
 }
 BENCHMARK(BM_LinkAndFlatten)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// The language-2 program of the same size: 10,000 evaluated bodies, 450,000 clips.
+// The language-2 program of the same size: 10,000 evaluated bodies, 450,000 clips; argument 1 =
+// three expressions per clip call, 0 = loops of plain calls.
 void BM_LinkAndFlattenLanguage2(benchmark::State& state) {
-  const Program& p = loadedLanguage2();
+  const Program& p = loadedLanguage2(state.range(0) != 0);
   size_t instances = 0, heap = 0;
   for (auto _ : state) {
     Diagnostics d;
@@ -180,7 +187,7 @@ void BM_LinkAndFlattenLanguage2(benchmark::State& state) {
   state.counters["timeline_MB"] = double(heap) / 1e6;
   state.counters["bytes_per_clip"] = instances ? double(heap) / double(instances) : 0;
 }
-BENCHMARK(BM_LinkAndFlattenLanguage2)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_LinkAndFlattenLanguage2)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_LoadParseAndLink(benchmark::State& state) {
   const std::string root = writeProgram();
