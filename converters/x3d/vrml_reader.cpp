@@ -8,10 +8,11 @@
 #include <libxml/dict.h>
 #include <libxml/tree.h>
 
-#include <charconv>
 #include <cstring>
 #include <map>
+#include <memory_resource>
 #include <set>
+#include <unordered_map>
 #include <vector>
 
 namespace hanim::x3d {
@@ -43,10 +44,18 @@ struct ProtoInfo {
   std::map<std::string, std::string, std::less<>> types;  ///< field name -> SFString, MFNode, ...
 };
 
+/// What a USE of a DEF name writes: the element name (in the document's dictionary) and, for a
+/// ProtoInstance, the prototype's name.
+struct DefInfo {
+  const xmlChar* element = nullptr;
+  std::string_view proto;
+};
+
 struct ParseScope {
+  explicit ParseScope(std::pmr::memory_resource* pool) : defs(pool) {}
   std::map<std::string, ProtoInfo, std::less<>> protos;
-  /// DEF name -> the element name and, for a ProtoInstance, the prototype name (for USE elements).
-  std::map<std::string, std::pair<std::string, std::string>, std::less<>> defs;
+  /// DEF name -> its node (for USE elements). The names are views into the text being read.
+  std::pmr::unordered_map<std::string_view, DefInfo> defs;
 };
 
 class VrmlReader {
@@ -76,6 +85,8 @@ class VrmlReader {
   xmlDoc* doc_ = nullptr;
   xmlNode* head_ = nullptr;
   std::vector<SourceMark> marks_;
+  /// The DEF tables' entries: freed all at once with the reader.
+  std::pmr::monotonic_buffer_resource pool_{16384};
   std::vector<ParseScope> scopes_;
   uint64_t elements_ = 0;
   int depth_ = 0;  // element nesting below the root
@@ -91,13 +102,21 @@ class VrmlReader {
     return "'" + std::string(t.text) + "'";
   }
 
-  Token expect(TokenKind k, const char* what) {
+  /// The next token, which must be of kind `k`; else the error "expected WHAT, found ...", WHAT the
+  /// concatenation of the parts (made only then).
+  Token expect(TokenKind k, std::string_view what, std::string_view what2 = {}, std::string_view what3 = {}) {
     Token t = lex_.next();
-    if (t.kind != k) fail(t, std::string("expected ") + what + ", found " + quoted(t));
+    if (t.kind != k)
+      fail(t, "expected " + std::string(what) + std::string(what2) + std::string(what3) + ", found " + quoted(t));
     return t;
   }
 
-  Token word(const char* what) { return expect(TokenKind::Word, what); }
+  Token word(std::string_view what, std::string_view what2 = {}, std::string_view what3 = {}) {
+    return expect(TokenKind::Word, what, what2, what3);
+  }
+
+  /// `s` in the document's dictionary, where the XML parser keeps element and attribute names.
+  const xmlChar* intern(std::string_view s) { return xmlDictLookup(doc_->dict, x(s.data()), int(s.size())); }
 
   void mark(const void* what, const Token& at, size_t offset, size_t length) {
     marks_.push_back(SourceMark{what, at.line, at.column, offset, length});
@@ -108,22 +127,39 @@ class VrmlReader {
     marks_.push_back(SourceMark{a, place.line, place.column, offset, value.text.size(), true});
   }
 
-  xmlNode* element(xmlNode* parent, const char* elementName, const Token& at) {
+  xmlNode* element(xmlNode* parent, std::string_view elementName, const Token& at) {
+    return element(parent, intern(elementName), at);
+  }
+  /// An element named `elementName` (from the dictionary) under `parent`, marked at `at`.
+  xmlNode* element(xmlNode* parent, const xmlChar* elementName, const Token& at) {
     if (++elements_ > limits_.maxElements)
       throw InputError(name_, at.line, at.column, "more than " + std::to_string(limits_.maxElements) + " nodes",
                        "limit");
-    xmlNode* e = xmlNewDocNode(doc_, nullptr, x(elementName), nullptr);
+    xmlNode* e = xmlNewDocNodeEatName(doc_, nullptr, const_cast<xmlChar*>(elementName), nullptr);
     if (parent) xmlAddChild(parent, e);
     e->line = static_cast<unsigned short>(at.line < 65535 ? at.line : 65535);
     mark(e, at, at.offset, at.text.size());
     return e;
   }
 
-  xmlAttr* attribute(xmlNode* e, const char* attr, const std::string& value) {
-    // The value's text node made from the string's length (xmlNewProp would measure and copy it
-    // again).
-    xmlAttr* a = xmlNewProp(e, x(attr), nullptr);
-    xmlNode* text = xmlNewDocTextLen(doc_, x(value.data()), int(value.size()));
+  xmlAttr* attribute(xmlNode* e, std::string_view attr, std::string_view value) {
+    return attribute(e, intern(attr), value);
+  }
+  /// The attribute `attr` (from the dictionary) of `e` with the text `value`.
+  xmlAttr* attribute(xmlNode* e, const xmlChar* attr, std::string_view value) {
+    xmlAttr* a = xmlNewNsPropEatName(e, nullptr, const_cast<xmlChar*>(attr), nullptr);
+    xmlNode* text = xmlNewDocTextLen(doc_, nullptr, 0);
+    if (value.size() < sizeof text->properties + sizeof text->nsDef) {
+      // A short value is held in the text node itself, in the two pointers a text node does not use,
+      // as libxml2's parser holds short text with XML_PARSE_COMPACT (libxml2 frees and edits such
+      // nodes knowing this).
+      xmlChar* inside = reinterpret_cast<xmlChar*>(&text->properties);
+      std::memcpy(inside, value.data(), value.size());
+      inside[value.size()] = 0;
+      text->content = inside;
+    } else {
+      text->content = xmlStrndup(x(value.data()), int(value.size()));
+    }
     a->children = a->last = text;
     text->parent = reinterpret_cast<xmlNode*>(a);
     return a;
@@ -168,22 +204,22 @@ class VrmlReader {
     xmlDocSetRootElement(doc_, root);
     if (x3d) attribute(root, "version", version);
     head_ = element(root, "head", first);
-    scopes_.emplace_back();
+    scopes_.emplace_back(&pool_);
     // The X3D header statements, in order (19776-2 §6.2): PROFILE, COMPONENT, UNIT, META.
     for (;;) {
       const Token& t = lex_.peek();
       if (t.kind != TokenKind::Word || !x3d || lex_.peek2().kind == TokenKind::OpenBrace) break;
       if (t.text == "PROFILE") {
         lex_.next();
-        attribute(root, "profile", std::string(word("a profile name").text));
+        attribute(root, "profile", word("a profile name").text);
       } else if (t.text == "COMPONENT") {
         parseComponent();
       } else if (t.text == "UNIT") {
         const Token at = lex_.next();
         xmlNode* u = element(head_, "unit", at);
-        attribute(u, "category", std::string(word("a unit category").text));
-        attribute(u, "name", std::string(word("a unit name").text));
-        attribute(u, "conversionFactor", std::string(expect(TokenKind::Number, "a conversion factor").text));
+        attribute(u, "category", word("a unit category").text);
+        attribute(u, "name", word("a unit name").text);
+        attribute(u, "conversionFactor", expect(TokenKind::Number, "a conversion factor").text);
       } else if (t.text == "META") {
         const Token at = lex_.next();
         xmlNode* m = element(head_, "meta", at);
@@ -195,7 +231,7 @@ class VrmlReader {
     }
     const Token& s = lex_.peek();
     xmlNode* sceneEl = element(root, "Scene", s.kind == TokenKind::End ? first : s);
-    while (lex_.peek().kind != TokenKind::End) statement(sceneEl, nullptr);
+    while (lex_.peek().kind != TokenKind::End) statement(sceneEl, {});
   }
 
   void parseComponent() {
@@ -212,13 +248,14 @@ class VrmlReader {
     }
     const size_t colon = nameLevel.find(':');
     xmlNode* c = element(head_, "component", at);
-    attribute(c, "name", nameLevel.substr(0, colon));
-    attribute(c, "level", nameLevel.substr(colon + 1));
+    attribute(c, "name", std::string_view(nameLevel).substr(0, colon));
+    attribute(c, "level", std::string_view(nameLevel).substr(colon + 1));
   }
 
   /// One statement in a Scene, ProtoBody or node body: a node, PROTO, EXTERNPROTO, ROUTE, IMPORT or
-  /// EXPORT. `cf` is the containerField for a node ("" = the default for its type).
-  void statement(xmlNode* parent, const char* cf) {
+  /// EXPORT. `cf` is the containerField for a node (a null view: none written, the default for its
+  /// type applies).
+  void statement(xmlNode* parent, std::string_view cf) {
     const Token& t = lex_.peek();
     if (t.kind != TokenKind::Word) fail(t, "expected a node, PROTO, EXTERNPROTO or ROUTE, found " + quoted(t));
     if (t.text == "PROTO") return parseProto(parent);
@@ -233,8 +270,8 @@ class VrmlReader {
 
   /// A node statement (DEF name Type { ... } | USE name | Type { ... }) written under `parent`.
   /// `sink` receives ROUTE/PROTO statements written inside the node body. `cf` sets containerField
-  /// (nullptr: none written, the type's default applies).
-  void node(xmlNode* parent, xmlNode* sink, const char* cf) {
+  /// (a null view: none written, the type's default applies).
+  void node(xmlNode* parent, xmlNode* sink, std::string_view cf) {
     const Token start = lex_.next();
     const Token& at = start;
     Nest nest(*this, start);
@@ -242,34 +279,31 @@ class VrmlReader {
     if (start.text == "USE") {
       const Token n = word("a DEF name after USE");
       // DEF names do not cross prototype scopes: only the innermost scope is searched.
-      std::string elementName = "Group", protoName;
+      DefInfo use;
       auto d = scopes_.back().defs.find(n.text);
-      if (d != scopes_.back().defs.end()) elementName = d->second.first, protoName = d->second.second;
-      xmlNode* e = element(parent, elementName.c_str(), start);
-      if (!protoName.empty()) attribute(e, "name", protoName);
-      markValue(attribute(e, "USE", std::string(n.text)), n, n);
-      if (cf) attribute(e, "containerField", cf);
+      if (d != scopes_.back().defs.end()) use = d->second;
+      xmlNode* e = use.element ? element(parent, use.element, start) : element(parent, "Group", start);
+      if (!use.proto.empty()) attribute(e, "name", use.proto);
+      markValue(attribute(e, "USE", n.text), n, n);
+      if (cf.data()) attribute(e, "containerField", cf);
       return;
     }
     Token def{}, type = start;
     if (start.text == "DEF") {
       def = word("a name after DEF");
-      type = word(("a node type after DEF " + std::string(def.text)).c_str());
+      type = word("a node type after DEF ", def.text);
     }
     if (type.text == "NULL") fail(type, "NULL is not a node here");
     const ProtoInfo* proto = findProto(type.text);
-    // the type name interned in the document's dictionary (no temporary string per node)
-    const xmlChar* typeName =
-        proto ? x("ProtoInstance") : xmlDictLookup(doc_->dict, x(type.text.data()), int(type.text.size()));
-    xmlNode* e = element(parent, reinterpret_cast<const char*>(typeName), at);
-    if (proto) attribute(e, "name", std::string(type.text));
+    const xmlChar* typeName = intern(proto ? std::string_view("ProtoInstance") : type.text);
+    xmlNode* e = element(parent, typeName, at);
+    if (proto) attribute(e, "name", type.text);
     if (def.kind == TokenKind::Word) {
-      markValue(attribute(e, "DEF", std::string(def.text)), def, def);
-      scopes_.back().defs[std::string(def.text)] = {proto ? "ProtoInstance" : std::string(type.text),
-                                                    proto ? std::string(type.text) : std::string()};
+      markValue(attribute(e, "DEF", def.text), def, def);
+      scopes_.back().defs[def.text] = DefInfo{typeName, proto ? type.text : std::string_view()};
     }
-    if (cf) attribute(e, "containerField", cf);
-    expect(TokenKind::OpenBrace, ("'{' after " + std::string(type.text)).c_str());
+    if (cf.data()) attribute(e, "containerField", cf);
+    expect(TokenKind::OpenBrace, "'{' after ", type.text);
     xmlNode* is = nullptr;
     xmlNode* innerSink = proto ? sink : e;
     for (;;) {
@@ -281,7 +315,7 @@ class VrmlReader {
       if (t.kind != TokenKind::Word)
         fail(t, "expected a field name or '}' in " + std::string(type.text) + ", found " + quoted(t));
       if (t.text == "ROUTE" || t.text == "PROTO" || t.text == "EXTERNPROTO") {
-        statement(innerSink, nullptr);
+        statement(innerSink, {});
         continue;
       }
       if (const char* access = accessType(t.text)) {
@@ -299,13 +333,13 @@ class VrmlReader {
   void connect(xmlNode* e, xmlNode** is, const Token& fieldName, const Token& protoField) {
     if (!*is) *is = element(e, "IS", fieldName);
     xmlNode* c = element(*is, "connect", fieldName);
-    attribute(c, "nodeField", std::string(fieldName.text));
-    attribute(c, "protoField", std::string(protoField.text));
+    attribute(c, "nodeField", fieldName.text);
+    attribute(c, "protoField", protoField.text);
   }
 
   /// The value of field `fieldName` of node `e` (a ProtoInstance when `proto`).
   void fieldValue(xmlNode* e, const ProtoInfo* proto, const Token& fieldName, xmlNode* sink, xmlNode** is) {
-    const std::string field(fieldName.text);
+    const std::string_view field = fieldName.text;
     std::string_view type;
     if (proto) {
       auto it = proto->types.find(field);
@@ -314,7 +348,7 @@ class VrmlReader {
     const Token& t = lex_.peek();
     if (t.kind == TokenKind::Word && t.text == "IS") {
       lex_.next();
-      connect(e, is, fieldName, word(("a prototype field after " + field + " IS").c_str()));
+      connect(e, is, fieldName, word("a prototype field after ", field, " IS"));
       return;
     }
     // Node values.
@@ -334,7 +368,7 @@ class VrmlReader {
     }
     if (startsNode()) {
       xmlNode* p = nodeParent();
-      node(p, sink, proto ? nullptr : field.c_str());
+      node(p, sink, proto ? std::string_view() : field);
       return;
     }
     if (t.kind == TokenKind::OpenBracket) {
@@ -347,7 +381,7 @@ class VrmlReader {
         if (nodes) {
           if (proto) nodeParent();
         } else {
-          writeValue(e, proto, fieldName, std::string(), nullptr);
+          writeValue(e, proto, fieldName, std::string_view(""), nullptr);
         }
         return;
       }
@@ -355,19 +389,20 @@ class VrmlReader {
         xmlNode* p = nodeParent();
         while (lex_.peek().kind != TokenKind::CloseBracket) {
           if (!startsNode())
-            fail(lex_.peek(), "expected a node or ']' in field " + field + ", found " + quoted(lex_.peek()));
-          node(p, sink, proto ? nullptr : field.c_str());
+            fail(lex_.peek(),
+                 "expected a node or ']' in field " + std::string(field) + ", found " + quoted(lex_.peek()));
+          node(p, sink, proto ? std::string_view() : field);
         }
         lex_.next();
         return;
       }
       Token single{};
       values(true, type, field, &single);
-      expect(TokenKind::CloseBracket, ("']' closing the values of " + field).c_str());
+      expect(TokenKind::CloseBracket, "']' closing the values of ", field);
       writeValue(e, proto, fieldName, value_, nullptr);
       return;
     }
-    if (!isValue(t)) fail(t, "expected a value for field " + field + ", found " + quoted(t));
+    if (!isValue(t)) fail(t, "expected a value for field " + std::string(field) + ", found " + quoted(t));
     Token single{};
     const int n = values(false, type, field, &single);
     writeValue(e, proto, fieldName, value_, n == 1 ? &single : nullptr);
@@ -427,7 +462,7 @@ class VrmlReader {
 
   /// Reads value tokens into value_ (XML encoding text). In a bracketed list, until ']' (not
   /// consumed); else the run of value tokens. Returns how many tokens were read (`single` = the last).
-  int values(bool bracketed, std::string_view type, const std::string& field, Token* single) {
+  int values(bool bracketed, std::string_view type, std::string_view field, Token* single) {
     value_.clear();
     int count = 0, strings = 0;
     for (;;) {
@@ -441,7 +476,7 @@ class VrmlReader {
       const Token& t = lex_.peek();
       if (!isValue(t)) {
         if (bracketed && t.kind != TokenKind::CloseBracket)
-          fail(t, "expected a value or ']' in field " + field + ", found " + quoted(t));
+          fail(t, "expected a value or ']' in field " + std::string(field) + ", found " + quoted(t));
         break;
       }
       Token v = lex_.next();
@@ -469,17 +504,21 @@ class VrmlReader {
   }
 
   /// Writes a value: an attribute of a standard node, a fieldValue of a ProtoInstance.
-  void writeValue(xmlNode* e, const ProtoInfo* proto, const Token& fieldName, const std::string& value,
+  void writeValue(xmlNode* e, const ProtoInfo* proto, const Token& fieldName, std::string_view value,
                   const Token* single) {
-    const std::string field(fieldName.text);
+    const std::string_view field = fieldName.text;
     xmlNode* target = e;
-    const char* attr = field.c_str();
+    const xmlChar* attr;
     if (proto) {
       target = element(e, "fieldValue", fieldName);
       attribute(target, "name", field);
-      attr = "value";
-    } else if (xmlHasProp(e, x(attr)) || field == "DEF" || field == "USE" || field == "containerField") {
-      fail(fieldName, "field " + field + " is given twice or is not a field name");
+      attr = intern("value");
+    } else {
+      attr = intern(field);
+      // Every attribute of `e` is named from the dictionary: the same name is the same pointer.
+      bool twice = field == "DEF" || field == "USE" || field == "containerField";
+      for (const xmlAttr* a = e->properties; a && !twice; a = a->next) twice = a->name == attr;
+      if (twice) fail(fieldName, "field " + std::string(field) + " is given twice or is not a field name");
     }
     xmlAttr* a = attribute(target, attr, value);
     if (single)
@@ -497,8 +536,8 @@ class VrmlReader {
     const Token type = word("a field type (SFVec3f, MFNode...)");
     const Token name = word("a field name");
     xmlNode* f = element(parent, "field", kw);
-    attribute(f, "name", std::string(name.text));
-    attribute(f, "type", std::string(type.text));
+    attribute(f, "name", name.text);
+    attribute(f, "type", type.text);
     attribute(f, "accessType", access);
     if (info) info->types[std::string(name.text)] = std::string(type.text);
     const bool takesValue = std::strcmp(access, "initializeOnly") == 0 || std::strcmp(access, "inputOutput") == 0;
@@ -514,10 +553,10 @@ class VrmlReader {
         lex_.next();
       } else if (t.kind == TokenKind::OpenBracket) {
         lex_.next();
-        while (lex_.peek().kind != TokenKind::CloseBracket) node(f, f, nullptr);
+        while (lex_.peek().kind != TokenKind::CloseBracket) node(f, f, {});
         lex_.next();
       } else if (startsNode()) {
-        node(f, f, nullptr);
+        node(f, f, {});
       } else {
         fail(t, "expected the default of " + std::string(type.text) + " field " + std::string(name.text) +
                     " (NULL, a node or [ ])");
@@ -530,7 +569,7 @@ class VrmlReader {
     if (t.kind == TokenKind::OpenBracket) {
       lex_.next();
       n = values(true, type.text, fieldName, &single);
-      expect(TokenKind::CloseBracket, ("']' closing the default of " + fieldName).c_str());
+      expect(TokenKind::CloseBracket, "']' closing the default of ", fieldName);
       n = 2;  // bracketed: no single-token span
     } else {
       if (!isValue(t))
@@ -564,7 +603,7 @@ class VrmlReader {
     Nest nest(*this, kw);
     const Token name = word("a prototype name after PROTO");
     xmlNode* d = element(parent, "ProtoDeclare", kw);
-    attribute(d, "name", std::string(name.text));
+    attribute(d, "name", name.text);
     xmlNode* iface = element(d, "ProtoInterface", kw);
     ProtoInfo info;
     interfaceList(iface, true, info);
@@ -572,11 +611,11 @@ class VrmlReader {
     scopes_.back().protos[std::string(name.text)] = info;
     const Token open = expect(TokenKind::OpenBrace, "'{' and the prototype body");
     xmlNode* body = element(d, "ProtoBody", open);
-    scopes_.emplace_back();
+    scopes_.emplace_back(&pool_);
     while (lex_.peek().kind != TokenKind::CloseBrace) {
       if (lex_.peek().kind == TokenKind::End)
         fail(lex_.peek(), "the body of PROTO " + std::string(name.text) + " is not closed ('}')");
-      statement(body, nullptr);
+      statement(body, {});
     }
     lex_.next();
     scopes_.pop_back();
@@ -586,7 +625,7 @@ class VrmlReader {
     const Token kw = lex_.next();
     const Token name = word("a prototype name after EXTERNPROTO");
     xmlNode* d = element(parent, "ExternProtoDeclare", kw);
-    attribute(d, "name", std::string(name.text));
+    attribute(d, "name", name.text);
     ProtoInfo info;
     interfaceList(d, false, info);
     scopes_.back().protos[std::string(name.text)] = info;
@@ -615,10 +654,10 @@ class VrmlReader {
     expect(TokenKind::Period, "'.' between node and field");
     const Token toField = word("the destination field of ROUTE");
     xmlNode* r = element(parent, "ROUTE", kw);
-    markValue(attribute(r, "fromNode", std::string(fromNode.text)), fromNode, fromNode);
-    attribute(r, "fromField", std::string(fromField.text));
-    markValue(attribute(r, "toNode", std::string(toNode.text)), toNode, toNode);
-    attribute(r, "toField", std::string(toField.text));
+    markValue(attribute(r, "fromNode", fromNode.text), fromNode, fromNode);
+    attribute(r, "fromField", fromField.text);
+    markValue(attribute(r, "toNode", toNode.text), toNode, toNode);
+    attribute(r, "toField", toField.text);
   }
 
   void parseImport(xmlNode* parent) {
@@ -627,11 +666,11 @@ class VrmlReader {
     expect(TokenKind::Period, "'.' between the Inline and the exported name");
     const Token exported = word("the exported name");
     xmlNode* i = element(parent, "IMPORT", kw);
-    attribute(i, "inlineDEF", std::string(inlineDef.text));
-    attribute(i, "importedDEF", std::string(exported.text));
+    attribute(i, "inlineDEF", inlineDef.text);
+    attribute(i, "importedDEF", exported.text);
     if (lex_.peek().kind == TokenKind::Word && lex_.peek().text == "AS") {
       lex_.next();
-      attribute(i, "AS", std::string(word("a name after AS").text));
+      attribute(i, "AS", word("a name after AS").text);
     }
   }
 
@@ -639,10 +678,10 @@ class VrmlReader {
     const Token kw = lex_.next();
     const Token local = word("a DEF name after EXPORT");
     xmlNode* e = element(parent, "EXPORT", kw);
-    attribute(e, "localDEF", std::string(local.text));
+    attribute(e, "localDEF", local.text);
     if (lex_.peek().kind == TokenKind::Word && lex_.peek().text == "AS") {
       lex_.next();
-      attribute(e, "AS", std::string(word("a name after AS").text));
+      attribute(e, "AS", word("a name after AS").text);
     }
   }
 };
