@@ -6,6 +6,10 @@
 #include <charconv>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hanim::x3d {
 
 namespace {
@@ -38,6 +42,45 @@ struct ClassTable {
 const ClassTable kClasses;
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+#if defined(__SSE2__)
+/// The numbers at the start of the 16 bytes at `s` (the first byte starts a number) that the loop
+/// of appendNumbers would copy as written: numbers whose first byte starts a number (as
+/// startsNumber), no hex (no 'x' or 'X'), separated by single spaces, the last one ending before a
+/// byte inside the 16 that is not a number's. Returns the length of that prefix (0: none), with the
+/// count of its numbers and the position of the last one's first byte.
+inline size_t plainNumbers(const char* s, int& count, size_t& lastStart) {
+  const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));
+  auto eq = [&](char c) { return _mm_cmpeq_epi8(b, _mm_set1_epi8(c)); };
+  auto bits = [](__m128i m) { return unsigned(_mm_movemask_epi8(m)); };
+  // a number's bytes (kDigit and kBody): 0x21..0x7e and 0x80..0xff except []{}"#,
+  const __m128i above = _mm_cmpgt_epi8(_mm_xor_si128(b, _mm_set1_epi8(char(0x80))), _mm_set1_epi8(char(0x20 ^ 0x80)));
+  const __m128i excluded =
+      _mm_or_si128(_mm_or_si128(_mm_or_si128(eq('['), eq(']')), _mm_or_si128(eq('{'), eq('}'))),
+                   _mm_or_si128(_mm_or_si128(eq('"'), eq('#')), _mm_or_si128(eq(','), eq(char(0x7f)))));
+  const unsigned body = bits(_mm_andnot_si128(excluded, above));
+  const unsigned space = bits(eq(' '));
+  const unsigned other = ~(body | space) & 0xffffu;
+  const unsigned hex = bits(_mm_or_si128(eq('x'), eq('X')));
+  const __m128i d = _mm_sub_epi8(b, _mm_set1_epi8('0'));
+  const unsigned digit = bits(_mm_cmpeq_epi8(_mm_min_epu8(d, _mm_set1_epi8(9)), d));
+  const unsigned sign = bits(_mm_or_si128(eq('+'), eq('-')));
+  const unsigned dot = bits(eq('.'));
+  const unsigned starts = body & ~(body << 1);
+  // startsNumber: a digit, or + - . before a digit, or + - before '.' (the byte after the 16 is not
+  // looked at: a number starting at the last byte counts only when it is a digit)
+  const unsigned valid = digit | ((sign | dot) & (digit >> 1)) | (sign & (dot >> 1));
+  const unsigned stop = other | (starts & ~valid) | hex | (space & (space >> 1)) | 0x10000u;
+  const unsigned before = (stop & -stop) - 1;  // the bytes before the first stop
+  const unsigned ends = body & ~(body >> 1) & 0x7fffu & before;
+  if (!ends) return 0;
+  const int lastEnd = 31 - __builtin_clz(ends);
+  const unsigned taken = (2u << lastEnd) - 1;
+  count = __builtin_popcount(starts & taken);
+  lastStart = size_t(31 - __builtin_clz(starts & taken));
+  return size_t(lastEnd) + 1;
+}
+#endif
 
 }  // namespace
 
@@ -159,6 +202,28 @@ int VrmlLexer::appendNumbers(std::string& out, Token& last) {
     } else if (k == kHash) {
       while (pos_ < n && t[pos_] != '\n') ++pos_;
     } else if (k >= kDigit && startsNumber(pos_)) {
+#if defined(__SSE2__)
+      // The common case: several plain numbers separated by single spaces, copied at once.
+      if (pos_ + 16 <= n) {
+        int plain = 0;
+        size_t lastStart = 0;
+        if (const size_t len = plainNumbers(t + pos_, plain, lastStart)) {
+          if (w + 17 > out.size()) out.resize(2 * (w + 17));
+          char* o = out.data();
+          if (w) o[w++] = ' ';
+          std::memcpy(o + w, t + pos_, 16);
+          w += len;
+          count += plain;
+          last.kind = TokenKind::Number;
+          last.text = text_.substr(pos_ + lastStart, len - lastStart);
+          last.offset = pos_ + lastStart;
+          last.line = line_;
+          last.column = int(pos_ + lastStart - lineStart_) + 1;
+          pos_ += len;
+          continue;
+        }
+      }
+#endif
       size_t p = pos_ + 1;
       while (p < n && kClasses.of[static_cast<unsigned char>(t[p])] >= kDigit) ++p;
       const size_t len = p - pos_;
