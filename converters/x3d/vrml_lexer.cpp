@@ -44,41 +44,64 @@ const ClassTable kClasses;
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 #if defined(__SSE2__)
-/// The numbers at the start of the 16 bytes at `s` (the first byte starts a number) that the loop
-/// of appendNumbers would copy as written: numbers whose first byte starts a number (as
-/// startsNumber), no hex (no 'x' or 'X'), separated by single spaces, the last one ending before a
-/// byte inside the 16 that is not a number's. Returns the length of that prefix (0: none), with the
-/// count of its numbers and the position of the last one's first byte.
-inline size_t plainNumbers(const char* s, int& count, size_t& lastStart) {
-  const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(s));
-  auto eq = [&](char c) { return _mm_cmpeq_epi8(b, _mm_set1_epi8(c)); };
+/// From `p`, the first byte of a number, the end of the stretch of text that the byte loop of
+/// appendNumbers would copy unchanged but for its commas: whole numbers (each starting as
+/// startsNumber says, none hex: no 'x' or 'X' at all) separated by one space or by ", " (a comma
+/// right after a number, then one space). Looked at sixteen bytes at a time; p when the stretch holds
+/// no whole number. `commas` tells whether it holds a comma.
+size_t plainRun(const char* t, size_t p, size_t n, bool& commas) {
   auto bits = [](__m128i m) { return unsigned(_mm_movemask_epi8(m)); };
-  // a number's bytes (kDigit and kBody): 0x21..0x7e and 0x80..0xff except []{}"#,
-  const __m128i above = _mm_cmpgt_epi8(_mm_xor_si128(b, _mm_set1_epi8(char(0x80))), _mm_set1_epi8(char(0x20 ^ 0x80)));
-  const __m128i excluded =
-      _mm_or_si128(_mm_or_si128(_mm_or_si128(eq('['), eq(']')), _mm_or_si128(eq('{'), eq('}'))),
-                   _mm_or_si128(_mm_or_si128(eq('"'), eq('#')), _mm_or_si128(eq(','), eq(char(0x7f)))));
-  const unsigned body = bits(_mm_andnot_si128(excluded, above));
-  const unsigned space = bits(eq(' '));
-  const unsigned other = ~(body | space) & 0xffffu;
-  const unsigned hex = bits(_mm_or_si128(eq('x'), eq('X')));
-  const __m128i d = _mm_sub_epi8(b, _mm_set1_epi8('0'));
-  const unsigned digit = bits(_mm_cmpeq_epi8(_mm_min_epu8(d, _mm_set1_epi8(9)), d));
-  const unsigned sign = bits(_mm_or_si128(eq('+'), eq('-')));
-  const unsigned dot = bits(eq('.'));
-  const unsigned starts = body & ~(body << 1);
-  // startsNumber: a digit, or + - . before a digit, or + - before '.' (the byte after the 16 is not
-  // looked at: a number starting at the last byte counts only when it is a digit)
-  const unsigned valid = digit | ((sign | dot) & (digit >> 1)) | (sign & (dot >> 1));
-  const unsigned stop = other | (starts & ~valid) | hex | (space & (space >> 1)) | 0x10000u;
-  const unsigned before = (stop & -stop) - 1;  // the bytes before the first stop
-  const unsigned ends = body & ~(body >> 1) & 0x7fffu & before;
-  if (!ends) return 0;
-  const int lastEnd = 31 - __builtin_clz(ends);
-  const unsigned taken = (2u << lastEnd) - 1;
-  count = __builtin_popcount(starts & taken);
-  lastStart = size_t(31 - __builtin_clz(starts & taken));
-  return size_t(lastEnd) + 1;
+  const __m128i flip = _mm_set1_epi8(char(0x80)), above20 = _mm_set1_epi8(char(0x20 ^ 0x80));
+  const __m128i nine = _mm_set1_epi8(9), zero = _mm_set1_epi8('0');
+  unsigned carryBody = 0, carryComma = 0, anyComma = 0;
+  size_t q = p, stop = p;
+  for (;; q += 16) {
+    if (q + 17 > n) {  // the last bytes of the text: ended as if at a byte of a number
+      stop = q;
+      break;
+    }
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + q));
+    const __m128i next = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + q + 1));
+    auto eq = [&](char c) { return _mm_cmpeq_epi8(b, _mm_set1_epi8(c)); };
+    // a number's bytes (the classes kDigit and kBody): 0x21..0x7e and 0x80..0xff except []{}"#,
+    const __m128i above = _mm_cmpgt_epi8(_mm_xor_si128(b, flip), above20);
+    const __m128i excluded =
+        _mm_or_si128(_mm_or_si128(_mm_or_si128(eq('['), eq(']')), _mm_or_si128(eq('{'), eq('}'))),
+                     _mm_or_si128(_mm_or_si128(eq('"'), eq('#')), _mm_or_si128(eq(','), eq(char(0x7f)))));
+    const unsigned body = bits(_mm_andnot_si128(excluded, above));
+    const unsigned space = bits(eq(' ')), comma = bits(eq(','));
+    const __m128i d = _mm_sub_epi8(b, zero), dn = _mm_sub_epi8(next, zero);
+    const unsigned digit = bits(_mm_cmpeq_epi8(_mm_min_epu8(d, nine), d));
+    const unsigned digitNext = bits(_mm_cmpeq_epi8(_mm_min_epu8(dn, nine), dn));
+    const unsigned dotNext = bits(_mm_cmpeq_epi8(next, _mm_set1_epi8('.')));
+    const unsigned spaceNext = bits(_mm_cmpeq_epi8(next, _mm_set1_epi8(' ')));
+    const unsigned sign = bits(_mm_or_si128(eq('+'), eq('-'))), dot = bits(eq('.'));
+    const unsigned hex = bits(_mm_or_si128(eq('x'), eq('X')));
+    const unsigned bodyBefore = (body << 1) | carryBody, commaBefore = (comma << 1) | carryComma;
+    const unsigned starts = body & ~bodyBefore;
+    // startsNumber: a digit, or + - . before a digit, or + - before '.'
+    const unsigned valid = digit | ((sign | dot) & digitNext) | (sign & dotNext);
+    const unsigned other = ~(body | space | comma) & 0xffffu;
+    const unsigned badComma = comma & ~(bodyBefore & spaceNext);
+    const unsigned badSpace = space & ~(bodyBefore | commaBefore);
+    const unsigned problem = other | badComma | badSpace | hex | (starts & ~valid);
+    if (problem) {
+      stop = q + size_t(__builtin_ctz(problem));
+      anyComma |= comma;
+      break;
+    }
+    anyComma |= comma;
+    carryBody = body >> 15;
+    carryComma = comma >> 15;
+  }
+  // Back to the end of the last whole number before `stop` (a number cut there is left out).
+  auto isBody = [&](size_t i) { return kClasses.of[static_cast<unsigned char>(t[i])] >= kDigit; };
+  size_t end = stop;
+  if (isBody(stop))
+    while (end > p && isBody(end - 1)) --end;
+  while (end > p && (t[end - 1] == ' ' || t[end - 1] == ',')) --end;
+  commas = anyComma != 0 && std::memchr(t + p, ',', end - p) != nullptr;
+  return end;
 }
 #endif
 
@@ -203,25 +226,33 @@ int VrmlLexer::appendNumbers(std::string& out, Token& last) {
       while (pos_ < n && t[pos_] != '\n') ++pos_;
     } else if (k >= kDigit && startsNumber(pos_)) {
 #if defined(__SSE2__)
-      // The common case: several plain numbers separated by single spaces, copied at once.
-      if (pos_ + 16 <= n) {
-        int plain = 0;
-        size_t lastStart = 0;
-        if (const size_t len = plainNumbers(t + pos_, plain, lastStart)) {
-          if (w + 17 > out.size()) out.resize(2 * (w + 17));
-          char* o = out.data();
-          if (w) o[w++] = ' ';
-          std::memcpy(o + w, t + pos_, 16);
+      // The common case: a stretch of plain numbers, copied at once (without its commas).
+      bool commas = false;
+      const size_t end = plainRun(t, pos_, n, commas);
+      if (end > pos_) {
+        const size_t len = end - pos_;
+        if (w + len + 1 > out.size()) out.resize(2 * (w + len + 1));
+        char* o = out.data();
+        if (w) o[w++] = ' ';
+        if (commas) {
+          for (size_t i = pos_; i < end; ++i) {
+            o[w] = t[i];
+            w += t[i] != ',';
+          }
+        } else {
+          std::memcpy(o + w, t + pos_, len);
           w += len;
-          count += plain;
-          last.kind = TokenKind::Number;
-          last.text = text_.substr(pos_ + lastStart, len - lastStart);
-          last.offset = pos_ + lastStart;
-          last.line = line_;
-          last.column = int(pos_ + lastStart - lineStart_) + 1;
-          pos_ += len;
-          continue;
         }
+        size_t lastStart = end;
+        while (lastStart > pos_ && kClasses.of[static_cast<unsigned char>(t[lastStart - 1])] >= kDigit) --lastStart;
+        count += lastStart > pos_ ? 2 : 1;
+        last.kind = TokenKind::Number;
+        last.text = text_.substr(lastStart, end - lastStart);
+        last.offset = lastStart;
+        last.line = line_;
+        last.column = int(lastStart - lineStart_) + 1;
+        pos_ = end;
+        continue;
       }
 #endif
       size_t p = pos_ + 1;

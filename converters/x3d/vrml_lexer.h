@@ -38,7 +38,8 @@ class VrmlLexer {
   /// Reads a run of numbers at the current place straight into `out` (the XML encoding's text:
   /// separated by single spaces, hex integers as decimal), skipping white space, commas and
   /// comments; stops before the first token that is not a number. Tokens peeked but not consumed
-  /// are read again. Returns how many numbers were read; `last` gets the last one.
+  /// are read again. Returns 0 when no number was read, 1 for one number, more for several (then
+  /// not necessarily their count); `last` gets the last one.
   int appendNumbers(std::string& out, Token& last);
 
  private:
