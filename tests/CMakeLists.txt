@@ -18,7 +18,9 @@ add_library(hanim_test_support STATIC
   support/test_model.cpp
   support/test_util.cpp)
 # libpng (scripts/install-deps.sh: libpng-dev): support/png_image.cpp
-target_link_libraries(hanim_test_support PUBLIC hanim_core PkgConfig::OGRE GTest::gtest PRIVATE PNG::PNG)
+# zlib: support/test_util.cpp (gzipZeros)
+find_package(ZLIB REQUIRED)
+target_link_libraries(hanim_test_support PUBLIC hanim_core PkgConfig::OGRE GTest::gtest PRIVATE PNG::PNG ZLIB::ZLIB)
 # OGRE's headers are not -Wextra clean.
 target_compile_options(hanim_test_support PRIVATE -Wno-deprecated-copy -Wno-unused-parameter)
 

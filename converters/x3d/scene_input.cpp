@@ -25,15 +25,21 @@ const char* encodingName(Encoding e) {
 
 bool isGzip(std::string_view b) { return b.size() >= 2 && uint8_t(b[0]) == 0x1f && uint8_t(b[1]) == 0x8b; }
 
-std::string gunzip(std::string_view bytes, const std::string& name, uint64_t maxBytes) {
+namespace {
+
+/// Inflates every gzip member of `bytes`, one after the other, handing each piece of output to
+/// `take(data, size)`. Throws InputError "limit" as soon as the output passes `maxBytes` (before
+/// that piece is handed on), "io" for a broken stream.
+template <class Take>
+void inflateMembers(std::string_view bytes, const std::string& name, uint64_t maxBytes, Take take) {
   if (bytes.size() > UINT32_MAX) throw InputError(name, 0, 0, "gzip file larger than 4 GiB", "limit");
-  std::string out;
   z_stream z{};
   // 16 + MAX_WBITS: gzip framing only (no raw deflate, no zlib header)
   if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) throw InputError(name, 0, 0, "gzip: cannot start zlib", "io");
   char buf[65536];
   int rc = Z_OK;
   size_t pos = 0;
+  uint64_t total = 0;
   for (;;) {  // one gzip member after another (concatenated .gz files)
     z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data() + pos));
     z.avail_in = uInt(bytes.size() - pos);
@@ -43,15 +49,15 @@ std::string gunzip(std::string_view bytes, const std::string& name, uint64_t max
       rc = inflate(&z, Z_NO_FLUSH);
       if (rc != Z_OK && rc != Z_STREAM_END) break;
       const size_t got = sizeof buf - z.avail_out;
-      // counted before the bytes are kept: a bomb stops here, at the limit
-      if (uint64_t(out.size()) + got > maxBytes) {
+      if (total + got > maxBytes) {
         inflateEnd(&z);
         throw InputError(name, 0, 0,
                          "gzip content is larger than the limit of " + std::to_string(maxBytes) +
                              " bytes once inflated (refused while inflating)",
                          "limit");
       }
-      out.append(buf, got);
+      total += got;
+      take(buf, got);
     } while (rc != Z_STREAM_END);
     if (rc != Z_STREAM_END) break;
     pos = bytes.size() - z.avail_in;
@@ -62,6 +68,18 @@ std::string gunzip(std::string_view bytes, const std::string& name, uint64_t max
   const std::string why = rc == Z_BUF_ERROR ? "the stream is truncated" : z.msg ? z.msg : "the stream is corrupt";
   inflateEnd(&z);
   if (rc != Z_STREAM_END) throw InputError(name, 0, 0, "gzip: cannot inflate the file: " + why, "io");
+}
+
+}  // namespace
+
+std::string gunzip(std::string_view bytes, const std::string& name, uint64_t maxBytes) {
+  // Twice: first the inflated size is counted, nothing kept (a bomb is refused there, before any of
+  // it is held in memory), then the text is inflated into a string of that size.
+  uint64_t size = 0;
+  inflateMembers(bytes, name, maxBytes, [&](const char*, size_t n) { size += n; });
+  std::string out;
+  out.reserve(size_t(size));
+  inflateMembers(bytes, name, maxBytes, [&](const char* data, size_t n) { out.append(data, n); });
   return out;
 }
 

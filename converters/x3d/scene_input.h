@@ -1,6 +1,6 @@
 // Reading a scene file whatever its encoding, told by its content and not by its name: gzip
 // (magic bytes 1f 8b; .wrl.gz, .x3dv.gz, .x3dz or any name) is inflated first, with the size limit
-// counted while inflating (a gzip bomb is refused before it is expanded); then '<' is the XML
+// counted before the text is kept (a gzip bomb is refused before it is expanded in memory); then '<' is the XML
 // encoding, `#X3D V3.x/V4.x` ClassicVRML and `#VRML V2.0` VRML97 (converters/x3d/vrml_reader.h).
 // Anything else is refused with what it looks like (glTF, FBX, OBJ...), rule "format".
 #pragma once
@@ -35,8 +35,10 @@ SceneInput readSceneInput(const std::string& path, const XmlLimits& limits = {})
 /// The same for bytes in memory, named `name` in diagnostics.
 SceneInput sceneInputFromMemory(std::string_view bytes, const std::string& name, const XmlLimits& limits = {});
 
-/// Inflates a gzip stream (several members are read one after the other). Throws InputError at
-/// (name, 0, 0): "limit" as soon as the output passes `maxBytes`, "io" for a broken stream.
+/// Inflates a gzip stream (several members are read one after the other). The inflated size is
+/// counted first, without keeping the output, so a gzip bomb is refused before it is expanded in
+/// memory. Throws InputError at (name, 0, 0): "limit" as soon as the count passes `maxBytes`, "io"
+/// for a broken stream.
 std::string gunzip(std::string_view bytes, const std::string& name, uint64_t maxBytes);
 /// `bytes` as one gzip member (best compression; no file name or time stamp, so the same bytes give
 /// the same output).

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <zlib.h>
+
 namespace hanim::test {
 
 namespace {
@@ -98,6 +100,31 @@ std::string corpusFile(const std::string& relative) {
   if (d.empty()) return {};
   const std::string p = d + "/corpus/" + relative;
   return fileExists(p) ? p : std::string();
+}
+
+std::string gzipZeros(uint64_t size) {
+  z_stream z{};
+  if (deflateInit2(&z, 9, Z_DEFLATED, 16 + MAX_WBITS, 9, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw std::runtime_error("gzipZeros: deflateInit2");
+  std::string out, zeros(1 << 20, '\0');
+  char buf[1 << 16];
+  uint64_t done = 0;
+  int flush = Z_NO_FLUSH;
+  while (flush != Z_FINISH) {
+    const size_t n = size_t(std::min<uint64_t>(zeros.size(), size - done));
+    done += n;
+    z.next_in = reinterpret_cast<Bytef*>(zeros.data());
+    z.avail_in = uInt(n);
+    flush = done == size ? Z_FINISH : Z_NO_FLUSH;
+    do {
+      z.next_out = reinterpret_cast<Bytef*>(buf);
+      z.avail_out = sizeof buf;
+      deflate(&z, flush);
+      out.append(buf, sizeof buf - z.avail_out);
+    } while (z.avail_out == 0);
+  }
+  deflateEnd(&z);
+  return out;
 }
 
 }  // namespace hanim::test

@@ -1,6 +1,7 @@
 // Helpers shared by the test suites.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ void writeText(const std::string& path, const std::string& text);
 std::string readText(const std::string& path);
 bool fileExists(const std::string& path);
 std::vector<std::string> listDir(const std::string& dir);
+
+/// `size` zero bytes as one gzip member, deflated in pieces (never held inflated in memory): about
+/// 1 KiB per MiB.
+std::string gzipZeros(uint64_t size);
 
 /// ../shared (corpus, data) or "" if it is missing.
 std::string sharedDir();

@@ -7,8 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <zlib.h>
-
 using namespace hanim;
 using namespace hanim::x3d;
 using namespace hanim::test;
@@ -33,29 +31,6 @@ Diagnostic errorOf(const std::string& path, const LoadOptions& lo = {}) {
   }
   ADD_FAILURE() << path << " loaded";
   return {};
-}
-
-/// `size` zero bytes as one gzip member, deflated in pieces (never held inflated in memory).
-std::string zeroBomb(uint64_t size) {
-  z_stream z{};
-  EXPECT_EQ(deflateInit2(&z, 9, Z_DEFLATED, 16 + MAX_WBITS, 9, Z_DEFAULT_STRATEGY), Z_OK);
-  std::string out, zeros(1 << 20, '\0');
-  char buf[1 << 16];
-  for (uint64_t done = 0; done < size;) {
-    const size_t n = size_t(std::min<uint64_t>(zeros.size(), size - done));
-    done += n;
-    z.next_in = reinterpret_cast<Bytef*>(zeros.data());
-    z.avail_in = uInt(n);
-    const int flush = done == size ? Z_FINISH : Z_NO_FLUSH;
-    do {
-      z.next_out = reinterpret_cast<Bytef*>(buf);
-      z.avail_out = sizeof buf;
-      deflate(&z, flush);
-      out.append(buf, sizeof buf - z.avail_out);
-    } while (z.avail_out == 0);
-  }
-  deflateEnd(&z);
-  return out;
 }
 
 }  // namespace
@@ -95,7 +70,7 @@ TEST(SceneInput, GzipIsToldByItsContentUnderAnyName) {
 // with "limit"; the default limit (512 MiB) reads the file.
 TEST(SceneInput, AGzipBombIsRefusedWhileInflating) {
   TempDir dir;
-  const std::string bomb = zeroBomb(64ull << 20);
+  const std::string bomb = gzipZeros(64ull << 20);
   ASSERT_LT(bomb.size(), 200u << 10);
   writeText(dir.file("bomb.wrl.gz"), bomb);
   LoadOptions lo;
