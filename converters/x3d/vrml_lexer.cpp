@@ -231,11 +231,23 @@ int VrmlLexer::appendNumbers(std::string& out, Token& last) {
       const size_t end = plainRun(t, pos_, n, commas);
       if (end > pos_) {
         const size_t len = end - pos_;
-        if (w + len + 1 > out.size()) out.resize(2 * (w + len + 1));
+        if (w + len + 17 > out.size()) out.resize(2 * (w + len + 17));
         char* o = out.data();
         if (w) o[w++] = ' ';
         if (commas) {
-          for (size_t i = pos_; i < end; ++i) {
+          // the pieces between the commas, sixteen bytes at a time (the bytes written past a piece's
+          // end are written over by the next piece or cut off at the end)
+          size_t i = pos_;
+          while (i < end && i + 16 <= n) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + i));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(o + w), v);
+            const unsigned c = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8(','))));
+            size_t k = c ? size_t(__builtin_ctz(c)) : 16;
+            if (k > end - i) k = end - i;
+            w += k;
+            i += c && k < end - i ? k + 1 : k;
+          }
+          for (; i < end; ++i) {
             o[w] = t[i];
             w += t[i] != ',';
           }
