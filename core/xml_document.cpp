@@ -39,6 +39,13 @@ XmlDocument& XmlDocument::operator=(XmlDocument&& o) noexcept {
 }
 
 XmlDocument::~XmlDocument() {
+  // The large blocks allocated before the tree (the text, the marks) are freed first, while the tree
+  // still holds the memory above them: freed after the tree, they would join the freed tree at the
+  // top of the heap and glibc would give it all back to the kernel, so that the next document read
+  // faults every page in again.
+  std::string().swap(text_);
+  std::vector<SourceMark>().swap(marks_);
+  std::vector<std::pair<const xmlNode*, size_t>>().swap(tagStarts_);
   if (doc_) xmlFreeDoc(doc_);
 }
 
