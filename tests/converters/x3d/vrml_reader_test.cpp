@@ -3,6 +3,7 @@
 // PROTO with IS, EXTERNPROTO (a local file; none: the interface alone, with a warning), ROUTE,
 // IMPORT/EXPORT, Inline of .wrl/.x3dv/.x3d alike, the same scene as the XML encoding of the same
 // file, and syntax errors and limits at their line and column.
+#include "converters/x3d/vrml_reader.h"
 #include "converters/x3d/scene.h"
 #include "converters/x3d/scene_input.h"
 #include "tests/support/test_util.h"
@@ -140,6 +141,44 @@ DEF B BooleanSequencer { key [ 0 1 ] keyValue [ TRUE FALSE ] }
   // The field's own place: 'rotation' is on line 2, column 38.
   EXPECT_EQ(t->field("rotation")->place.line, 2);
   EXPECT_EQ(t->field("rotation")->place.column, 38);
+}
+
+// Runs of numbers longer than sixteen bytes (the lexer copies plain stretches at once): the same text
+// whatever the separators between them and wherever in the run a comma without a space, a spaced
+// comma, two spaces, a tab, a hex number, a comment, a line break or a word comes.
+TEST(VrmlReader, LongRunsOfNumbersAreTheXmlEncodingsText) {
+  const std::string text =
+      "#X3D V3.3 utf8\n"
+      "DEF A Coordinate { point [ 0.25 -1.5 3, 4 5 6, 7e-1 +8 .9, 10 11 12 ] }\n"
+      "DEF B Coordinate { point [ 1 2 3,4 5 6 , 7 8 9  10 11 12\t13 14 15 ] }\n"
+      "DEF C IndexedFaceSet { coordIndex [ 0 1 2 -1 3 4 0x10 -1 5 6 7 -1 # eight\n"
+      " 8 9 10 -1 ] }\n"
+      "DEF D ScalarInterpolator { key [ 0 0.125 0.25 0.375 0.5 0.625 0.75 0.875 1 ]\n"
+      " keyValue [ 1 2 3 4 5 6 7 TRUE 8 ] }\n"
+      "DEF E Transform { translation 123456.789012 -0.000001 1e+10 }\n"
+      "DEF T TimeSensor { cycleInterval 12345678901234567890.5 }\n";
+  auto s = Scene::loadMemory(text, "runs.x3dv");
+  EXPECT_EQ(findDef(*s, "A")->field("point")->value, "0.25 -1.5 3 4 5 6 7e-1 +8 .9 10 11 12");
+  EXPECT_EQ(findDef(*s, "B")->field("point")->value, "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15");
+  EXPECT_EQ(findDef(*s, "C")->field("coordIndex")->value, "0 1 2 -1 3 4 16 -1 5 6 7 -1 8 9 10 -1");
+  EXPECT_EQ(findDef(*s, "D")->field("key")->value, "0 0.125 0.25 0.375 0.5 0.625 0.75 0.875 1");
+  EXPECT_EQ(findDef(*s, "D")->field("keyValue")->value, "1 2 3 4 5 6 7 true 8");
+  EXPECT_EQ(findDef(*s, "E")->field("translation")->value, "123456.789012 -0.000001 1e+10");
+  // A value of one number keeps its exact span in the text (hanim-validate --fix edits it there);
+  // its place is the field's, line 9, column 20.
+  const XmlDocument d = readVrml(text, "runs.x3dv");
+  const xmlNode* scene = child(d.root(), "Scene");
+  ASSERT_NE(scene, nullptr);
+  const xmlNode* sensor = child(scene, "TimeSensor");
+  ASSERT_NE(sensor, nullptr);
+  const xmlAttr* a = xmlHasProp(sensor, reinterpret_cast<const xmlChar*>("cycleInterval"));
+  ASSERT_NE(a, nullptr);
+  const SourceMark* m = d.mark(a);
+  ASSERT_NE(m, nullptr);
+  EXPECT_TRUE(m->exact);
+  EXPECT_EQ(text.substr(m->offset, m->length), "12345678901234567890.5");
+  EXPECT_EQ(m->line, 9);
+  EXPECT_EQ(m->column, 20);
 }
 
 TEST(VrmlReader, BadNumberIsReportedAtTheFieldInTheVrmlText) {
