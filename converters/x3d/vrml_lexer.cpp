@@ -6,6 +6,10 @@
 #include <charconv>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace hanim::x3d {
 
 namespace {
@@ -38,6 +42,68 @@ struct ClassTable {
 const ClassTable kClasses;
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+#if defined(__SSE2__)
+/// From `p`, the first byte of a number, the end of the stretch of text that the byte loop of
+/// appendNumbers would copy unchanged but for its commas: whole numbers (each starting as
+/// startsNumber says, none hex: no 'x' or 'X' at all) separated by one space or by ", " (a comma
+/// right after a number, then one space). Looked at sixteen bytes at a time; p when the stretch holds
+/// no whole number. `commas` tells whether it holds a comma.
+size_t plainRun(const char* t, size_t p, size_t n, bool& commas) {
+  auto bits = [](__m128i m) { return unsigned(_mm_movemask_epi8(m)); };
+  const __m128i flip = _mm_set1_epi8(char(0x80)), above20 = _mm_set1_epi8(char(0x20 ^ 0x80));
+  const __m128i nine = _mm_set1_epi8(9), zero = _mm_set1_epi8('0');
+  unsigned carryBody = 0, carryComma = 0, anyComma = 0;
+  size_t q = p, stop = p;
+  for (;; q += 16) {
+    if (q + 17 > n) {  // the last bytes of the text: ended as if at a byte of a number
+      stop = q;
+      break;
+    }
+    const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + q));
+    const __m128i next = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + q + 1));
+    auto eq = [&](char c) { return _mm_cmpeq_epi8(b, _mm_set1_epi8(c)); };
+    // a number's bytes (the classes kDigit and kBody): 0x21..0x7e and 0x80..0xff except []{}"#,
+    const __m128i above = _mm_cmpgt_epi8(_mm_xor_si128(b, flip), above20);
+    const __m128i excluded =
+        _mm_or_si128(_mm_or_si128(_mm_or_si128(eq('['), eq(']')), _mm_or_si128(eq('{'), eq('}'))),
+                     _mm_or_si128(_mm_or_si128(eq('"'), eq('#')), _mm_or_si128(eq(','), eq(char(0x7f)))));
+    const unsigned body = bits(_mm_andnot_si128(excluded, above));
+    const unsigned space = bits(eq(' ')), comma = bits(eq(','));
+    const __m128i d = _mm_sub_epi8(b, zero), dn = _mm_sub_epi8(next, zero);
+    const unsigned digit = bits(_mm_cmpeq_epi8(_mm_min_epu8(d, nine), d));
+    const unsigned digitNext = bits(_mm_cmpeq_epi8(_mm_min_epu8(dn, nine), dn));
+    const unsigned dotNext = bits(_mm_cmpeq_epi8(next, _mm_set1_epi8('.')));
+    const unsigned spaceNext = bits(_mm_cmpeq_epi8(next, _mm_set1_epi8(' ')));
+    const unsigned sign = bits(_mm_or_si128(eq('+'), eq('-'))), dot = bits(eq('.'));
+    const unsigned hex = bits(_mm_or_si128(eq('x'), eq('X')));
+    const unsigned bodyBefore = (body << 1) | carryBody, commaBefore = (comma << 1) | carryComma;
+    const unsigned starts = body & ~bodyBefore;
+    // startsNumber: a digit, or + - . before a digit, or + - before '.'
+    const unsigned valid = digit | ((sign | dot) & digitNext) | (sign & dotNext);
+    const unsigned other = ~(body | space | comma) & 0xffffu;
+    const unsigned badComma = comma & ~(bodyBefore & spaceNext);
+    const unsigned badSpace = space & ~(bodyBefore | commaBefore);
+    const unsigned problem = other | badComma | badSpace | hex | (starts & ~valid);
+    if (problem) {
+      stop = q + size_t(__builtin_ctz(problem));
+      anyComma |= comma;
+      break;
+    }
+    anyComma |= comma;
+    carryBody = body >> 15;
+    carryComma = comma >> 15;
+  }
+  // Back to the end of the last whole number before `stop` (a number cut there is left out).
+  auto isBody = [&](size_t i) { return kClasses.of[static_cast<unsigned char>(t[i])] >= kDigit; };
+  size_t end = stop;
+  if (isBody(stop))
+    while (end > p && isBody(end - 1)) --end;
+  while (end > p && (t[end - 1] == ' ' || t[end - 1] == ',')) --end;
+  commas = anyComma != 0 && std::memchr(t + p, ',', end - p) != nullptr;
+  return end;
+}
+#endif
 
 }  // namespace
 
@@ -159,6 +225,48 @@ int VrmlLexer::appendNumbers(std::string& out, Token& last) {
     } else if (k == kHash) {
       while (pos_ < n && t[pos_] != '\n') ++pos_;
     } else if (k >= kDigit && startsNumber(pos_)) {
+#if defined(__SSE2__)
+      // The common case: a stretch of plain numbers, copied at once (without its commas).
+      bool commas = false;
+      const size_t end = plainRun(t, pos_, n, commas);
+      if (end > pos_) {
+        const size_t len = end - pos_;
+        if (w + len + 17 > out.size()) out.resize(2 * (w + len + 17));
+        char* o = out.data();
+        if (w) o[w++] = ' ';
+        if (commas) {
+          // the pieces between the commas, sixteen bytes at a time (the bytes written past a piece's
+          // end are written over by the next piece or cut off at the end)
+          size_t i = pos_;
+          while (i < end && i + 16 <= n) {
+            const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + i));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(o + w), v);
+            const unsigned c = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8(','))));
+            size_t k = c ? size_t(__builtin_ctz(c)) : 16;
+            if (k > end - i) k = end - i;
+            w += k;
+            i += c && k < end - i ? k + 1 : k;
+          }
+          for (; i < end; ++i) {
+            o[w] = t[i];
+            w += t[i] != ',';
+          }
+        } else {
+          std::memcpy(o + w, t + pos_, len);
+          w += len;
+        }
+        size_t lastStart = end;
+        while (lastStart > pos_ && kClasses.of[static_cast<unsigned char>(t[lastStart - 1])] >= kDigit) --lastStart;
+        count += lastStart > pos_ ? 2 : 1;
+        last.kind = TokenKind::Number;
+        last.text = text_.substr(lastStart, end - lastStart);
+        last.offset = lastStart;
+        last.line = line_;
+        last.column = int(lastStart - lineStart_) + 1;
+        pos_ = end;
+        continue;
+      }
+#endif
       size_t p = pos_ + 1;
       while (p < n && kClasses.of[static_cast<unsigned char>(t[p])] >= kDigit) ++p;
       const size_t len = p - pos_;
