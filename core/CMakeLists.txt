@@ -21,6 +21,7 @@ add_library(hanim_core STATIC
   skeleton.cpp
   tool_process.cpp
   transform.cpp
+  x3d_mannequin.cpp
   x3d_writer.cpp
   xml_document.cpp
 )

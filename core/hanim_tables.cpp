@@ -1,5 +1,7 @@
 #include "core/hanim_tables.h"
 
+#include <algorithm>
+#include <set>
 #include <unordered_map>
 
 namespace hanim {
@@ -130,6 +132,24 @@ std::optional<std::string> standardJointName(std::string_view name) {
   if (auto a = jointAlias(name)) return a->standard;
   if (auto p = prefixedJointName(name)) return p->standard;
   return std::nullopt;
+}
+
+int claimedLoa(const std::vector<std::string>& jointNames) {
+  std::set<std::string_view> present;
+  int highest = -1;
+  for (const std::string& n : jointNames)
+    if (isStandardJoint(n)) {
+      present.insert(n);
+      highest = std::max(highest, jointLoa(n));
+    }
+  int complete = -1;
+  for (int loa = 0; loa <= 4; ++loa) {
+    const auto wanted = jointsAtLoa(loa);
+    if (!std::all_of(wanted.begin(), wanted.end(), [&](const JointInfo* j) { return present.count(j->name) > 0; }))
+      break;
+    complete = loa;
+  }
+  return highest <= complete ? complete : -1;
 }
 
 }  // namespace hanim

@@ -58,6 +58,10 @@ int jointLoa(std::string_view name);
 /// The joints of a complete humanoid at `loa` (0..4): 1/18/71/94/146.
 std::vector<const JointInfo*> jointsAtLoa(int loa);
 
+/// The LOA a humanoid with these joint names claims: the highest LOA whose joints are all present,
+/// or -1 when a standard joint lies above it (a humanoid between LOAs).
+int claimedLoa(const std::vector<std::string>& jointNames);
+
 /// The expected parent of a standard joint when the humanoid is built to `loa` (1..4): the nearest
 /// ancestor in the LOA-4 tree present at that LOA. "" for humanoid_root; nullopt when the joint is
 /// not standard or not part of that LOA.
