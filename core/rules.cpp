@@ -276,7 +276,7 @@ const std::vector<Rule>& rules() {
        "the file is not BVH, or a syntax error (a missing brace, OFFSET or keyword) at its line and column",
        "bvh2hanim.md#diagnostics"},
       {"bvh.number", Severity::Error, "bvh2hanim, pha", "BVH (Biovision Hierarchy)",
-       "a malformed or non-finite number (NaN, inf, beyond doubles)", "bvh2hanim.md#diagnostics"},
+       "a malformed or non-finite number (NaN, inf), or one beyond +-1e9", "bvh2hanim.md#diagnostics"},
       {"bvh.channels", Severity::Error, "bvh2hanim, pha", "BVH (Biovision Hierarchy)",
        "a CHANNELS count other than 0, 3 or 6, or an unknown or repeated channel name", "bvh2hanim.md#diagnostics"},
       {"bvh.frames", Severity::Error, "bvh2hanim, pha", "BVH (Biovision Hierarchy)",

@@ -236,8 +236,9 @@ class Loader {
 }  // namespace
 
 const std::vector<std::string>& clipFileExtensions() {
-  static const std::vector<std::string> kinds = {".skeleton.xml", ".skeleton", ".x3d",    ".x3dv",    ".wrl",   ".x3dz",
-                                                 ".x3dvz",        ".wrz",      ".x3d.gz", ".x3dv.gz", ".wrl.gz"};
+  static const std::vector<std::string> kinds = {".skeleton.xml", ".skeleton", ".x3d",    ".x3dv",
+                                                 ".wrl",          ".x3dz",     ".x3dvz",  ".wrz",
+                                                 ".x3d.gz",       ".x3dv.gz",  ".wrl.gz", ".bvh"};
   return kinds;
 }
 

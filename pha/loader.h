@@ -21,9 +21,10 @@ namespace hanim::pha {
 
 /// The clip files `load` looks for, by extension, in the order R4.4 decides between them: OGRE
 /// XML, OGRE binary, then X3D in each encoding (XML, ClassicVRML, VRML97, and gzipped; the encoding
-/// and gzip are told by the content), converted when loaded.
+/// and gzip are told by the content), then BVH motion capture (.bvh), converted when loaded.
 const std::vector<std::string>& clipFileExtensions();
-/// Whether a clip file's name (one of clipFileExtensions) is X3D, read through LoadOptions::x3dClips.
+/// Whether a clip file's name (one of clipFileExtensions) is X3D or BVH, read through
+/// LoadOptions::x3dClips.
 bool isX3dClipFile(const std::string& source);
 
 struct LoadOptions {
@@ -31,8 +32,8 @@ struct LoadOptions {
   std::string root;
   /// Configuration already read (see readConfig); only rootDir is used here.
   Config config;
-  /// Converter for X3D clip files (isX3dClipFile); empty = they are refused with a clear error. It is
-  /// given the file's path and reads it itself (from disk, whatever `files` is).
+  /// Converter for X3D and BVH clip files (isX3dClipFile); empty = they are refused with a clear
+  /// error. It is given the file's path and reads it itself (from disk, whatever `files` is).
   X3dClipLoader x3dClips;
   /// Where ROOT, the entry file, modules and `.skeleton.xml` clip files are read from; null = the
   /// file system. Not owned; must outlive the call.

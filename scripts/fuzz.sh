@@ -32,6 +32,9 @@ for t in "${targets[@]}"; do
     ogre_xml) dict=ogre; find tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o \( -name "*.skeleton.xml" -o -name "*.mesh.xml" \) -size -64k -print | head -100 | xargs -r cp -t "$seeds" || true ;;
     pha_parser) dict=pha; find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
     pha_link) dict=pha ;;
+    bvh_reader) dict=bvh
+       # the reader's own seeds and the corpus's captures (cut to -max_len by libFuzzer)
+       [ -d "$shared/corpus/bvh" ] && find "$shared/corpus/bvh" -name '*.bvh' -exec cp -t "$seeds" {} + ;;
     vrml_reader|gzip_input) dict=vrml
        # the reader's own seeds (tests/fuzz/seeds/), the corpus's VRML, and the project's test files
        [ -d "$shared/corpus/x3d" ] && find "$shared/corpus/x3d" \( -name '*.wrl' -o -name '*.x3dv' \) -size -64k -exec cp -t "$seeds" {} +

@@ -12,6 +12,10 @@ namespace hanim::bvh {
 
 namespace {
 
+/// The largest magnitude of any number of a file: far beyond any capture, far below where sums
+/// of offsets and products of rotations lose their meaning.
+constexpr double kLargest = 1e9;
+
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 
 /// Walks the text keeping line and column; tokens are runs of non-space characters, with '{' and
@@ -95,6 +99,9 @@ class Cursor {
       fail(at, "expected " + std::string(what) + ", found '" + std::string(t) + "'", "bvh.number");
     if (!std::isfinite(v))
       fail(at, std::string(what) + " '" + std::string(t) + "' is not a finite number", "bvh.number");
+    if (std::abs(v) > kLargest)
+      fail(at, std::string(what) + " '" + std::string(t) + "' is beyond +-1e9 (no capture measures that)",
+           "bvh.number");
     return v;
   }
 
@@ -262,7 +269,8 @@ class Parser {
       count = t.substr(7);
       countAt.column += 7;
     } else {
-      in_.fail(at, "expected 'Frames:' after MOTION, found '" + std::string(t) + "'");
+      in_.fail(at, "expected 'Frames:' after MOTION, found " +
+                       (t.empty() ? std::string("the end of the file") : "'" + std::string(t) + "'"));
     }
     const double frames = in_.parseNumber(count, countAt, "a frame count");
     if (frames < 0 || frames != std::floor(frames))

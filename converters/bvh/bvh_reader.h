@@ -3,7 +3,7 @@
 // with colons or other punctuation (`mixamorig:Hips`), CRLF or LF line ends, tabs, a number
 // written `.0333`. Every problem is an InputError with the file's line and column:
 //   [bvh]          not BVH, or a syntax error (a missing brace, OFFSET, a keyword out of place)
-//   [bvh.number]   a malformed or non-finite number (NaN, inf, 1e999)
+//   [bvh.number]   a malformed or non-finite number (NaN, inf, 1e999), or one beyond +-1e9
 //   [bvh.channels] a CHANNELS count other than 0, 3 or 6, an unknown or repeated channel name
 //   [bvh.frames]   `Frames:` disagrees with the rows of the data (a truncated file, extra values)
 //   [bvh.name]     a joint name used twice

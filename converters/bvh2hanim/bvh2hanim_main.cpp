@@ -180,6 +180,7 @@ nlohmann::ordered_json toJson(const Result& r) {
     f["scale"] = h.scale;
     f["height"] = h.height;
     f["turned"] = h.turned;
+    f["facedBack"] = h.facedBack;
     f["frames"] = r.conversion.frames;
     f["frameTime"] = r.conversion.frameTime;
     nlohmann::ordered_json joints = nlohmann::ordered_json::array();

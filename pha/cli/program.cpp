@@ -1,5 +1,6 @@
 #include "pha/cli/program.h"
 
+#include "converters/bvh2hanim/conversion.h"
 #include "converters/x3d2ogre/conversion.h"
 
 #include "core/atomic_file.h"
@@ -43,6 +44,13 @@ X3dModelConverter x3dModelConverter() {
 X3dClipLoader x3dClipLoader() {
   return [](const std::string& path) {
     Diagnostics ignored;  // conversion notes are not the PHA program's business
+    if (path.size() > 4 && path.compare(path.size() - 4, 4, ".bvh") == 0) {
+      // a motion capture: the humanoid bvh2hanim writes, with its one clip named after the file
+      const bvh::BvhConversion capture = bvh::convertBvhFile(path, {}, ignored);
+      x3d::ConvertOptions co;
+      co.clipsOnly = true;
+      return x3d::convertX3dText(capture.x3d, path, co, ignored).skeleton;
+    }
     return x3d::convertClipsFromX3d(path, ignored);
   };
 }

@@ -9,8 +9,9 @@ if(PHA_TESTS AND TARGET hanim_pha)
   if(TARGET pha)
     add_dependencies(pha_tests pha)
   endif()
-  # the bake tests convert the sample humanoids and validate the baked X3D with this build's tools
-  foreach(tool x3d2ogre hanim-validate)
+  # the bake tests convert the sample humanoids and validate the baked X3D with this build's tools;
+  # the tool-surface test runs every tool
+  foreach(tool x3d2ogre hanim-validate bvh2hanim)
     if(TARGET ${tool})
       add_dependencies(pha_tests ${tool})
     endif()

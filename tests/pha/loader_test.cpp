@@ -280,7 +280,9 @@ TEST(Loader, MissingAndBrokenTargetsAreReportedWhereNamedD4_11) {
                               "/clips/Nowhere.skeleton', '" + r.path() + "/clips/Nowhere.x3d', '" + r.path() +
                               "/clips/Nowhere.x3dv', '" + r.path() + "/clips/Nowhere.wrl', "))
       << e;
-  EXPECT_TRUE(contains(e, "/clips/Nowhere.wrl.gz'; ROOT is '" + r.path() + "' (the program's folder)")) << e;
+  EXPECT_TRUE(contains(e, "/clips/Nowhere.wrl.gz' and '" + r.path() + "/clips/Nowhere.bvh'; ROOT is '" + r.path() +
+                              "' (the program's folder)"))
+      << e;
   EXPECT_TRUE(contains(e, "NotPha.pha:1:1: error: the root element must be 'pha', not 'html' [R4.2]")) << e;
   EXPECT_TRUE(contains(
       e, "M.pha:5:1: note: '" + r.path() + "/bad/NotPha.pha' (included here) is not a valid PHA module [D4.11]"))

@@ -26,6 +26,8 @@ void validator(std::string_view bytes);
 /// The ClassicVRML / VRML97 reader into the scene, the H-Anim view and --fix (an X3D 4 header is
 /// put before a text that has none).
 void vrmlReader(std::string_view bytes);
+/// The BVH reader, then the capture as a humanoid and its X3D text (what bvh2hanim writes).
+void bvhReader(std::string_view bytes);
 /// gzip input told by its content (inflating with the size limit), then the encoding's reader.
 void gzipInput(std::string_view bytes);
 

@@ -5,7 +5,7 @@ namespace hanim::fuzz {
 const std::vector<Harness>& harnesses() {
   static const std::vector<Harness> all = {
       {"ogre_xml", ogreXml},    {"pha_parser", phaParser},   {"pha_link", phaLink},     {"x3d_convert", x3dConvert},
-      {"validator", validator}, {"vrml_reader", vrmlReader}, {"gzip_input", gzipInput},
+      {"validator", validator}, {"vrml_reader", vrmlReader}, {"gzip_input", gzipInput}, {"bvh_reader", bvhReader},
   };
   return all;
 }

@@ -25,6 +25,7 @@ using hanim::test::TempDir;
 const std::string kBin = HANIM_BINARY_DIR;
 const std::string kX3d2ogre = kBin + "/converters/x3d2ogre";
 const std::string kValidate = kBin + "/converters/hanim-validate";
+const std::string kBvh2hanim = kBin + "/converters/bvh2hanim";
 const std::string kPhaView = kBin + "/viewer/pha-view";
 const std::string kTomas = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Tomas.x3d";
 
@@ -37,9 +38,10 @@ struct Tool {
 };
 
 std::vector<Tool> tools() {
-  std::vector<Tool> t = {{"x3d2ogre", {kX3d2ogre}},       {"hanim-validate", {kValidate}},
-                         {"pha", {phaBinary(), "check"}}, {"pha", {phaBinary(), "timeline"}},
-                         {"pha", {phaBinary(), "bake"}},  {"pha", {phaBinary(), "analyze"}}};
+  std::vector<Tool> t = {{"x3d2ogre", {kX3d2ogre}},          {"hanim-validate", {kValidate}},
+                         {"bvh2hanim", {kBvh2hanim}},        {"pha", {phaBinary(), "check"}},
+                         {"pha", {phaBinary(), "timeline"}}, {"pha", {phaBinary(), "bake"}},
+                         {"pha", {phaBinary(), "analyze"}}};
   if (fileExists(kPhaView)) t.push_back({"pha-view", {kPhaView}});
   return t;
 }
@@ -158,6 +160,13 @@ TEST(ToolSurface, AnExistingOutputIsRefusedAlikeEverywhereAndKept) {
   expectExistsRefusal(run({phaBinary(), "analyze", walks(), "--model", skeleton, "--plot", taken + ".png"}),
                       taken + ".png", "pha analyze");
   expectExistsRefusal(run({kValidate, kTomas, "--fix", "-o", taken + ".x3d"}), taken + ".x3d", "hanim-validate");
+  {
+    const std::string bvh = dir.file("taken.bvh");  // a one-joint capture that would write taken.x3d
+    hanim::test::writeText(bvh,
+                           "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n"
+                           "End Site\n{\nOFFSET 0 170 0\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n");
+    expectExistsRefusal(run({kBvh2hanim, bvh, "-o", dir.path()}), taken + ".x3d", "bvh2hanim");
+  }
   if (fileExists(kPhaView))  // checked before any display is opened
     expectExistsRefusal(
         run({kPhaView, walks(), "--model", models + "/Tomas.mesh.xml", "--offscreen", "--screenshot", taken + ".png"}),
