@@ -245,8 +245,8 @@ class Writer {
 
   void clip(std::ostringstream& o, const X3dClip& c) const {
     if (!c.description.empty()) o << "    <!-- " << escape(c.description) << " -->\n";
-    o << "    <TimeSensor DEF='" << c.name << "' cycleInterval='" << formatDecimal(c.cycleInterval, 4) << "' loop='"
-      << (c.loop ? "true" : "false") << "'/>\n";
+    o << "    <TimeSensor DEF='" << c.name << "' cycleInterval='" << formatDecimal(c.cycleInterval, s_.keyDecimals)
+      << "' loop='" << (c.loop ? "true" : "false") << "'/>\n";
     const std::string keys = this->keys(c);
     std::vector<std::pair<std::string, std::string>> routes;  // interpolator DEF -> joint DEF + field
     for (const X3dTrack& t : c.tracks) {

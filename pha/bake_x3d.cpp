@@ -171,7 +171,7 @@ X3dClip x3dClip(const Skeleton& s, const std::vector<Transform>& bindModel, cons
   X3dClip clip;
   clip.name = xmlName(baked.name.empty() ? "clip" : baked.name);
   const double len = baked.length > 0.0f ? baked.length : 1.0;
-  clip.cycleInterval = len;
+  clip.cycleInterval = std::round(len * 1e4) / 1e4;  // a float's seconds: 4 decimals, not its binary noise
   clip.loop = true;
   const Track* first = nullptr;
   for (const Track& tr : baked.tracks) {

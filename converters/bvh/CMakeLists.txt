@@ -2,6 +2,7 @@
 add_library(hanim_bvh STATIC
   bvh_humanoid.cpp
   bvh_reader.cpp
+  retarget.cpp
   name_map.cpp
 )
 target_link_libraries(hanim_bvh PUBLIC hanim_core)

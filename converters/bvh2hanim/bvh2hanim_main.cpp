@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -44,6 +45,8 @@ struct Options {
   std::string map = "auto";
   Units units = Units::Auto;
   std::string name;
+  std::string model;
+  bool clipsOnly = false;
   bool json = false, force = false, help = false, version = false;
   int jobs = 1;
 };
@@ -63,6 +66,8 @@ cli::OptionTable optionTable(Options& o) {
               throw cli::UsageError("--name must be a non-empty file name without '/'");
             o.name = v;
           });
+  t.flag("--clips-only", "write only the skeleton and the motion (no mannequin shapes): a clip file for PHA",
+         [&o] { o.clipsOnly = true; });
   t.flag("--force", "replace existing outputs", [&o] { o.force = true; });
   t.group("conversion");
   t.value("--map", "cmu|mixamo|biovision|auto|FILE.tsv",
@@ -85,6 +90,13 @@ cli::OptionTable optionTable(Options& o) {
               o.units = Units::Inches;
             else
               throw cli::UsageError("--units must be auto, cm, m or in, not '" + v + "'");
+          });
+  t.value("--model", "MODEL.x3d|MODEL.skeleton.xml",
+          "retarget onto this humanoid: its skeleton with the capture's motion re-expressed for its default "
+          "pose, the root's translation scaled by the legs' lengths",
+          [&o](const std::string& v) {
+            if (v.empty()) throw cli::UsageError("--model needs a file");
+            o.model = v;
           });
   t.value("-j", "N", "convert N files in parallel (default 1)",
           [&o](const std::string& v) { o.jobs = int(cli::parseInteger("-j", v, 1, 256)); });
@@ -135,23 +147,27 @@ Options parse(int argc, char** argv) {
 }
 
 struct Result {
-  std::string input, output;
+  std::string input, output, model;
   int exit = 0;
   Diagnostics diags;
   BvhConversion conversion;
   bool converted = false;
 };
 
-Result convertOne(const std::string& input, const Options& o, const NameMap* map) {
+Result convertOne(const std::string& input, const Options& o, const NameMap* map, const Skeleton* model) {
   Result r;
   r.input = input;
+  r.model = o.model;
   try {
-    HumanoidOptions ho;
-    ho.map = map;
-    ho.units = o.units;
-    ho.clipName = o.name.empty() ? bvhStem(input) : o.name;
-    r.output = o.outDir + "/" + ho.clipName + ".x3d";
-    r.conversion = convertBvhFile(input, ho, r.diags);
+    BvhConvertOptions co;
+    co.humanoid.map = map;
+    co.humanoid.units = o.units;
+    co.humanoid.clipName = o.name.empty() ? bvhStem(input) : o.name;
+    co.model = model;
+    co.modelName = o.model;
+    co.clipsOnly = o.clipsOnly;
+    r.output = o.outDir + "/" + co.humanoid.clipName + ".x3d";
+    r.conversion = convertBvhFile(input, co, r.diags);
     char inReal[PATH_MAX], outReal[PATH_MAX];
     if (realpath(input.c_str(), inReal) && realpath(r.output.c_str(), outReal) && std::strcmp(inReal, outReal) == 0)
       throw OutputError(r.output, 0, 0, "the output would overwrite the input", "io");
@@ -191,6 +207,12 @@ nlohmann::ordered_json toJson(const Result& r) {
     }
     f["joints"] = joints;
     f["unmapped"] = h.unmapped;
+    if (r.conversion.retarget) {
+      f["model"] = r.model;
+      f["translationScale"] = r.conversion.retarget->translationScale;
+      f["dropped"] = r.conversion.retarget->dropped;
+      f["untouched"] = r.conversion.retarget->untouched;
+    }
   }
   nlohmann::ordered_json ds = nlohmann::ordered_json::array();
   for (const Diagnostic& d : r.diags.items) ds.push_back(diagnosticJson(d));
@@ -211,7 +233,13 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<NameMap> userMap;
   const NameMap* map = nullptr;
+  std::optional<Skeleton> model;
   try {
+    if (!o.model.empty()) {
+      Diagnostics modelNotes;  // the model converter's notes are not about the captures
+      model = readModelSkeleton(o.model, modelNotes);
+      if (model->bones.empty()) throw InputError(o.model, 0, 0, "the model has no joints", "model.form");
+    }
     if (o.map == "cmu" || o.map == "mixamo" || o.map == "biovision")
       map = &builtinNameMap(o.map);
     else if (o.map != "auto") {
@@ -221,12 +249,16 @@ int main(int argc, char** argv) {
     prepareOutputFolder(o.outDir);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.diagnostic.format().c_str());
-    return e.diagnostic.rule == "bvh.map" ? 1 : kExitUsage;
+    return e.diagnostic.rule == "io" || e.diagnostic.rule.rfind("io.", 0) == 0 ? kExitUsage : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s [model.form]\n", o.model.c_str(), e.what());
+    return 1;
   }
   std::vector<Result> results(o.inputs.size());
   std::atomic<size_t> next{0};
   auto worker = [&] {
-    for (size_t i; (i = next++) < o.inputs.size();) results[i] = convertOne(o.inputs[i], o, map);
+    for (size_t i; (i = next++) < o.inputs.size();)
+      results[i] = convertOne(o.inputs[i], o, map, model ? &*model : nullptr);
   };
   std::vector<std::thread> pool;
   for (int k = 1; k < std::min<int>(o.jobs, int(o.inputs.size())); ++k) pool.emplace_back(worker);

@@ -1,5 +1,9 @@
 #include "converters/bvh2hanim/conversion.h"
 
+#include "converters/x3d2ogre/conversion.h"
+#include "core/model_input.h"
+#include "core/ogre_xml.h"
+
 namespace hanim::bvh {
 
 std::string bvhStem(const std::string& path) {
@@ -12,17 +16,35 @@ std::string bvhStem(const std::string& path) {
   return name;
 }
 
-BvhConversion convertBvhFile(const std::string& path, HumanoidOptions options, Diagnostics& diags,
+BvhConversion convertBvhFile(const std::string& path, BvhConvertOptions options, Diagnostics& diags,
                              const BvhLimits& limits) {
   const BvhFile file = readBvhFile(path, limits);
-  if (options.clipName.empty()) options.clipName = bvhStem(path);
-  if (options.name.empty()) options.name = options.clipName;
+  HumanoidOptions& ho = options.humanoid;
+  if (ho.clipName.empty()) ho.clipName = bvhStem(path);
+  if (ho.name.empty()) ho.name = ho.clipName;
   BvhConversion c;
-  c.humanoid = bvhToHumanoid(file, options, diags);
+  c.humanoid = bvhToHumanoid(file, ho, diags);
   c.frames = file.frames;
   c.frameTime = file.frameTime;
-  c.x3d = writeX3dHumanoid(c.humanoid.scene);
+  if (options.model) {
+    c.retarget = retargetOnto(c.humanoid.scene, *options.model, options.modelName, options.clipsOnly, path, diags);
+    c.x3d = writeX3dHumanoid(c.retarget->scene);
+  } else {
+    X3dHumanoidScene scene = c.humanoid.scene;
+    if (options.clipsOnly)
+      for (X3dJoint& j : scene.joints) j.segmentShapes.clear();
+    c.x3d = writeX3dHumanoid(scene);
+  }
   return c;
+}
+
+Skeleton readModelSkeleton(const std::string& path, Diagnostics& diags) {
+  const std::optional<ModelForm> form = modelFormOf(path);
+  if (path.size() > 13 && path.compare(path.size() - 13, 13, ".skeleton.xml") == 0)
+    return readSkeletonXmlFile(path).skeleton;
+  if (form == ModelForm::X3d) return x3d::convertClipsFromX3d(path, diags).skeleton;
+  throw InputError(path, 0, 0, "--model takes an X3D humanoid (.x3d, .x3dv, .wrl...) or an OGRE .skeleton.xml",
+                   "model.form");
 }
 
 }  // namespace hanim::bvh

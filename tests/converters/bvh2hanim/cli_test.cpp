@@ -64,8 +64,8 @@ TEST(Bvh2hanimCli, CmuReportNamesFoldsAndScales) {
   const std::string x3d = readText(dir.file("ad_cmu1_jumping_jacks.x3d"));
   EXPECT_NE(x3d.find("<TimeSensor DEF='ad_cmu1_jumping_jacks'"), std::string::npos);
   EXPECT_NE(x3d.find("name='skull_vertex_tip'"), std::string::npos);  // the head's End Site
-  // the clip: 124 frame times of 0.03333 s (4.13292 s; the writer gives cycle intervals 4 decimals)
-  EXPECT_NE(x3d.find("cycleInterval='4.1329'"), std::string::npos) << x3d.substr(0, 2000);
+  // the clip: 124 frame times of 0.03333 s
+  EXPECT_NE(x3d.find("cycleInterval='4.13292'"), std::string::npos) << x3d.substr(0, 2000);
 }
 
 TEST(Bvh2hanimCli, MixamoNamedZUpCaptureIsTurnedAndItsShoulderIsTheClavicle) {
