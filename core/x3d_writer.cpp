@@ -3,23 +3,88 @@
 #include "core/quaternion.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
-#include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <type_traits>
 
 namespace hanim {
 
-std::string formatDecimal(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
-  if (s.find('.') != std::string::npos) {
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
+namespace {
+
+/// `v` rounded to `decimals` places when that rounding is certain from v * 10^decimals computed
+/// in doubles (the product's error, at most |x| * 2^-53, cannot reach a tie): the written digits are
+/// then the same as the correctly rounded ones printf gives. False near ties and for large or
+/// non-finite values (the caller then uses the exact conversion).
+bool roundedScaled(double v, int decimals, long long& rounded) {
+  static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12};
+  if (decimals < 0 || decimals > 12) return false;
+  const double x = v * kPow10[decimals];
+  if (!(std::abs(x) < 1e15)) return false;               // also NaN
+  const double whole = std::floor(x), frac = x - whole;  // both exact below 2^52
+  if (std::abs(frac - 0.5) <= std::abs(x) * 2.3e-16 + 1e-300) return false;
+  rounded = (long long)whole + (frac > 0.5 ? 1 : 0);
+  return true;
+}
+
+}  // namespace
+
+void appendDecimal(std::string& out, double v, int decimals) {
+  char buf[48];
+  long long r = 0;
+  if (roundedScaled(v, decimals, r)) {
+    // the digits of |r| with the point `decimals` from the right, trailing zeros and "-0" removed
+    if (r == 0) {
+      out += '0';
+      return;
+    }
+    const bool negative = r < 0;
+    unsigned long long u = negative ? 0ull - (unsigned long long)r : (unsigned long long)r;
+    char digits[24];
+    int n = 0;
+    while (u) {
+      digits[n++] = char('0' + u % 10);
+      u /= 10;
+    }
+    while (n <= decimals) digits[n++] = '0';  // at least one digit before the point
+    int last = 0;                             // lowest digit written: trailing zeros of the fraction go
+    while (last < decimals && digits[last] == '0') ++last;
+    char* w = buf;
+    if (negative) *w++ = '-';
+    for (int i = n - 1; i >= last; --i) {
+      if (i == decimals - 1) *w++ = '.';
+      *w++ = digits[i];
+    }
+    out.append(buf, size_t(w - buf));
+    return;
   }
-  if (s == "-0") s = "0";
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  std::string wide;
+  const char* first = buf;
+  size_t n = size_t(end - buf);
+  if (ec != std::errc()) {  // beyond 48 characters: as printf writes it
+    wide.resize(size_t(std::snprintf(nullptr, 0, "%.*f", decimals, v)) + 1);
+    wide.resize(size_t(std::snprintf(wide.data(), wide.size(), "%.*f", decimals, v)));
+    first = wide.data();
+    n = wide.size();
+  }
+  if (decimals > 0) {  // fixed notation with decimals always has the point
+    while (n > 0 && first[n - 1] == '0') --n;
+    if (n > 0 && first[n - 1] == '.') --n;
+  }
+  if (n == 2 && first[0] == '-' && first[1] == '0') {
+    out += '0';
+    return;
+  }
+  out.append(first, n);
+}
+
+std::string formatDecimal(double v, int decimals) {
+  std::string s;
+  appendDecimal(s, v, decimals);
   return s;
 }
 
@@ -45,6 +110,29 @@ std::vector<X3dInfluence> quantiseSkinWeights(const std::vector<X3dInfluence>& i
 }
 
 namespace {
+
+/// The document as it is written: appends to one string (an ostringstream copies the ~30 MB of a
+/// long capture's keys more than once).
+class Out {
+ public:
+  Out& operator<<(std::string_view s) {
+    s_.append(s);
+    return *this;
+  }
+  Out& operator<<(char ch) {
+    s_ += ch;
+    return *this;
+  }
+  template <class T, std::enable_if_t<std::is_integral_v<T>, int> = 0>
+  Out& operator<<(T v) {
+    s_ += std::to_string(v);
+    return *this;
+  }
+  std::string& str() { return s_; }
+
+ private:
+  std::string s_;
+};
 
 std::string escape(const std::string& s) {
   std::string o;
@@ -76,6 +164,23 @@ class Writer {
  public:
   explicit Writer(const X3dHumanoidScene& s) : s_(s) {}
 
+  static void appendVec(std::string& out, const glm::dvec3& v, int decimals) {
+    appendDecimal(out, v.x, decimals);
+    out += ' ';
+    appendDecimal(out, v.y, decimals);
+    out += ' ';
+    appendDecimal(out, v.z, decimals);
+  }
+  void appendRotation(std::string& out, const glm::dquat& q) const {
+    const AxisAngle a = toAxisAngle(q);
+    if (a.angle < 1e-9) {
+      out += "0 0 1 0";
+      return;
+    }
+    appendVec(out, a.axis, s_.rotationDecimals);
+    out += ' ';
+    appendDecimal(out, a.angle, s_.rotationDecimals);
+  }
   std::string vec(const glm::dvec3& v, int decimals) const {
     return formatDecimal(v.x, decimals) + " " + formatDecimal(v.y, decimals) + " " + formatDecimal(v.z, decimals);
   }
@@ -126,7 +231,7 @@ class Writer {
     }
   }
 
-  void joint(std::ostringstream& o, size_t j, int depth) const {
+  void joint(Out& o, size_t j, int depth) const {
     const X3dJoint& jd = s_.joints[j];
     const std::string ind(size_t(depth) * 2, ' ');
     o << ind << "<HAnimJoint DEF='hanim_" << jd.name << "' name='" << jd.name << "' center='" << pos(jd.center) << "'";
@@ -157,7 +262,7 @@ class Writer {
     o << ind << "</HAnimJoint>\n";
   }
 
-  void material(std::ostringstream& o, const X3dMaterial& m, std::set<std::string>& defs) const {
+  void material(Out& o, const X3dMaterial& m, std::set<std::string>& defs) const {
     if (!m.def.empty() && defs.count(m.def)) {
       o << "          <Material USE='" << m.def << "'/>\n";
       return;
@@ -176,7 +281,7 @@ class Writer {
     o << "/>\n";
   }
 
-  void skin(std::ostringstream& o) const {
+  void skin(Out& o) const {
     const X3dSkin& m = *s_.skin;
     o << "      <Coordinate DEF='SkinCoord' containerField='skinCoord' point='";
     for (size_t i = 0; i < m.positions.size(); ++i) o << (i ? " " : "") << pos(m.positions[i]);
@@ -219,14 +324,14 @@ class Writer {
     }
   }
 
-  void followViewpoint(std::ostringstream& o) const {
+  void followViewpoint(Out& o) const {
     const X3dFollowViewpoint& f = *s_.followViewpoint;
     o << "    <Viewpoint DEF='FollowView' description='" << escape(f.description) << "' position='"
       << pos(f.positions.front()) << "' orientation='" << rotation(f.orientation) << "' centerOfRotation='"
       << pos(f.centerOfRotation) << "'/>\n";
   }
 
-  void followPath(std::ostringstream& o, const X3dClip& c) const {
+  void followPath(Out& o, const X3dClip& c) const {
     const X3dFollowViewpoint& f = *s_.followViewpoint;
     const std::string def = c.name + "_FollowView_position";
     o << "    <PositionInterpolator DEF='" << def << "' key='" << keys(c) << "'\n      keyValue='";
@@ -239,11 +344,15 @@ class Writer {
 
   std::string keys(const X3dClip& c) const {
     std::string k;
-    for (size_t i = 0; i < c.fractions.size(); ++i) k += (i ? " " : "") + formatDecimal(c.fractions[i], s_.keyDecimals);
+    k.reserve(c.fractions.size() * 10);
+    for (size_t i = 0; i < c.fractions.size(); ++i) {
+      if (i) k += ' ';
+      appendDecimal(k, c.fractions[i], s_.keyDecimals);
+    }
     return k;
   }
 
-  void clip(std::ostringstream& o, const X3dClip& c) const {
+  void clip(Out& o, const X3dClip& c) const {
     if (!c.description.empty()) o << "    <!-- " << escape(c.description) << " -->\n";
     o << "    <TimeSensor DEF='" << c.name << "' cycleInterval='" << formatDecimal(c.cycleInterval, s_.keyDecimals)
       << "' loop='" << (c.loop ? "true" : "false") << "'/>\n";
@@ -254,7 +363,10 @@ class Writer {
       const std::string& joint = s_.joints[size_t(t.joint)].name;
       const std::string def = c.name + "_" + joint + "_translation";
       o << "    <PositionInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
-      for (size_t i = 0; i < t.translations.size(); ++i) o << (i ? ", " : "") << pos(t.translations[i]);
+      for (size_t i = 0; i < t.translations.size(); ++i) {
+        if (i) o << ", ";
+        appendVec(o.str(), t.translations[i], s_.positionDecimals);
+      }
       o << "'/>\n";
       routes.push_back({def, "hanim_" + joint + " translation"});
     }
@@ -263,7 +375,10 @@ class Writer {
       const std::string& joint = s_.joints[size_t(t.joint)].name;
       const std::string def = c.name + "_" + joint + "_rotation";
       o << "    <OrientationInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
-      for (size_t i = 0; i < t.rotations.size(); ++i) o << (i ? ", " : "") << rotation(t.rotations[i]);
+      for (size_t i = 0; i < t.rotations.size(); ++i) {
+        if (i) o << ", ";
+        appendRotation(o.str(), t.rotations[i]);
+      }
       o << "'/>\n";
       routes.push_back({def, "hanim_" + joint + " rotation"});
     }
@@ -285,7 +400,16 @@ class Writer {
 std::string writeX3dHumanoid(const X3dHumanoidScene& s) {
   const Writer w(s);
   w.check();
-  std::ostringstream o;
+  Out o;
+  {
+    // room for the clips' keys and values (most of a long clip's bytes): one allocation
+    size_t bytes = 65536 + s.joints.size() * 1024;
+    for (const X3dClip& clip : s.clips)
+      for (const X3dTrack& t : clip.tracks)
+        bytes += (t.rotations.empty() ? 0 : clip.fractions.size() * (12 + 4 * size_t(s.rotationDecimals + 5))) +
+                 (t.translations.empty() ? 0 : clip.fractions.size() * (12 + 3 * size_t(s.positionDecimals + 5)));
+    o.str().reserve(bytes);
+  }
   o << "<?xml version='1.0' encoding='UTF-8'?>\n";
   o << "<X3D profile='Immersive' version='4.0'>\n  <head>\n    <component name='HAnim' level='1'/>\n";
   o << "    <meta name='title' content='" << escape(s.title) << "'/>\n";
@@ -321,7 +445,7 @@ std::string writeX3dHumanoid(const X3dHumanoidScene& s) {
     if (s.followViewpoint && s.followViewpoint->clip == int(c)) w.followPath(o, s.clips[c]);
   }
   o << "  </Scene>\n</X3D>\n";
-  return o.str();
+  return std::move(o.str());
 }
 
 }  // namespace hanim

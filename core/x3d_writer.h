@@ -34,8 +34,11 @@
 
 namespace hanim {
 
-/// `v` with at most `decimals` fractional digits, trailing zeros and "-0" removed ("0.125", "2").
+/// `v` with at most `decimals` fractional digits, trailing zeros and "-0" removed ("0.125", "2"):
+/// the correctly rounded decimal of the binary value, as printf's "%.*f" gives it.
 std::string formatDecimal(double v, int decimals);
+/// The same appended to `out`.
+void appendDecimal(std::string& out, double v, int decimals);
 
 struct X3dJoint {
   std::string name;        ///< the joint's name (also its DEF, hanim_NAME)

@@ -335,6 +335,8 @@ HumanoidConversion bvhToHumanoid(const BvhFile& f, const HumanoidOptions& option
     const bool moves = std::any_of(bj.channels.begin(), bj.channels.end(), [](Channel c) { return !isRotation(c); });
     X3dTrack t;
     t.joint = out[j];
+    if (rotates) t.rotations.reserve(size_t(keys));
+    if (moves) t.translations.reserve(size_t(keys));
     glm::dquat prev(1.0, 0.0, 0.0, 0.0);
     for (int k = 0; k < keys; ++k) {
       const int fr = f.frames > 0 ? std::min(k, f.frames - 1) : -1;

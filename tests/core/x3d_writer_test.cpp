@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <stdexcept>
 
 using namespace hanim;
@@ -129,4 +132,44 @@ TEST(X3dWriter, FollowViewpointIsBoundFirstAndMovedByItsClip) {
   s.followViewpoint->positions = f.positions;
   s.followViewpoint->clip = 1;  // no such clip
   EXPECT_THROW(writeX3dHumanoid(s), std::invalid_argument);
+}
+
+// Numbers are the correctly rounded decimals printf's "%.*f" gives (glibc: exact, ties to even),
+// trailing zeros, a bare point and "-0" removed: compared with printf itself on a million values
+// of every magnitude the writer meets, on exact ties (0.125 to 2 places) and on values a hair
+// beside them, and beyond the fast path (1e20, 1e300, NaN's neighbours excluded).
+TEST(X3dWriter, DecimalsAreWhatPrintfGivesTrimmed) {
+  auto printfTrimmed = [](double v, int d) {
+    char b[512];
+    std::snprintf(b, sizeof b, "%.*f", d, v);
+    std::string s = b;
+    if (s.find('.') != std::string::npos) {
+      while (s.back() == '0') s.pop_back();
+      if (s.back() == '.') s.pop_back();
+    }
+    return s == "-0" ? std::string("0") : s;
+  };
+  uint64_t state = 88172645463325252ull;  // xorshift64: a fixed sequence
+  auto next = [&] {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  for (int i = 0; i < 1'000'000; ++i) {
+    const double mantissa = double(next() >> 11) / double(1ull << 53) * 2.0 - 1.0;
+    const double v = std::ldexp(mantissa, int(next() % 40) - 20);
+    const int d = int(next() % 10);
+    ASSERT_EQ(formatDecimal(v, d), printfTrimmed(v, d)) << v << " " << d;
+  }
+  for (double v : {0.125, -0.125, 0.375, 2.5, -2.5, 0.5, 1.0 / 3.0, 1e-7, -1e-9, 123456789.123456789, 1e20, -1e300, 0.0,
+                   -0.0, 0.05, 0.15, 0.25, 1.0005, 999999.9999995})
+    for (int d = 0; d <= 9; ++d) {
+      EXPECT_EQ(formatDecimal(v, d), printfTrimmed(v, d)) << v << " " << d;
+      EXPECT_EQ(formatDecimal(std::nextafter(v, 1e308), d), printfTrimmed(std::nextafter(v, 1e308), d)) << v;
+      EXPECT_EQ(formatDecimal(std::nextafter(v, -1e308), d), printfTrimmed(std::nextafter(v, -1e308), d)) << v;
+    }
+  EXPECT_EQ(formatDecimal(2.0, 3), "2");
+  EXPECT_EQ(formatDecimal(-0.0001, 3), "0");
+  EXPECT_EQ(formatDecimal(0.125, 2), "0.12");  // the tie goes to even, as printf rounds it
 }
