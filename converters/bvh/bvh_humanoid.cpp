@@ -168,6 +168,7 @@ HumanoidConversion bvhToHumanoid(const BvhFile& f, const HumanoidOptions& option
       xj.segment = hanim + "_segment";
     out[j] = int(r.scene.joints.size());
     r.scene.joints.push_back(std::move(xj));
+    r.places.push_back(bj.place);
   }
 
   // ---- up axis and units ----

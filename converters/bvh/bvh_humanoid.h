@@ -67,6 +67,7 @@ struct HumanoidConversion {
   double height = 0.0;                ///< metres, rest pose
   std::vector<JointName> joints;      ///< one per BVH joint, in file order
   std::vector<std::string> unmapped;  ///< BVH joints the map does not know (x_ names and folded helpers)
+  std::vector<Place> places;          ///< per scene joint: its BVH joint's place in the file
 };
 
 /// The humanoid; diagnostics (notes, warnings) go to `diags` with the file's places.

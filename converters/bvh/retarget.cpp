@@ -58,7 +58,8 @@ double heightOf(const std::map<std::string, glm::dvec3>& centers) {
 }  // namespace
 
 RetargetResult retargetOnto(const X3dHumanoidScene& capture, const Skeleton& model, const std::string& modelName,
-                            bool clipsOnly, const std::string& file, Diagnostics& diags) {
+                            bool clipsOnly, const std::string& file, Diagnostics& diags,
+                            const std::vector<Place>& places) {
   if (model.bones.empty()) throw std::invalid_argument("the model has no joints");
   if (capture.clips.empty()) throw std::invalid_argument("the capture has no clip");
   const X3dClip& clip = capture.clips[0];
@@ -222,12 +223,16 @@ RetargetResult retargetOnto(const X3dHumanoidScene& capture, const Skeleton& mod
   sc.clips.push_back(std::move(out));
 
   // ---- what does not carry over ----
-  for (const X3dJoint& j : capture.joints)
-    if (!modelCenters.count(j.name)) r.dropped.push_back(j.name);
+  for (size_t j = 0; j < nc; ++j) {
+    const std::string& name = capture.joints[j].name;
+    if (modelCenters.count(name)) continue;
+    r.dropped.push_back(name);
+    const Place at = j < places.size() ? places[j] : Place{};
+    diags.note(file, at.line, at.column, "the model has no joint '" + name + "': its motion is dropped",
+               "bvh.retarget");
+  }
   for (const X3dJoint& j : sc.joints)
     if (!capCenters.count(j.name)) r.untouched.push_back(j.name);
-  for (const std::string& d : r.dropped)
-    diags.note(file, 0, 0, "the model has no joint '" + d + "': its motion is dropped", "bvh.retarget");
   if (!r.untouched.empty()) {
     std::string list;
     for (size_t i = 0; i < r.untouched.size(); ++i) list += (i ? ", " : "") + r.untouched[i];

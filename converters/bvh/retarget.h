@@ -20,6 +20,7 @@
 //   on the ground whatever the difference of the rest poses (splayed or straight legs).
 #pragma once
 
+#include "converters/bvh/bvh_file.h"
 #include "core/diagnostics.h"
 #include "core/skeleton.h"
 #include "core/x3d_writer.h"
@@ -39,9 +40,10 @@ struct RetargetResult {
 /// `capture` as bvhToHumanoid made it (joints in the default pose with identity frames, one clip);
 /// `model` any skeleton (its bind pose is its default pose; only the bones' places are used).
 /// `clipsOnly`: no segment shapes (only the skeleton and the motion). Notes go to `diags` at
-/// `file` (the capture). Throws std::invalid_argument for a model without bones or a capture
-/// without a clip.
+/// `file` (the capture), a dropped joint's at `places[joint]` (its BVH joint; empty = line 0).
+/// Throws std::invalid_argument for a model without bones or a capture without a clip.
 RetargetResult retargetOnto(const X3dHumanoidScene& capture, const Skeleton& model, const std::string& modelName,
-                            bool clipsOnly, const std::string& file, Diagnostics& diags);
+                            bool clipsOnly, const std::string& file, Diagnostics& diags,
+                            const std::vector<Place>& places = {});
 
 }  // namespace hanim::bvh

@@ -27,7 +27,8 @@ BvhConversion convertBvhFile(const std::string& path, BvhConvertOptions options,
   c.frames = file.frames;
   c.frameTime = file.frameTime;
   if (options.model) {
-    c.retarget = retargetOnto(c.humanoid.scene, *options.model, options.modelName, options.clipsOnly, path, diags);
+    c.retarget = retargetOnto(c.humanoid.scene, *options.model, options.modelName, options.clipsOnly, path, diags,
+                              c.humanoid.places);
     c.x3d = writeX3dHumanoid(c.retarget->scene);
   } else {
     X3dHumanoidScene scene = c.humanoid.scene;

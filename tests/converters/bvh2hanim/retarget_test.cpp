@@ -150,6 +150,11 @@ TEST(Bvh2hanimRetarget, ClipsOnlyWritesTheMotionWithoutShapesAndReportsTheModel)
   const std::vector<std::string> dropped = f["dropped"], untouched = f["untouched"];
   EXPECT_NE(std::find(dropped.begin(), dropped.end(), "l_sternoclavicular"), dropped.end());
   EXPECT_NE(std::find(untouched.begin(), untouched.end(), "sacroiliac"), untouched.end());
+  // the note is at the BVH joint (LeftCollar: line 24, after Head's End Site and two closing braces)
+  EXPECT_NE(r.err.find("fig.bvh:24:3: note: the model has no joint 'l_sternoclavicular': its motion is dropped "
+                       "[bvh.retarget]"),
+            std::string::npos)
+      << r.err;
   // the legs: Tomas's hip-knee-ankle over the figure's 82 cm
   EXPECT_GT(f["translationScale"].get<double>(), 0.5);
   const std::string x3d = readText(dir.file("fig.x3d"));
