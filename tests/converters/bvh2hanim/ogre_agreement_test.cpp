@@ -5,10 +5,13 @@
 // joint at the same place within 0.1 % of the figure's height, at five frames of every corpus
 // capture and of hand-made captures covering each rotation channel order. Positions are compared
 // relative to the root in frame 0, in metres (the report's scale) and +Y up (the report's turns).
-// The X3D file itself passes hanim-validate with no error, and the figure stands on Y = 0 in
-// frame 0 (its lowest joint or End Site) and in its default pose.
+// The X3D file itself passes hanim-validate with no error, the independent X3D evaluator
+// (tests/converters/support/x3d_evaluator.h) puts its joints at the same places, view3dscene's
+// reader (tovrmlx3d) reads it, and the figure stands on Y = 0 in frame 0 (its lowest joint or End
+// Site) and in its default pose.
 #include "tests/converters/bvh2hanim/test_figure.h"
 #include "tests/converters/support/bvh_evaluator.h"
+#include "tests/converters/support/x3d_evaluator.h"
 #include "tests/support/ogre_oracle.h"
 #include "tests/support/test_util.h"
 
@@ -17,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include <map>
+#include <sstream>
 
 using namespace hanim;
 using namespace hanim::test;
@@ -71,8 +75,26 @@ void checkAgainstOgre(const std::string& bvhPath, const std::string& stem) {
 
   const int n = ev.frames();
   const int frames[] = {0, n / 4, n / 2, (3 * n) / 4, n - 1};
+  // the X3D file read by the independent X3D evaluator (its own reading of joints, interpolators
+  // and ROUTEs) gives the same places, joint for joint
+  const X3dEvaluator x3dEval(x3d);
+  ASSERT_EQ(x3dEval.clips().size(), 1u);
+  EXPECT_EQ(x3dEval.clips()[0].name, stem);
+  std::map<std::string, size_t> x3dIndex;
+  for (size_t j = 0; j < x3dEval.joints().size(); ++j) x3dIndex[x3dEval.joints()[j].name] = j;
+  // and view3dscene's reader (tovrmlx3d) reads it with no complaint but the one it makes of H-Anim
+  // 2.0's loa field, which its X3D 3 node set lacks
+  if (run({"sh", "-c", "command -v tovrmlx3d"}).exitCode == 0) {
+    const RunResult t = run({"tovrmlx3d", x3d, "--encoding", "classic"});
+    EXPECT_EQ(t.exitCode, 0) << t.err;
+    std::istringstream lines(t.err);
+    for (std::string line; std::getline(lines, line);)
+      if (line.find("Warning") != std::string::npos)
+        EXPECT_NE(line.find("\"loa\" in node \"HAnimHumanoid\""), std::string::npos) << line;
+  }
   double worst = 0.0;
   for (int frame : frames) {
+    const std::vector<glm::dvec3> viaX3d = x3dEval.jointPositions(0, frame * frameTime);
     const std::map<std::string, glm::dvec3> at = frame == 0 ? ogre0 : pose(frame);
     const std::vector<glm::dvec3> bvh = ev.jointPositions(frame);
     for (size_t j = 0; j < ev.joints().size(); ++j) {
@@ -83,6 +105,9 @@ void checkAgainstOgre(const std::string& bvhPath, const std::string& stem) {
       worst = std::max(worst, d);
       EXPECT_LE(d, 0.001 * height) << stem << " frame " << frame << " joint " << ev.joints()[j].name << " (" << name
                                    << ")";
+      ASSERT_TRUE(x3dIndex.count(name)) << name;
+      EXPECT_LE(glm::length(viaX3d[x3dIndex.at(name)] - expected), 0.001 * height)
+          << stem << " (X3D evaluator) frame " << frame << " joint " << name;
     }
   }
   ::testing::Test::RecordProperty("worst_metres", std::to_string(worst));
