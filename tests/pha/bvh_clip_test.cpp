@@ -7,6 +7,7 @@
 #include "pha/loader.h"
 #include "tests/converters/bvh2hanim/test_figure.h"
 #include "tests/pha/support/pha_fixture.h"
+#include "tests/support/test_util.h"
 
 #include <gtest/gtest.h>
 
@@ -68,4 +69,34 @@ TEST(BvhClipFile, ComesLastInTheSearchOrderAndABadCaptureIsReportedAtTheLoadR4_4
       << d2.format();
   ASSERT_EQ(q.clipFiles.size(), 1u);
   EXPECT_EQ(q.clipFiles[0].source, "caps/Bad.skeleton.xml");
+}
+
+// The pha program itself: `pha timeline` on a program whose clip file is a capture, and `pha bake`
+// of a program calling a capture retargeted onto Tomas with bvh2hanim --model --clips-only (the
+// clip file the manual describes) on Tomas, whose bake validates.
+TEST(BvhClipFile, ThePhaCommandPlaysCapturesAndRetargetedClipFiles) {
+  Root r;
+  hanim::test::TestFigureOptions o;
+  o.frames = 11;
+  o.amplitude = 15.0;
+  r.write("caps/Swing.bvh", hanim::test::testFigureBvh(o));
+  r.write("M.pha", module("<load src=\"caps.Swing\"/>\n<procedure name=\"main\"><call name=\"Swing\" "
+                          "duration=\"2\"/></procedure>",
+                          0.5));
+  hanim::test::RunResult t = hanim::test::run({phaBinary(), "timeline", r.path() + "/M.pha"});
+  EXPECT_EQ(t.exitCode, 0) << t.err;
+  EXPECT_NE(t.out.find("Swing"), std::string::npos) << t.out;
+
+  const std::string tools = std::string(HANIM_BINARY_DIR) + "/converters/";
+  const std::string tomas = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Tomas.x3d";
+  t = hanim::test::run({tools + "bvh2hanim", r.path() + "/caps/Swing.bvh", "-o", r.path() + "/onTomas", "--model",
+                        tomas, "--clips-only"});
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  r.write("T.pha", module("<load src=\"onTomas.Swing\"/>\n<procedure name=\"main\"><call name=\"Swing\" "
+                          "duration=\"2\"/></procedure>",
+                          0.5));
+  t = hanim::test::run({phaBinary(), "bake", r.path() + "/T.pha", "--model", tomas, "-o", r.path() + "/baked.x3d"});
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  t = hanim::test::run({tools + "hanim-validate", r.path() + "/baked.x3d"});
+  EXPECT_EQ(t.exitCode, 0) << t.out << t.err;
 }
