@@ -82,6 +82,7 @@ int loadBlendInputs(BlendCommandOptions& o, const std::string& output, BlendInpu
     }
   }
   if (const int status = loadModelForCli(requireModel(o), inputs.model, std::cerr)) return status;
+  o.program.clipModel = &inputs.model.skeleton;  // .bvh clip files are retargeted onto it
   inputs.linked = loadAndLink(o.program, true, std::cerr);
   if (inputs.linked.status != 0 || !inputs.linked.timeline) return inputs.linked.status ? inputs.linked.status : 1;
   if (o.program.choice.mode) o.settings.mode = BlendMode(o.program.choice.mode);

@@ -41,12 +41,16 @@ X3dModelConverter x3dModelConverter() {
   };
 }
 
-X3dClipLoader x3dClipLoader() {
-  return [](const std::string& path) {
+X3dClipLoader x3dClipLoader(const Skeleton* model) {
+  return [model](const std::string& path) {
     Diagnostics ignored;  // conversion notes are not the PHA program's business
     if (path.size() > 4 && path.compare(path.size() - 4, 4, ".bvh") == 0) {
       // a motion capture: the humanoid bvh2hanim writes, with its one clip named after the file
-      const bvh::BvhConversion capture = bvh::convertBvhFile(path, {}, ignored);
+      bvh::BvhConvertOptions bo;
+      bo.model = model;
+      bo.modelName = "the program's model";
+      bo.clipsOnly = true;
+      const bvh::BvhConversion capture = bvh::convertBvhFile(path, bo, ignored);
       x3d::ConvertOptions co;
       co.clipsOnly = true;
       return x3d::convertX3dText(capture.x3d, path, co, ignored).skeleton;
@@ -76,7 +80,7 @@ Linked loadAndLink(const ProgramOptions& o, bool requireEntry, std::ostream& err
   LoadOptions lo;
   lo.root = o.choice.root;
   lo.config = r.config;
-  lo.x3dClips = x3dClipLoader();
+  lo.x3dClips = x3dClipLoader(o.clipModel);
   try {
     r.program = loadProgram(file, lo, r.diagnostics);
   } catch (const UnreadableInput& e) {

@@ -23,6 +23,9 @@ struct ProgramOptions {
   std::string file;              ///< FILE.pha; "" = the `file` of the configuration
   ProgramChoice choice;          ///< --root, --config, --procedure, --mode, --max-clips, --max-depth
   bool jsonDiagnostics = false;  ///< --diagnostics json: diagnostics as JSON on stdout
+  /// The model the program is played on (bake, analyze), not owned: `.bvh` clip files are
+  /// retargeted onto it as bvh2hanim --model does; null = they keep the capture's own skeleton.
+  const Skeleton* clipModel = nullptr;
 };
 
 /// Registers the program options and --diagnostics (with --format as its alias when
@@ -53,9 +56,11 @@ std::string diagnosticsJson(const Diagnostics& diagnostics);
 /// process, its outputs written to the folder asked for.
 X3dModelConverter x3dModelConverter();
 
-/// The `.x3d` clip converter: converters/x3d2ogre's convertClipsFromX3d in this process. Its
-/// conversion notes and warnings are dropped (they concern the X3D file, not the program); a failed
-/// conversion throws InputError, which the loader reports at the `load` element.
-X3dClipLoader x3dClipLoader();
+/// The `.x3d` clip converter: converters/x3d2ogre's convertClipsFromX3d in this process; `.bvh`
+/// clip files through converters/bvh2hanim first (the capture's humanoid, retargeted onto `model`
+/// when given: bvh2hanim --model MODEL --clips-only). Its conversion notes and warnings are dropped
+/// (they concern the clip file, not the program); a failed conversion throws InputError, which the
+/// loader reports at the `load` element. `model` is not owned and must outlive the loader.
+X3dClipLoader x3dClipLoader(const Skeleton* model = nullptr);
 
 }  // namespace hanim::pha::cli

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 using namespace hanim;
 using namespace hanim::pha;
 using namespace hanim::pha::test;
@@ -73,7 +75,8 @@ TEST(BvhClipFile, ComesLastInTheSearchOrderAndABadCaptureIsReportedAtTheLoadR4_4
 
 // The pha program itself: `pha timeline` on a program whose clip file is a capture, and `pha bake`
 // of a program calling a capture retargeted onto Tomas with bvh2hanim --model --clips-only (the
-// clip file the manual describes) on Tomas, whose bake validates.
+// clip file the manual describes) on Tomas, whose bake validates; `pha bake` of the capture itself
+// on Tomas retargets it the same way.
 TEST(BvhClipFile, ThePhaCommandPlaysCapturesAndRetargetedClipFiles) {
   Root r;
   hanim::test::TestFigureOptions o;
@@ -99,4 +102,15 @@ TEST(BvhClipFile, ThePhaCommandPlaysCapturesAndRetargetedClipFiles) {
   ASSERT_EQ(t.exitCode, 0) << t.err;
   t = hanim::test::run({tools + "hanim-validate", r.path() + "/baked.x3d"});
   EXPECT_EQ(t.exitCode, 0) << t.out << t.err;
+  // pha bake retargets a .bvh clip file onto its --model itself: the same bake as from the clip
+  // file bvh2hanim --model wrote, given under the same name to the same program
+  Root via;
+  std::filesystem::create_directories(via.path() + "/caps");
+  std::filesystem::copy_file(r.path() + "/onTomas/Swing.x3d", via.path() + "/caps/Swing.x3d");
+  via.write("M.pha", hanim::test::readText(r.path() + "/M.pha"));
+  t = hanim::test::run({phaBinary(), "bake", r.path() + "/M.pha", "--model", tomas, "-o", r.path() + "/direct.x3d"});
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  t = hanim::test::run({phaBinary(), "bake", via.path() + "/M.pha", "--model", tomas, "-o", via.path() + "/via.x3d"});
+  ASSERT_EQ(t.exitCode, 0) << t.err;
+  EXPECT_TRUE(hanim::test::readText(r.path() + "/direct.x3d") == hanim::test::readText(via.path() + "/via.x3d"));
 }
