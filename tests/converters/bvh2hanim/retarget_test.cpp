@@ -137,6 +137,12 @@ TEST(Bvh2hanimRetarget, CmuCaptureOnEachSampleHumanoid) {
   for (const char* model : {"Mira", "Tomas"}) checkRetarget(in, "ad_cmu1_jumping_jacks", model);
 }
 
+TEST(Bvh2hanimRetarget, ZUpMixamoNamedCaptureOnEachSampleHumanoid) {
+  const std::string in = corpusFile("bvh/ad_fair1_dab.bvh");
+  if (in.empty()) GTEST_SKIP() << "corpus not available";
+  for (const char* model : {"Mira", "Tomas"}) checkRetarget(in, "ad_fair1_dab", model);
+}
+
 TEST(Bvh2hanimRetarget, ClipsOnlyWritesTheMotionWithoutShapesAndReportsTheModel) {
   TempDir dir;
   TestFigureOptions o;
