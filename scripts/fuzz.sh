@@ -33,6 +33,9 @@ for t in "${targets[@]}"; do
     pha_parser) dict=pha; find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
     pha_link) dict=pha ;;
     pha_expression) dict=expression ;;
+    bvh_reader) dict=bvh
+       # the reader's own seeds and the corpus's captures (cut to -max_len by libFuzzer)
+       [ -d "$shared/corpus/bvh" ] && find "$shared/corpus/bvh" -name '*.bvh' -exec cp -t "$seeds" {} + ;;
     vrml_reader|gzip_input) dict=vrml
        # the reader's own seeds (tests/fuzz/seeds/), the corpus's VRML, and the project's test files
        [ -d "$shared/corpus/x3d" ] && find "$shared/corpus/x3d" \( -name '*.wrl' -o -name '*.x3dv' \) -size -64k -exec cp -t "$seeds" {} +
