@@ -13,24 +13,6 @@ Value argumentValue(const std::string& text) { return Value::ofLiteral(text); }
 
 namespace {
 
-double branchLength(const Sequence& b);
-
-double stepsTicks(const std::vector<Step>& steps) {
-  double s = 0;
-  for (const Step& st : steps) {
-    if (const Call* c = std::get_if<Call>(&st.item)) {
-      s += c->duration * double(c->repeat);
-    } else if (const ParallelStep* p = std::get_if<ParallelStep>(&st.item)) {
-      double longest = 0;
-      for (const Sequence& b : p->branches) longest = std::max(longest, branchLength(b));
-      s += p->duration ? *p->duration : longest;
-    }
-  }
-  return s;
-}
-
-double branchLength(const Sequence& b) { return b.duration ? *b.duration : stepsTicks(b.steps); }
-
 /// Thrown to end the evaluation of a body after its first error (already reported).
 struct Abandon {};
 
@@ -244,8 +226,7 @@ class Evaluation {
       b.args = uint32_t(g_.arguments.size());
       g_.arguments.push_back(std::move(args));
     }
-    g_.storage.emplace_back();
-    b.steps = &g_.storage.back();
+    b.steps = g_.newLinked();
     const uint32_t id = uint32_t(g_.bodies.size());
     g_.bodies.push_back(b);
     memo_.emplace(std::move(key), id);
@@ -261,7 +242,7 @@ class Evaluation {
     cx.receiver = g_.bodies[id].receiver;
     if (g_.bodies[id].args != kNone)
       for (const auto& a : g_.arguments[g_.bodies[id].args]) cx.names.push_back(a);
-    std::vector<Step>& out = g_.storage[id - g_.procOf.size()];
+    const uint32_t out = g_.bodies[id].steps;
     const Procedure& pr = g_.proc(cx.impl);
     steps(cx, pr.steps, out);
     if (entries_ > limits_.maxClipInstances) {
@@ -271,7 +252,7 @@ class Evaluation {
            "limit");
     }
 
-    if (out.empty()) {
+    if (g_.linked[out].order.empty()) {
       const Body& b = g_.bodies[id];
       const Location at = b.via ? b.via->where : pr.where;
       d_.error(at.fileName(), at.line, at.column,
@@ -281,22 +262,28 @@ class Evaluation {
       chain(b.parent);
       throw Abandon{};
     }
-    g_.bodies[id].ticks = stepsTicks(out);
-    if (!(g_.bodies[id].ticks > 0) || !std::isfinite(g_.bodies[id].ticks)) {
+    g_.finishLinked(out);
+    if (!(g_.linked[out].ticks > 0) || !std::isfinite(g_.linked[out].ticks)) {
       const Location at = g_.bodies[id].via ? g_.bodies[id].via->where : pr.where;
       fail(cx, at, g_.shownName(id) + " lasts no usable number of ticks", "D4.4");
     }
   }
 
-  void steps(Context& cx, const std::vector<Step>& in, std::vector<Step>& out) {
+  // Appends the evaluated steps of `in` to the linked body `out` (g_.linked; a deque, so the
+  // reference stays valid while branches add bodies).
+  void steps(Context& cx, const std::vector<Step>& in, uint32_t out) {
     const size_t scope = cx.names.size();
+    LinkedBody& body = g_.linked[out];
     for (const Step& st : in) {
       if (const Call* c = std::get_if<Call>(&st.item)) {
-        out.emplace_back(Step{Call{}});
-        call(cx, *c, std::get<Call>(out.back().item));
+        LinkedCall e = call(cx, *c);
+        body.order.push_back(uint32_t(body.calls.size()));
+        body.calls.push_back(e);
         entries_ += 1;
       } else if (const ParallelStep* p = std::get_if<ParallelStep>(&st.item)) {
-        out.push_back(Step{parallel(cx, *p)});
+        LinkedParallel e = parallel(cx, *p);
+        body.order.push_back(LinkedBody::kParallelStep | uint32_t(body.parallels.size()));
+        body.parallels.push_back(std::move(e));
       } else if (const Let* l = std::get_if<Let>(&st.item)) {
         cx.names.emplace_back(l->name, value(cx, l->value));
       } else if (const IfStep* i = std::get_if<IfStep>(&st.item)) {
@@ -309,7 +296,10 @@ class Evaluation {
         steps(cx, v.flag ? i->then : i->otherwise, out);
       } else if (const RepeatStep* r = std::get_if<RepeatStep>(&st.item)) {
         const uint64_t n = count(cx, r->count, 0, "R10.8");
-        if (n <= limits_.maxClipInstances) out.reserve(out.size() + size_t(n) * r->body.size());
+        if (n <= limits_.maxClipInstances) {
+          body.calls.reserve(body.calls.size() + size_t(n) * r->body.size());
+          body.order.reserve(body.order.size() + size_t(n) * r->body.size());
+        }
         for (uint64_t k = 1; k <= n; ++k) {
           if (!r->var.empty()) cx.names.emplace_back(r->var, Value::ofNumber(double(k)));
           steps(cx, r->body, out);
@@ -326,32 +316,41 @@ class Evaluation {
     cx.names.resize(scope);
   }
 
-  ParallelStep parallel(Context& cx, const ParallelStep& p) {
-    ParallelStep r;
-    r.where = p.where;
+  LinkedParallel parallel(Context& cx, const ParallelStep& p) {
+    LinkedParallel r;
+    r.origin = &p;
     r.duration = p.durationT ? std::optional<double>(positive(cx, *p.durationT)) : p.duration;
     for (const Sequence& b : p.branches) {
-      Sequence e;
-      e.where = b.where;
+      LinkedBranch e;
       e.joints = b.joints;
-      e.weight = b.weight;
+      e.weight = b.weight ? *b.weight : -1.0;
       e.duration = b.duration;
       if (const Template* t = b.templateOf("joints")) e.joints = joints(cx, *t);
       if (const Template* t = b.templateOf("duration")) e.duration = positive(cx, *t);
+      // A call that is itself a branch may give the branch's weight with {EXPR} (R9, R10.4).
+      if (b.steps.size() == 1)
+        if (const Call* only = std::get_if<Call>(&b.steps[0].item))
+          if (const Template* t = only->templateOf("weight")) {
+            const Value v = value(cx, *t);
+            if (v.kind == Value::Number || parseDouble(v.toText())) e.weight = nonNegative(cx, *t, v);
+          }
+      e.steps = g_.newLinked();
       steps(cx, b.steps, e.steps);
-      if (e.steps.empty()) fail(cx, b.where, "no calls for these arguments: this branch evaluates to no call", "R10.9");
+      if (g_.linked[e.steps].order.empty())
+        fail(cx, b.where, "no calls for these arguments: this branch evaluates to no call", "R10.9");
+      g_.finishLinked(e.steps);
       r.branches.push_back(std::move(e));
     }
     return r;
   }
 
-  void call(Context& cx, const Call& c, Call& e) {
+  LinkedCall call(Context& cx, const Call& c) {
     // An evaluated call keeps only what the flattening reads: its numbers and its target; its
-    // place and name are those of the call as written (Target::origin).
+    // place and name are those of the call as written (LinkedCall::origin).
+    LinkedCall e;
     e.duration = c.duration;
-    e.transition = c.transition;
+    e.transition = c.transition ? *c.transition : -1.0;
     e.repeat = c.repeat;
-    e.weight = c.weight;
     e.weightFunction = c.weightFunction;
     std::string dynamicName;  // a name written with {} (R10.11)
     for (const Template& t : c.templates) {
@@ -377,7 +376,7 @@ class Evaluation {
         if (f >= 0)
           e.weightFunction = int8_t(f);
         else
-          e.weight = nonNegative(cx, t, v);
+          (void)nonNegative(cx, t, v);  // a branch weight: checked; the branch's own is kept (R9)
       }
     }
     // What the name plays (R10.11): resolved when the module was read, or now.
@@ -408,17 +407,15 @@ class Evaluation {
       if (it == g_.resolved.end() || it->second.kind == Callee::Unresolved) throw Abandon{};  // reported
       ce = it->second;
     }
-    Target target;
+    e.callee = ce;
+    e.origin = &c;
     if (ce.kind == Callee::Clip) {
       if (!c.args.empty())
         fail(cx, c.args.front().where, "'" + dynamicName + "' is a clip; only procedures take args", "R10.2");
-      target.callee = ce;
     } else {
-      target.body = procedureBody(cx, c, ce, isSuper);
+      e.body = procedureBody(cx, c, ce, isSuper);
     }
-    target.origin = &c;
-    e.target = uint32_t(g_.targets.size());
-    g_.targets.push_back(target);
+    return e;
   }
 
   // R10.13: the implementation and receiver of a procedure call, the arguments (R10.2), and the

@@ -383,7 +383,36 @@ class Evaluator {
     return std::nullopt;
   }
 
+  // A number operand. Numeric subtrees (literals, names, arithmetic and the functions) are worked
+  // out here without making a Value per node; anything else is evaluated and its kind checked.
   std::optional<double> number(int32_t i, const char* what) {
+    const ExprNode& n = e_.nodes[size_t(i)];
+    switch (n.op) {
+      case ExprNode::Num:
+        return n.number;
+      case ExprNode::Name: {
+        const Value* v = names_(n.text);
+        if (!v) {
+          fail("unknown name '" + n.text + "'", n);
+          return std::nullopt;
+        }
+        if (v->kind == Value::Number) return v->number;
+        break;  // the message below, from the value
+      }
+      case ExprNode::Neg:
+      case ExprNode::Add:
+      case ExprNode::Sub:
+      case ExprNode::Mul:
+      case ExprNode::Div:
+      case ExprNode::Min:
+      case ExprNode::Max:
+      case ExprNode::Round:
+      case ExprNode::Floor:
+      case ExprNode::Ceil:
+        return arithmetic(n);
+      default:
+        break;
+    }
     auto v = eval(i);
     if (!v) return std::nullopt;
     if (v->kind != Value::Number) {
@@ -403,9 +432,63 @@ class Evaluator {
     }
     return v->flag;
   }
-  std::optional<Value> finite(double v, const ExprNode& n) {
-    if (!std::isfinite(v)) return fail("the result is not a finite number", n);
-    return Value::ofNumber(v);
+
+  std::optional<double> failNumber(std::string message, const ExprNode& n) {
+    fail(std::move(message), n);
+    return std::nullopt;
+  }
+
+  // The arithmetic nodes (unary minus, + - * /, min max round floor ceil), as a number.
+  std::optional<double> arithmetic(const ExprNode& n) {
+    switch (n.op) {
+      case ExprNode::Neg: {
+        auto a = number(n.a, "'-'");
+        if (!a) return std::nullopt;
+        return -*a;
+      }
+      case ExprNode::Add:
+      case ExprNode::Sub:
+      case ExprNode::Mul:
+      case ExprNode::Div: {
+        const char* what = n.op == ExprNode::Add   ? "'+'"
+                           : n.op == ExprNode::Sub ? "'-'"
+                           : n.op == ExprNode::Mul ? "'*'"
+                                                   : "'/'";
+        auto a = number(n.a, what);
+        if (!a) return std::nullopt;
+        auto b = number(n.b, what);
+        if (!b) return std::nullopt;
+        if (n.op == ExprNode::Div && *b == 0) return failNumber("division by zero", n);
+        const double r = n.op == ExprNode::Add   ? *a + *b
+                         : n.op == ExprNode::Sub ? *a - *b
+                         : n.op == ExprNode::Mul ? *a * *b
+                                                 : *a / *b;
+        if (!std::isfinite(r)) return failNumber("the result is not a finite number", n);
+        return r;
+      }
+      case ExprNode::Min:
+      case ExprNode::Max: {
+        const char* what = n.op == ExprNode::Min ? "min()" : "max()";
+        auto a = number(n.a, what);
+        if (!a) return std::nullopt;
+        auto b = number(n.b, what);
+        if (!b) return std::nullopt;
+        return n.op == ExprNode::Min ? std::min(*a, *b) : std::max(*a, *b);
+      }
+      case ExprNode::Round:
+      case ExprNode::Floor:
+      case ExprNode::Ceil: {
+        auto a = number(n.a, n.op == ExprNode::Round ? "round()" : n.op == ExprNode::Floor ? "floor()" : "ceil()");
+        if (!a) return std::nullopt;
+        const double r = n.op == ExprNode::Round   ? std::round(*a)
+                         : n.op == ExprNode::Floor ? std::floor(*a)
+                                                   : std::ceil(*a);
+        return r == 0 ? 0.0 : r;
+      }
+      default:
+        break;
+    }
+    return failNumber("internal: not an arithmetic node", n);
   }
 
   std::optional<Value> eval(int32_t i) {
@@ -419,11 +502,6 @@ class Evaluator {
         const Value* v = names_(n.text);
         if (!v) return fail("unknown name '" + n.text + "'", n);
         return *v;
-      }
-      case ExprNode::Neg: {
-        auto a = number(n.a, "'-'");
-        if (!a) return std::nullopt;
-        return Value::ofNumber(-*a);
       }
       case ExprNode::Not: {
         auto a = boolean(n.a, "'not'");
@@ -472,43 +550,19 @@ class Evaluator {
                                               : *a >= *b;
         return Value::ofBoolean(r);
       }
+      case ExprNode::Neg:
       case ExprNode::Add:
       case ExprNode::Sub:
       case ExprNode::Mul:
-      case ExprNode::Div: {
-        const char* what = n.op == ExprNode::Add   ? "'+'"
-                           : n.op == ExprNode::Sub ? "'-'"
-                           : n.op == ExprNode::Mul ? "'*'"
-                                                   : "'/'";
-        auto a = number(n.a, what);
-        if (!a) return std::nullopt;
-        auto b = number(n.b, what);
-        if (!b) return std::nullopt;
-        if (n.op == ExprNode::Div && *b == 0) return fail("division by zero", n);
-        const double r = n.op == ExprNode::Add   ? *a + *b
-                         : n.op == ExprNode::Sub ? *a - *b
-                         : n.op == ExprNode::Mul ? *a * *b
-                                                 : *a / *b;
-        return finite(r, n);
-      }
+      case ExprNode::Div:
       case ExprNode::Min:
-      case ExprNode::Max: {
-        const char* what = n.op == ExprNode::Min ? "min()" : "max()";
-        auto a = number(n.a, what);
-        if (!a) return std::nullopt;
-        auto b = number(n.b, what);
-        if (!b) return std::nullopt;
-        return Value::ofNumber(n.op == ExprNode::Min ? std::min(*a, *b) : std::max(*a, *b));
-      }
+      case ExprNode::Max:
       case ExprNode::Round:
       case ExprNode::Floor:
       case ExprNode::Ceil: {
-        auto a = number(n.a, n.op == ExprNode::Round ? "round()" : n.op == ExprNode::Floor ? "floor()" : "ceil()");
-        if (!a) return std::nullopt;
-        const double r = n.op == ExprNode::Round   ? std::round(*a)
-                         : n.op == ExprNode::Floor ? std::floor(*a)
-                                                   : std::ceil(*a);
-        return Value::ofNumber(r == 0 ? 0.0 : r);
+        auto r = arithmetic(n);
+        if (!r) return std::nullopt;
+        return Value::ofNumber(*r);
       }
     }
     return fail("internal: unknown expression node", n);

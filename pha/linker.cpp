@@ -86,6 +86,9 @@ class Linker {
     checkInheritance();
     checkStaticArgs();
     markDynamic();
+    // The procedures as written that the flattening can expand (the others are evaluated).
+    for (uint32_t id = 0; id < g_.procOf.size(); ++id)
+      if (!g_.dynamic[id]) g_.bodies[id].steps = g_.linkAsWritten(g_.proc(id).steps);
 
     const Module& entryModule = p_.modules[p_.entry];
     const Callee entryCallee = findProcedure(p_, p_.entry, o_.procedure);  // its own or inherited (R10.13)
@@ -336,14 +339,13 @@ class Linker {
   // Clip instances of one expansion of body `id` (saturating) and the deepest procedure level
   // below it; `bad` when a callee could not be measured.
   void measure(uint32_t id, uint64_t& count, uint32_t& depth, bool& bad) const {
-    for (const Call* c : g_.callsOf(id)) {
-      const Target t = g_.target(*c);
-      if (t.body != kNone) {
-        const uint32_t q = t.body;
+    for (const LinkedCall* c : g_.callsOf(id)) {
+      if (c->body != kNone) {
+        const uint32_t q = c->body;
         if (q < g_.procOf.size() && (state_[q] != 2 || poisoned_[q])) bad = true;
         count = saturatingAdd(count, saturatingMul(c->repeat, count_[q]));
         depth = std::max(depth, depth_[q]);
-      } else if (t.callee.kind == Callee::Clip) {
+      } else if (c->callee.kind == Callee::Clip) {
         count = saturatingAdd(count, c->repeat);
       } else {
         bad = true;
@@ -373,7 +375,7 @@ class Linker {
     std::vector<uint32_t> onStack(first, 0);
     struct Visit {
       uint32_t body;
-      std::vector<const Call*> calls;
+      std::vector<const LinkedCall*> calls;
       size_t next = 0;
     };
     std::vector<Visit> stack;
@@ -386,8 +388,8 @@ class Linker {
     while (!stack.empty()) {
       Visit& v = stack.back();
       if (v.next < v.calls.size()) {
-        const Call* c = v.calls[v.next++];
-        const uint32_t q = g_.target(*c).body;
+        const LinkedCall* c = v.calls[v.next++];
+        const uint32_t q = c->body;
         if (q == kNone || q < first) continue;  // a clip, or a body as written (walked already)
         uint32_t repeated = kNone;
         if (state[q] == 1 || onStack[g_.bodies[q].proc]) {
@@ -401,7 +403,7 @@ class Linker {
           for (const Visit& s : stack) text += g_.shownName(s.body) + " -> ";
           text += g_.shownName(q);
           if (state[q] == 2 && g_.bodies[q].proc != repeated) text += " -> ... -> " + g_.qualifiedName(repeated);
-          error(g_.whereOf(*c), "recursion: " + text + "; a procedure cannot be called from inside its own expansion",
+          error(c->origin->where, "recursion: " + text + "; a procedure cannot be called from inside its own expansion",
                 "R5.3");
           return false;
         }
@@ -410,8 +412,8 @@ class Linker {
       }
       const uint32_t b = v.body;
       std::vector<uint32_t> mine;
-      for (const Call* c : v.calls) {
-        const uint32_t q = g_.target(*c).body;
+      for (const LinkedCall* c : v.calls) {
+        const uint32_t q = c->body;
         if (q == kNone || q < first) continue;
         mine.push_back(g_.bodies[q].proc);
         mine.insert(mine.end(), below[q].begin(), below[q].end());
@@ -440,10 +442,10 @@ class Linker {
       uint32_t id = entry, level = 1;
       std::string chain = g_.shownName(entry);
       for (;;) {
-        const Call* deepest = nullptr;
+        const LinkedCall* deepest = nullptr;
         uint32_t next = 0;
-        for (const Call* c : g_.callsOf(id)) {
-          const uint32_t q = g_.target(*c).body;
+        for (const LinkedCall* c : g_.callsOf(id)) {
+          const uint32_t q = c->body;
           if (q != kNone && depth_[q] + 1 == depth_[id]) {
             deepest = c, next = q;
             break;
@@ -452,7 +454,7 @@ class Linker {
         if (!deepest) break;  // cannot happen: depth_ came from these calls
         chain += " -> " + g_.shownName(next);
         if (level + 1 > lim.maxDepth) {
-          error(g_.whereOf(*deepest),
+          error(deepest->origin->where,
                 "this call nests procedures " + std::to_string(level + 1) + " deep, over the limit of " +
                     std::to_string(lim.maxDepth) +
                     " (--max-depth): " + (chain.size() > 400 ? "... " + chain.substr(chain.size() - 400) : chain),
@@ -470,10 +472,10 @@ class Linker {
       uint64_t budget = lim.maxClipInstances;
       for (;;) {
         uint64_t running = 0;
-        const Call* crossing = nullptr;
+        const LinkedCall* crossing = nullptr;
         uint32_t into = kMissing;
-        for (const Call* c : g_.callsOf(id)) {
-          const uint32_t q = g_.target(*c).body;
+        for (const LinkedCall* c : g_.callsOf(id)) {
+          const uint32_t q = c->body;
           const uint64_t one = q == kNone ? 1 : count_[q];
           const uint64_t all = saturatingMul(c->repeat, one);
           if (saturatingAdd(running, all) > budget) {
@@ -489,10 +491,10 @@ class Linker {
           id = into;
           continue;
         }
-        const uint32_t q = g_.target(*crossing).body;
+        const uint32_t q = crossing->body;
         const uint64_t one = q == kNone ? 1 : count_[q];
         const uint64_t total = saturatingMul(crossing->repeat, one);
-        error(g_.whereOf(*crossing),
+        error(crossing->origin->where,
               "expanding this call would make " +
                   (total == UINT64_MAX ? std::string("more than 18446744073709551614") : std::to_string(total)) +
                   " clip instances (" + std::to_string(crossing->repeat) + " x " + std::to_string(one) +
@@ -523,28 +525,28 @@ class Linker {
     void expandProcedure(uint32_t id, double scale, double t, uint32_t path, uint32_t lane) {
       t_ = t;
       std::vector<Frame> stack;
-      stack.push_back(Frame::ofBody(l_.g_.bodies[id].steps, scale, path, lane));
+      stack.push_back(Frame::ofBody(&l_.g_.stepsOf(id), scale, path, lane));
       while (!stack.empty()) {
         // `f` is a copy's worth of state only until the next push_back; every branch below
         // finishes with f before pushing.
         Frame& f = stack.back();
         switch (f.kind) {
           case Frame::Body: {
-            if (f.next == f.body->size()) {
+            if (f.next == f.body->order.size()) {
               stack.pop_back();
               break;
             }
-            const Step& st = (*f.body)[f.next++];
+            const uint32_t o = f.body->order[f.next++];
             const double scale = f.scale;
             const uint32_t path = f.path, lane = f.lane;
-            if (const Call* c = std::get_if<Call>(&st.item)) {
-              const Target t = l_.g_.target(*c);
-              if (t.body == kNone)
-                clipCall(*c, t.callee, scale, path, lane);
+            if (!(o & LinkedBody::kParallelStep)) {
+              const LinkedCall& c = f.body->calls[o];
+              if (c.body == kNone)
+                clipCall(c, scale, path, lane);
               else
-                stack.push_back(procedureCall(*c, t.body, scale, path, lane));
+                stack.push_back(procedureCall(c, scale, path, lane));
             } else {
-              stack.push_back(parallelBegin(std::get<ParallelStep>(st.item), scale, path, lane));
+              stack.push_back(parallelBegin(f.body->parallels[o & ~LinkedBody::kParallelStep], scale, path, lane));
             }
             break;
           }
@@ -553,7 +555,7 @@ class Linker {
               // Each repetition starts exactly at t0 + r * D (no drift from summing the inner clips).
               t_ = f.t0 + double(f.r) * f.oneTicks;
               ++f.r;
-              const Frame inner = Frame::ofBody(l_.g_.bodies[f.q].steps, f.inner, f.node, f.lane);
+              const Frame inner = Frame::ofBody(&l_.g_.stepsOf(f.q), f.inner, f.node, f.lane);
               stack.push_back(inner);
               break;
             }
@@ -566,27 +568,28 @@ class Linker {
             break;
           }
           case Frame::Parallel: {
-            const ParallelStep& par = *f.par;
+            const LinkedParallel& par = *f.par;
             if (f.branch > 0) {  // the branch f.branch - 1 is finished
               const uint32_t bl = f.lanes.back();
               f.ends.insert(f.ends.end(), pending_[bl].begin(), pending_[bl].end());
             }
             if (f.branch < par.branches.size()) {
               const uint32_t bi = f.branch++;
-              const Sequence& b = par.branches[bi];
+              const LinkedBranch& b = par.branches[bi];
+              const LinkedBody& steps = l_.g_.linked[b.steps];
               const uint32_t bl = newLane(f.lane, f.index, bi);
               tl_.lanes[bl].joints = b.joints;
-              tl_.lanes[bl].weight = b.weight ? *b.weight : -1.0;
+              tl_.lanes[bl].weight = b.weight;
               // The clip before the parallel leads into the first branch (see ClipInstance::next).
               if (bi == 0) pending_[bl] = f.before;
               f.lanes.push_back(bl);
               // R9: with `duration`, every branch is rescaled to it; without, branches keep their ticks.
               // A sequence's own `duration` (language 2) rescales it as a call rescales a procedure.
-              const double bscale = par.duration ? f.scale * *par.duration / bodyTicks(b.steps)
-                                    : b.duration ? f.scale * *b.duration / bodyTicks(b.steps)
+              const double bscale = par.duration ? f.scale * *par.duration / steps.ticks
+                                    : b.duration ? f.scale * *b.duration / steps.ticks
                                                  : f.scale;
               t_ = f.t0;
-              const Frame inner = Frame::ofBody(&b.steps, bscale, f.path, bl);
+              const Frame inner = Frame::ofBody(&steps, bscale, f.path, bl);
               stack.push_back(inner);
               break;
             }
@@ -602,7 +605,7 @@ class Linker {
       if (fresh) tl_.procedures.push_back(l_.g_.qualifiedName(id));
       return it->second;
     }
-    const Call* bad = nullptr;  // first call whose instance got a non-finite or zero length
+    const LinkedCall* bad = nullptr;  // first call whose instance got a non-finite or zero length
 
    private:
     /// One level of the expansion stack.
@@ -611,21 +614,21 @@ class Linker {
       double scale = 1;  ///< entry ticks per own tick of the body being expanded (R6.2)
       uint32_t path = 0, lane = 0;
       // Body: the steps and the next one to expand.
-      const std::vector<Step>* body = nullptr;
+      const LinkedBody* body = nullptr;
       size_t next = 0;
       // Repeat: a procedure call, expanded once per repetition from t0.
-      const Call* call = nullptr;
+      const LinkedCall* call = nullptr;
       uint32_t q = 0, site = 0, node = 0;
       double inner = 1, oneTicks = 0, t0 = 0;
       uint64_t r = 0;
       // Parallel: the branches, expanded one after another from t0.
-      const ParallelStep* par = nullptr;
+      const LinkedParallel* par = nullptr;
       uint32_t index = 0;
       size_t branch = 0;
       double length = 0;
       std::vector<uint32_t> before, ends, lanes;
 
-      static Frame ofBody(const std::vector<Step>* steps, double scale, uint32_t path, uint32_t lane) {
+      static Frame ofBody(const LinkedBody* steps, double scale, uint32_t path, uint32_t lane) {
         Frame f;
         f.kind = Body, f.body = steps, f.scale = scale, f.path = path, f.lane = lane;
         return f;
@@ -636,12 +639,6 @@ class Linker {
       tl_.lanes.push_back(Lane{parent, parallel, branch, {}, -1.0, kNone, kNone});
       pending_.emplace_back();
       return uint32_t(tl_.lanes.size() - 1);
-    }
-    /// The call as written that `c` comes from: the calls of evaluated bodies are copies, one per
-    /// evaluation, and share the site of their element.
-   public:
-    const Call* origin(const Call& c) const {
-      return c.target != Call::kNoTarget ? l_.g_.targets[c.target].origin : &c;
     }
     uint32_t site(const Location& where, const void* key, const std::string& callee) {
       auto [it, fresh] = sites_.try_emplace(key, uint32_t(tl_.calls.size()));
@@ -659,19 +656,19 @@ class Linker {
       return it->second;
     }
 
-    Transition transition(const Call& c, double scale, uint32_t siteId) const {
+    Transition transition(const LinkedCall& c, double scale, uint32_t siteId) const {
       Transition tr;
       tr.call = siteId;
       tr.weightFunction = c.weightFunction;
-      if (!c.transition) {
+      if (c.transition < 0) {
         tr.origin = TransitionOrigin::Auto;  // R4.10
-      } else if (*c.transition == 0) {
+      } else if (c.transition == 0) {
         tr.origin = TransitionOrigin::None;
         tr.known = true;
       } else {
         tr.origin = TransitionOrigin::Given;
         tr.known = true;
-        tr.ticks = tr.givenTicks = *c.transition * scale;  // R6.2: transitions are rescaled too
+        tr.ticks = tr.givenTicks = c.transition * scale;  // R6.2: transitions are rescaled too
         tr.seconds = tr.ticks * tl_.tickLength;
       }
       return tr;
@@ -688,10 +685,10 @@ class Linker {
     }
 
     /// A call of a clip: `repeat` instances, one after another from t_ (R6.2, R6.3, D6.1).
-    void clipCall(const Call& c, const Callee& ce, double scale, uint32_t path, uint32_t lane) {
+    void clipCall(const LinkedCall& c, double scale, uint32_t path, uint32_t lane) {
       const double oneTicks = c.duration * scale;  // one repetition, in entry ticks (R6.2)
-      const uint32_t ref = clipRef(ce);
-      const uint32_t siteId = site(origin(c)->where, origin(c), tl_.clips[ref].name);
+      const uint32_t ref = clipRef(c.callee);
+      const uint32_t siteId = site(c.origin->where, c.origin, tl_.clips[ref].name);
       for (uint64_t r = 0; r < c.repeat; ++r) {
         ClipInstance inst;
         inst.start = t_ * tl_.tickLength;
@@ -718,7 +715,8 @@ class Linker {
 
     /// A call of a procedure: rescaled by D / S (R6.2), expanded once per repetition (all share
     /// one path node). Returns the frame that does the repetitions.
-    Frame procedureCall(const Call& c, uint32_t body, double scale, uint32_t path, uint32_t lane) {
+    Frame procedureCall(const LinkedCall& c, double scale, uint32_t path, uint32_t lane) {
+      const uint32_t body = c.body;
       Frame f;
       f.kind = Frame::Repeat;
       f.call = &c;
@@ -728,7 +726,7 @@ class Linker {
       f.oneTicks = c.duration * scale;
       f.inner = scale * c.duration / l_.ticksOf(body);
       const Body& b = l_.g_.bodies[body];
-      f.site = site(origin(c)->where, origin(c), l_.g_.qualifiedName(b.proc));
+      f.site = site(c.origin->where, c.origin, l_.g_.qualifiedName(b.proc));
       tl_.paths.push_back(PathNode{path, procName(b.proc), f.site, b.args});
       f.node = uint32_t(tl_.paths.size() - 1);
       f.path = path;
@@ -737,18 +735,19 @@ class Linker {
     }
 
     /// Starts a parallel (R9): its record, and the frame that expands its branches from t_.
-    Frame parallelBegin(const ParallelStep& par, double scale, uint32_t path, uint32_t lane) {
+    Frame parallelBegin(const LinkedParallel& par, double scale, uint32_t path, uint32_t lane) {
       Frame f;
       f.kind = Frame::Parallel;
       f.par = &par;
       f.scale = scale;
       f.path = path;
       f.lane = lane;
-      f.site = site(par.where, &par, "parallel");
+      f.site = site(par.origin->where, par.origin, "parallel");
       f.index = uint32_t(tl_.parallels.size());
       tl_.parallels.push_back(Parallel{});
       double longest = 0;
-      for (const Sequence& b : par.branches) longest = std::max(longest, branchTicks(b));
+      for (const LinkedBranch& b : par.branches)
+        longest = std::max(longest, b.duration ? *b.duration : l_.g_.linked[b.steps].ticks);
       f.length = par.duration ? *par.duration : longest;  // own ticks
       f.before = pending_[lane];
       f.t0 = t_;
@@ -796,7 +795,7 @@ class Linker {
     if (b.bad) {
       char d[32];
       std::snprintf(d, sizeof d, "%.9g", b.bad->duration);
-      error(b.origin(*b.bad)->where,
+      error(b.bad->origin->where,
             std::string("this call's clips get no usable length: duration=\"") + d +
                 "\" times the rescaling factors above it (R6.2) and the tick length underflows to 0 or overflows",
             "D4.4");
@@ -809,9 +808,7 @@ class Linker {
   }
 
   /// S of a body (R6.2): as written, or as evaluated (R10.9).
-  double ticksOf(uint32_t body) const {
-    return body < g_.procOf.size() ? bodyTicks(g_.proc(body).steps) : g_.bodies[body].ticks;
-  }
+  double ticksOf(uint32_t body) const { return g_.stepsOf(body).ticks; }
 
   const Program& p_;
   const LinkOptions& o_;

@@ -78,10 +78,6 @@ struct Call {
   /// evaluated at expansion; the typed fields above keep their defaults for them.
   std::vector<Template> templates;
   const Template* templateOf(std::string_view attribute) const;
-  /// In a body evaluated by the linker (language 2): what the call plays (index into
-  /// LinkGraph::targets). kNoTarget in a module as written.
-  uint32_t target = kNoTarget;
-  static constexpr uint32_t kNoTarget = 0xffffffffu;
 };
 
 struct Step;
