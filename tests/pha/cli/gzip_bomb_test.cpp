@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <sys/resource.h>
 
 namespace hanim::pha::test {
@@ -47,6 +49,10 @@ long childrenMaxRssKiB() {
 TEST(GzipBomb, EveryToolRefusesItAtTheInputLimitAndWritesNothing) {
   if (!fileExists(kX3d2ogre) || !fileExists(kValidate) || !fileExists(phaBinary()))
     GTEST_SKIP() << "the tools are not built";
+  // getrusage reports the largest child waited for in this process's whole life: when an earlier
+  // test of the same process already ran a larger child (running the test binary whole, not one
+  // test per process as ctest does), the figure below says nothing about these tools.
+  const long before = childrenMaxRssKiB();
   TempDir dir;
   const std::string member = hanim::test::gzipZeros(kMember);
   std::string bomb;
@@ -95,7 +101,11 @@ TEST(GzipBomb, EveryToolRefusesItAtTheInputLimitAndWritesNothing) {
 
   // Refused before it was expanded: the inflated size is counted first, nothing kept, so no tool
   // held even the 512 MiB of the limit (each runs in well under 256 MiB).
-  EXPECT_LT(childrenMaxRssKiB(), 256l * 1024) << "a tool held " << childrenMaxRssKiB() / 1024 << " MiB";
+  if (before < 256l * 1024)
+    EXPECT_LT(childrenMaxRssKiB(), 256l * 1024) << "a tool held " << childrenMaxRssKiB() / 1024 << " MiB";
+  else
+    std::printf("an earlier child of this process held %ld MiB: the tools' sizes are not measured here\n",
+                before / 1024);
 }
 
 }  // namespace hanim::pha::test
