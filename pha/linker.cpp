@@ -41,33 +41,6 @@ void forEachCall(const std::vector<Step>& steps, F&& f, bool conditional = false
   }
 }
 
-/// The ticks a branch of a parallel lasts in its parallel's ticks when the parallel has no
-/// duration: its own `duration` (language 2) or the sum of its steps.
-double branchTicks(const Sequence& b);
-
-/// R6.2: S = sum(duration * repeat) of a body, in its own ticks; a parallel counts as its
-/// `duration`, or its longest branch when it has none (R9). Only calls and parallels count: a
-/// linked body holds nothing else (R10.9: S of the body as evaluated).
-double bodyTicks(const std::vector<Step>& steps) {
-  double s = 0;
-  for (const Step& st : steps) {
-    if (const Call* c = std::get_if<Call>(&st.item)) {
-      s += c->duration * double(c->repeat);
-    } else if (const ParallelStep* p = std::get_if<ParallelStep>(&st.item)) {
-      if (p->duration) {
-        s += *p->duration;
-      } else {
-        double longest = 0;
-        for (const Sequence& b : p->branches) longest = std::max(longest, branchTicks(b));
-        s += longest;
-      }
-    }
-  }
-  return s;
-}
-
-double branchTicks(const Sequence& b) { return b.duration ? *b.duration : bodyTicks(b.steps); }
-
 class Linker {
  public:
   Linker(const Program& p, const LinkOptions& o, Diagnostics& d) : p_(p), o_(o), d_(d), g_(p) {
