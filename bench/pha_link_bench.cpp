@@ -55,14 +55,19 @@ void writeClips(const std::string& root) {
   std::ofstream(root + "/lib/Clips.skeleton.xml") << writeSkeletonXml(sk, clips);
 }
 
-std::string writeProgram() {
-  static GeneratedRoot generated;
-  std::string& root = generated.path;
-  if (!root.empty()) return root;
+// A fresh ROOT (mkdtemp) with the module folder and the clip file.
+void makeRoot(std::string& root) {
   char tmpl[] = "/tmp/pha-link-bench-XXXXXX";
   root = mkdtemp(tmpl);
   fs::create_directories(root + "/m");
   writeClips(root);
+}
+
+std::string writeProgram() {
+  static GeneratedRoot generated;
+  std::string& root = generated.path;
+  if (!root.empty()) return root;
+  makeRoot(root);
   std::string entry = "<pha tickLength=\"0.5\">\n";
   std::string mainBody = "<procedure name=\"main\">\n";
   for (int i = 0; i < kModules; ++i) {
@@ -89,10 +94,7 @@ std::string writeLanguage2Program(bool expressions) {
   static GeneratedRoot generated[2];
   std::string& root = generated[expressions].path;
   if (!root.empty()) return root;
-  char tmpl[] = "/tmp/pha-link2-bench-XXXXXX";
-  root = mkdtemp(tmpl);
-  fs::create_directories(root + "/m");
-  writeClips(root);
+  makeRoot(root);
   std::string entry = "<pha tickLength=\"0.5\">\n";
   std::string mainBody = "<procedure name=\"main\">\n";
   for (int i = 0; i < kModules; ++i) {
@@ -120,59 +122,32 @@ std::string writeLanguage2Program(bool expressions) {
   return root;
 }
 
-const Program& loadedLanguage2(bool expressions) {
-  static Program p[2];
-  static bool done[2] = {false, false};
-  if (!done[expressions]) {
-    Diagnostics d;
-    LoadOptions lo;
-    p[expressions] = loadProgram(writeLanguage2Program(expressions) + "/Entry.pha", lo, d);
-    if (d.hasErrors()) {
-      std::fprintf(stderr, "%s", d.format().c_str());
-      std::abort();
-    }
-    done[expressions] = true;
+// The program of ROOT/Entry.pha, loaded once; a diagnostic aborts the benchmark.
+Program loadOrAbort(const std::string& root) {
+  Diagnostics d;
+  LoadOptions lo;
+  Program r = loadProgram(root + "/Entry.pha", lo, d);
+  if (d.hasErrors()) {
+    std::fprintf(stderr, "%s", d.format().c_str());
+    std::abort();
   }
-  return p[expressions];
+  return r;
 }
 
 const Program& loaded() {
-  static Program p = [] {
-    Diagnostics d;
-    LoadOptions lo;
-    Program r = loadProgram(writeProgram() + "/Entry.pha", lo, d);
-    if (d.hasErrors()) {
-      std::fprintf(stderr, "%s", d.format().c_str());
-      std::abort();
-    }
-    return r;
-  }();
+  static const Program p = loadOrAbort(writeProgram());
   return p;
 }
 
-void BM_LinkAndFlatten(benchmark::State& state) {
-  const Program& p = loaded();
-  size_t instances = 0, heap = 0;
-  for (auto _ : state) {
-    Diagnostics d;
-    const size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;  // heap + mmap-ed blocks
-    std::optional<Timeline> tl = link(p, {}, d);
-    heap =
-        mallinfo2().uordblks + mallinfo2().hblkhd - before;  // what the Timeline keeps (the linker's scratch is freed)
-    if (!tl) state.SkipWithError(d.format().c_str());
-    instances = tl ? tl->instances.size() : 0;
-    benchmark::DoNotOptimize(tl);
-  }
-  state.counters["clips"] = double(instances);
-  state.counters["timeline_MB"] = double(heap) / 1e6;
-  state.counters["bytes_per_clip"] = instances ? double(heap) / double(instances) : 0;
+const Program& loadedLanguage2(bool expressions) {
+  static const Program plain = loadOrAbort(writeLanguage2Program(false));
+  static const Program withExpressions = loadOrAbort(writeLanguage2Program(true));
+  return expressions ? withExpressions : plain;
 }
-BENCHMARK(BM_LinkAndFlatten)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
-// The language-2 program of the same size: 10,000 evaluated bodies, 450,000 clips; argument 1 =
-// three expressions per clip call, 0 = loops of plain calls.
-void BM_LinkAndFlattenLanguage2(benchmark::State& state) {
-  const Program& p = loadedLanguage2(state.range(0) != 0);
+// link() on `p`, with the size of what the Timeline keeps (heap + mmap-ed blocks; the linker's
+// scratch is freed before it returns).
+void linkAndFlatten(benchmark::State& state, const Program& p) {
   size_t instances = 0, heap = 0;
   for (auto _ : state) {
     Diagnostics d;
@@ -186,6 +161,15 @@ void BM_LinkAndFlattenLanguage2(benchmark::State& state) {
   state.counters["clips"] = double(instances);
   state.counters["timeline_MB"] = double(heap) / 1e6;
   state.counters["bytes_per_clip"] = instances ? double(heap) / double(instances) : 0;
+}
+
+void BM_LinkAndFlatten(benchmark::State& state) { linkAndFlatten(state, loaded()); }
+BENCHMARK(BM_LinkAndFlatten)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The language-2 program of the same size: 10,000 evaluated bodies, 450,000 clips; argument 1 =
+// three expressions per clip call, 0 = loops of plain calls.
+void BM_LinkAndFlattenLanguage2(benchmark::State& state) {
+  linkAndFlatten(state, loadedLanguage2(state.range(0) != 0));
 }
 BENCHMARK(BM_LinkAndFlattenLanguage2)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
