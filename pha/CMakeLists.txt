@@ -11,3 +11,4 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(hanim_pha PRIVATE ZLIB::ZLIB)
 
 add_subdirectory(cli)
+add_subdirectory(edit)

@@ -9,6 +9,7 @@ PKGS=(
   libxml2-utils          # xmllint: checking PHA programs against pha/schema/pha.rng (docs/tools.md)
   libglm-dev libtinygltf-dev nlohmann-json3-dev
   libvtk9-dev
+  libvtk9-qt-dev         # pha-studio: Qt 5 Widgets and Test (qtbase5-dev) and VTK's QVTKOpenGLNativeWidget
   libgtest-dev libgmock-dev libbenchmark-dev
   ogre-1.12-tools libogre-1.12-dev
   xvfb xauth clang-format

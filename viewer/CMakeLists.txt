@@ -31,3 +31,6 @@ if(HANIM_VIEWER_SOURCES)
   endif()
   vtk_module_autoinit(TARGETS hanim_viewer MODULES ${VTK_LIBRARIES})
 endif()
+
+# pha-studio, the program editor (Qt 5 Widgets with the viewer in a QVTKOpenGLNativeWidget).
+add_subdirectory(studio)

@@ -18,3 +18,13 @@ if(PHA_TESTS AND TARGET hanim_pha)
     endif()
   endforeach()
 endif()
+
+# pha/edit (hanim_pha_edit): the editable program of pha-studio, without any GUI.
+file(GLOB PHA_EDIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/edit/*_test.cpp)
+if(PHA_EDIT_TESTS AND TARGET hanim_pha_edit)
+  hanim_test(pha_edit_tests ${PHA_EDIT_TESTS})
+  target_link_libraries(pha_edit_tests PRIVATE hanim_pha_edit hanim_pha_cli)
+  if(TARGET pha)
+    add_dependencies(pha_edit_tests pha)
+  endif()
+endif()

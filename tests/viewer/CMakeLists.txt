@@ -18,3 +18,10 @@ endif()
 if(TARGET viewer_tests AND TARGET x3d2ogre)
   add_dependencies(viewer_tests x3d2ogre)
 endif()
+
+# pha-studio: one Qt Test suite per file (tests/viewer/studio/*_test.cpp, each with its own main:
+# studio_test_main.h), driving the real widgets under an X display (Xvfb, started by the suite
+# when DISPLAY is not set).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt AND TARGET hanim_studio)
+  add_subdirectory(studio)
+endif()
