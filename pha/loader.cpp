@@ -201,22 +201,13 @@ class Loader {
     f.source = c.source;
     f.path = c.path;
     try {
-      if (isX3dClipFile(c.source)) {
-        if (!options_.x3dClips) {
-          error(ld.where,
-                "clip file '" + c.path +
-                    "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only",
-                "R4.4");
-        } else {
-          f.data = std::make_shared<const SkeletonFile>(options_.x3dClips(c.path));
-        }
-      } else if (c.source.size() > 9 && c.source.compare(c.source.size() - 9, 9, ".skeleton") == 0) {
-        // a binary OGRE skeleton: read as the XML OgreXMLConverter makes of it (core/model_input.h)
-        const std::string xml = ogreBinaryAsXml(c.path);
-        f.data = std::make_shared<const SkeletonFile>(readSkeletonXml(XmlDocument::parseMemory(readFile(xml), c.path)));
+      if (isX3dClipFile(c.source) && !options_.x3dClips) {
+        error(ld.where,
+              "clip file '" + c.path +
+                  "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only",
+              "R4.4");
       } else {
-        f.data = std::make_shared<const SkeletonFile>(
-            readSkeletonXml(XmlDocument::parseMemory(files_.read(c.path, XmlLimits{}.maxFileBytes), c.path)));
+        f.data = std::make_shared<const SkeletonFile>(readClipFile(c.path, options_));
       }
     } catch (const InputError& e) {
       error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
@@ -274,6 +265,21 @@ std::string dottedNameOf(const std::string& file, const std::string& root, const
   for (char& c : rel)
     if (c == '/') c = '.';
   return rel;
+}
+
+SkeletonFile readClipFile(const std::string& path, const LoadOptions& options) {
+  if (isX3dClipFile(path)) {
+    if (!options.x3dClips)
+      throw InputError(path, 0, 0, "this build has no X3D converter; convert it with x3d2ogre --clips-only", "R4.4");
+    return options.x3dClips(path);
+  }
+  if (path.size() > 9 && path.compare(path.size() - 9, 9, ".skeleton") == 0) {
+    // a binary OGRE skeleton: read as the XML OgreXMLConverter makes of it (core/model_input.h)
+    const std::string xml = ogreBinaryAsXml(path);
+    return readSkeletonXml(XmlDocument::parseMemory(readFile(xml), path));
+  }
+  const RootFiles& files = options.files ? *options.files : diskFiles();
+  return readSkeletonXml(XmlDocument::parseMemory(files.read(path, XmlLimits{}.maxFileBytes), path));
 }
 
 Program loadProgram(const std::string& entryFile, const LoadOptions& options, Diagnostics& diags) {

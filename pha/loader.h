@@ -72,6 +72,12 @@ class UnreadableInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Reads one clip file (R4.4) as `load` does: OGRE XML through `options.files` (or the disk), a
+/// binary `.skeleton` through OgreXMLConverter, X3D and BVH through `options.x3dClips`. Throws
+/// InputError (rule "io", "xml", ...) at the file when it cannot be read, and at (path, 0, 0) with
+/// rule R4.4 when it is X3D or BVH and there is no converter.
+SkeletonFile readClipFile(const std::string& path, const LoadOptions& options);
+
 /// Loads the entry module and, iteratively (a chain of 10,000 includes uses no deeper stack than
 /// one), everything it includes and loads. Problems in modules and clip files are errors in
 /// `diags` (reported at the load/include element that named the target, D4.11); the loader goes on

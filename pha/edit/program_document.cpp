@@ -57,14 +57,29 @@ std::string escapeAttribute(std::string_view value, char quote) {
   out.reserve(value.size());
   for (char c : value) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '\n': out += "&#10;"; break;
-      case '\r': out += "&#13;"; break;
-      case '\t': out += "&#9;"; break;
-      case '"': out += quote == '"' ? "&quot;" : "\""; break;
-      case '\'': out += quote == '\'' ? "&apos;" : "'"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
+      case '"':
+        out += quote == '"' ? "&quot;" : "\"";
+        break;
+      case '\'':
+        out += quote == '\'' ? "&apos;" : "'";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -368,7 +383,8 @@ ElementPath ProgramDocument::wrapChildren(const ElementPath& parentPath, uint32_
   const OutlineElement& z = outline_.elements[p.children[first + count - 1]];
   const std::string indent = lineIndent(a.begin).value_or("");
   const std::string name = tagName(openTag);
-  const std::string inner = reindent(std::string_view(text_).substr(a.begin, z.end - a.begin), indent, indent + indentUnit_);
+  const std::string inner =
+      reindent(std::string_view(text_).substr(a.begin, z.end - a.begin), indent, indent + indentUnit_);
   std::string t = text_;
   t.replace(a.begin, z.end - a.begin,
             std::string(openTag) + newline_ + indent + indentUnit_ + inner + newline_ + indent + "</" + name + ">");

@@ -13,9 +13,7 @@ const OutlineAttribute* OutlineElement::attribute(std::string_view n) const {
 namespace {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-bool isNameChar(char c) {
-  return !isSpace(c) && c != '=' && c != '>' && c != '/' && c != '<' && c != '"' && c != '\'';
-}
+bool isNameChar(char c) { return !isSpace(c) && c != '=' && c != '>' && c != '/' && c != '<' && c != '"' && c != '\''; }
 
 class Scanner {
  public:
@@ -201,7 +199,7 @@ std::string decodeAttributeValue(std::string_view raw) {
       uint32_t cp = 0;
       for (size_t k = hex ? 2 : 1; k < ref.size(); ++k) {
         const char c = ref[k];
-        const int d = c >= '0' && c <= '9'   ? c - '0'
+        const int d = c >= '0' && c <= '9'          ? c - '0'
                       : hex && c >= 'a' && c <= 'f' ? c - 'a' + 10
                       : hex && c >= 'A' && c <= 'F' ? c - 'A' + 10
                                                     : -1;

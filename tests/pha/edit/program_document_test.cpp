@@ -83,7 +83,8 @@ TEST(ProgramDocument, InsertIntoAnEmptyElementOpensIt) {
   ProgramDocument d("p.pha", "<pha tickLength=\"1\">\n  <procedure name=\"a\" />\n</pha>\n");
   d.insertElement({0}, 0, "<call name=\"x\" duration=\"1\"/>");
   EXPECT_EQ(d.text(),
-            "<pha tickLength=\"1\">\n  <procedure name=\"a\">\n    <call name=\"x\" duration=\"1\"/>\n  </procedure>\n</pha>\n");
+            "<pha tickLength=\"1\">\n  <procedure name=\"a\">\n    <call name=\"x\" duration=\"1\"/>\n  "
+            "</procedure>\n</pha>\n");
 }
 
 TEST(ProgramDocument, WrapAndUnwrapIndentOneLevel) {
