@@ -85,4 +85,48 @@ std::string MemoryFiles::read(const std::string& path, uint64_t maxBytes) const 
   return it->second;
 }
 
+std::string OverlayFiles::key(const std::string& path) const {
+  if (std::string c = base_.canonical(path); !c.empty()) return c;
+  const size_t slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string f = base_.canonical(folder);
+  if (f.empty() || name.empty() || name == "." || name == "..") return {};
+  return (f == "/" ? "" : f) + "/" + name;
+}
+
+void OverlayFiles::set(const std::string& path, std::string contents) {
+  const std::string k = key(path);
+  if (k.empty()) throw InputError(path, 0, 0, "its folder does not exist", "io");
+  texts_[k] = std::move(contents);
+}
+
+std::string OverlayFiles::canonical(const std::string& path) const {
+  const std::string k = key(path);
+  if (!k.empty() && texts_.count(k)) return k;
+  return base_.canonical(path);
+}
+
+RootFiles::Kind OverlayFiles::kind(const std::string& path) const {
+  const std::string k = key(path);
+  if (!k.empty() && texts_.count(k)) return Kind::File;
+  return base_.kind(path);
+}
+
+bool OverlayFiles::readable(const std::string& path) const {
+  const std::string k = key(path);
+  if (!k.empty() && texts_.count(k)) return true;
+  return base_.readable(path);
+}
+
+std::string OverlayFiles::read(const std::string& path, uint64_t maxBytes) const {
+  const std::string k = key(path);
+  if (auto it = texts_.find(k); !k.empty() && it != texts_.end()) {
+    if (uint64_t(it->second.size()) > maxBytes)
+      throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
+    return it->second;
+  }
+  return base_.read(path, maxBytes);
+}
+
 }  // namespace hanim::pha

@@ -48,4 +48,28 @@ class MemoryFiles final : public RootFiles {
   std::map<std::string, std::string> files_;
 };
 
+/// Another RootFiles (the disk by default) with the texts of some files replaced: the program
+/// editor links the document being edited, saved or not, with everything else read as it is.
+/// A replaced file that does not exist in the base exists here (its folder must exist there).
+class OverlayFiles final : public RootFiles {
+ public:
+  explicit OverlayFiles(const RootFiles& base = diskFiles()) : base_(base) {}
+  /// Replaces the text of `path` (relative paths are taken from the current folder).
+  void set(const std::string& path, std::string contents);
+  /// Forgets every replacement.
+  void clear() { texts_.clear(); }
+
+  std::string canonical(const std::string& path) const override;
+  Kind kind(const std::string& path) const override;
+  bool readable(const std::string& path) const override;
+  std::string read(const std::string& path, uint64_t maxBytes) const override;
+
+ private:
+  /// The key of `path`: its canonical path in the base when it exists there, else its folder's
+  /// canonical path and its name.
+  std::string key(const std::string& path) const;
+  const RootFiles& base_;
+  std::map<std::string, std::string> texts_;
+};
+
 }  // namespace hanim::pha
