@@ -2,6 +2,10 @@
 if(NOT HANIM_BUILD_VIEWER)
   return()
 endif()
+# Qt 5 first, when it is installed: Debian's VTK exports its Qt module (GUISupportQt, for
+# pha-studio) with Qt5::OpenGL in its link interface, and that target must exist when VTK's
+# targets are read. The viewer itself does not link Qt.
+find_package(Qt5 5.15 QUIET COMPONENTS Widgets OpenGL Test)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonColor CommonDataModel FiltersCore FiltersSources IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle

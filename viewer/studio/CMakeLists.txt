@@ -1,7 +1,7 @@
 # pha-studio: the visual PHA program editor. Qt 5 Widgets (Debian's qtbase5-dev) with the viewer
 # (hanim_viewer) drawn in VTK's QVTKOpenGLNativeWidget (libvtk9-qt-dev, VTK component
 # GUISupportQt), on the editable program of pha/edit.
-find_package(Qt5 5.15 QUIET COMPONENTS Widgets Test)
+find_package(Qt5 5.15 QUIET COMPONENTS Widgets OpenGL Test)
 find_package(VTK 9.1 QUIET COMPONENTS GUISupportQt)
 if(NOT Qt5_FOUND OR NOT VTK_GUISupportQt_FOUND OR NOT TARGET hanim_viewer)
   message(STATUS "pha-studio not built: it needs Qt 5 Widgets and VTK's GUISupportQt (scripts/install-deps.sh)")
