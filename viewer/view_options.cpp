@@ -33,27 +33,16 @@ double number(const std::string& option, const std::string& v) { return cli::par
 
 }  // namespace
 
-cli::OptionTable viewOptions(CommandLine& c) {
-  cli::OptionTable t;
+void addModelInputOptions(cli::OptionTable& t, CommandLine& c) {
   pha::addModelOption(t, c.models, true);
   t.value(
       "--resources", "DIR", "an extra model folder (repeatable; before those of resources.cfg)",
       [&c](const std::string& v) { c.resourceDirs.push_back(v); }, true);
   t.value("--material", "NAME", "draw every submesh with this material",
           [&c](const std::string& v) { c.material = v; });
-  pha::addProgramOptions(t, c.choice);
-  t.value("--clip", "NAME",
-          "play one low-level clip: NAME in the model's skeleton, or dotted.module.clip from a clip file under ROOT",
-          [&c](const std::string& v) { c.clip = v; });
-  pha::addBlendOptions(t, c.blend);
-  pha::addDiagnosticsOption(t, c.jsonDiagnostics, false);
-  t.group("playing");
-  t.value("--from", "T0", "play (and loop) from this time, seconds",
-          [&c](const std::string& v) { c.from = number("--from", v); });
-  t.value("--to", "T1", "play (and loop) up to this time, seconds",
-          [&c](const std::string& v) { c.to = number("--to", v); });
-  t.value("--speed", "F", "initial speed factor (default 1)",
-          [&c](const std::string& v) { c.speed = cli::parseNumber("--speed", v, 1e-6, 1e6); });
+}
+
+void addDisplayOptions(cli::OptionTable& t, CommandLine& c) {
   t.value("--size", "WxH", "window size (default 1024x768)", [&c](const std::string& v) {
     const size_t x = v.find('x');
     if (x == std::string::npos) throw UsageError("--size must look like 800x600, not '" + v + "'");
@@ -74,23 +63,54 @@ cli::OptionTable viewOptions(CommandLine& c) {
               throw UsageError("--shading must be vertex or fragment, not '" + v + "'");
             c.shading = v == "vertex" ? Shading::Vertex : Shading::Fragment;
           });
-  t.group("pictures");
+}
+
+void addPictureOptions(cli::OptionTable& t, CommandLine& c) {
   t.flag("--offscreen", "render without a window (with --screenshot or --frames)", [&c] { c.offscreen = true; });
   t.value("--time", "T", "the time of --screenshot, seconds",
           [&c](const std::string& v) { c.time = number("--time", v); });
   t.value("--screenshot", "OUT.png", "render one picture and exit", [&c](const std::string& v) { c.screenshot = v; });
+}
+
+void addForceOption(cli::OptionTable& t, CommandLine& c) {
+  t.flag("--force", "replace existing output files", [&c] { c.force = true; });
+}
+
+void addGeneralOptions(cli::OptionTable& t, CommandLine& c) {
+  t.group("");
+  t.add({"--help", {"-h"}, "", "this text", false, [&c](const std::string&) { c.help = true; }});
+  t.flag("--version", "the suite's version", [&c] { c.version = true; });
+}
+
+cli::OptionTable viewOptions(CommandLine& c) {
+  cli::OptionTable t;
+  addModelInputOptions(t, c);
+  pha::addProgramOptions(t, c.choice);
+  t.value("--clip", "NAME",
+          "play one low-level clip: NAME in the model's skeleton, or dotted.module.clip from a clip file under ROOT",
+          [&c](const std::string& v) { c.clip = v; });
+  pha::addBlendOptions(t, c.blend);
+  pha::addDiagnosticsOption(t, c.jsonDiagnostics, false);
+  t.group("playing");
+  t.value("--from", "T0", "play (and loop) from this time, seconds",
+          [&c](const std::string& v) { c.from = number("--from", v); });
+  t.value("--to", "T1", "play (and loop) up to this time, seconds",
+          [&c](const std::string& v) { c.to = number("--to", v); });
+  t.value("--speed", "F", "initial speed factor (default 1)",
+          [&c](const std::string& v) { c.speed = cli::parseNumber("--speed", v, 1e-6, 1e6); });
+  addDisplayOptions(t, c);
+  t.group("pictures");
+  addPictureOptions(t, c);
   t.value("--frames", "DIR",
           "render the play range as DIR/frame_00000.png ... (and DIR/animation.mp4 when ffmpeg is installed)",
           [&c](const std::string& v) { c.framesDir = v; });
   t.value("--fps", "N", "frames per second of --frames (default 30)",
           [&c](const std::string& v) { c.fps = cli::parseNumber("--fps", v, 1e-3, 1000.0); });
-  t.flag("--force", "replace existing output files", [&c] { c.force = true; });
+  addForceOption(t, c);
   t.flag("--bench", "frame time statistics (three figures, 800x600, MSAA off)", [&c] { c.bench = true; });
   t.value("--bench-frames", "N", "frames the bench renders (default 300)",
           [&c](const std::string& v) { c.benchFrames = int(cli::parseInteger("--bench-frames", v, 1, 1'000'000)); });
-  t.group("");
-  t.add({"--help", {"-h"}, "", "this text", false, [&c](const std::string&) { c.help = true; }});
-  t.flag("--version", "the suite's version", [&c] { c.version = true; });
+  addGeneralOptions(t, c);
   return t;
 }
 

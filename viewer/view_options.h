@@ -53,6 +53,18 @@ struct CommandLine {
 /// The option table parseCommandLine reads with, writing into `c`; usageText() prints its help.
 hanim::cli::OptionTable viewOptions(CommandLine& c);
 
+// The groups viewOptions is made of that pha-studio's table shares (viewer/studio/studio_options.h).
+/// --model (repeatable), --resources DIR (repeatable), --material NAME.
+void addModelInputOptions(hanim::cli::OptionTable& t, CommandLine& c);
+/// --size WxH, --skinning cpu|gpu, --shading vertex|fragment.
+void addDisplayOptions(hanim::cli::OptionTable& t, CommandLine& c);
+/// --offscreen, --time T, --screenshot OUT.png.
+void addPictureOptions(hanim::cli::OptionTable& t, CommandLine& c);
+/// --force.
+void addForceOption(hanim::cli::OptionTable& t, CommandLine& c);
+/// --help (-h) and --version, without a heading.
+void addGeneralOptions(hanim::cli::OptionTable& t, CommandLine& c);
+
 /// Parses argv. Throws UsageError naming the offending argument.
 CommandLine parseCommandLine(int argc, const char* const* argv);
 

@@ -36,7 +36,20 @@ BlockForm::BlockForm(pha::edit::EditSession& session, Apply apply, QWidget* pare
 }
 
 void BlockForm::clear() {
-  while (form_->rowCount() > 0) form_->removeRow(0);
+  // an edit made from one of the form's own fields rebuilds the form from inside that field's
+  // signal: the old fields are deleted once control returns to the event loop
+  while (form_->rowCount() > 0) {
+    const QFormLayout::TakeRowResult row = form_->takeRow(0);
+    for (QLayoutItem* item : {row.labelItem, row.fieldItem}) {
+      if (!item) continue;
+      if (QWidget* w = item->widget()) {
+        w->hide();
+        w->setObjectName(QString());  // not found by name while it waits to be deleted
+        w->deleteLater();
+      }
+      delete item;
+    }
+  }
 }
 
 void BlockForm::show(const ElementPath& path, const ElementPath& procedure, std::optional<double> automaticSeconds) {

@@ -24,6 +24,7 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   tree_->setHeaderLabels({"Name", "Length", "Moves"});
   tree_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   tree_->header()->setStretchLastSection(true);
+  tree_->setMinimumWidth(320);
   add_ = new QPushButton("Add to program", this);
   add_->setObjectName("libraryAdd");
   layout->addWidget(search_);

@@ -85,7 +85,7 @@ QRect TimelineWidget::blockRect(const ElementPath& path) const {
     if (b.path != path) continue;
     if (b.kind == "let" || b.kind == "param") return {};
     const int x0 = xOfTicks(b.start), x1 = std::max(x0 + 4, xOfTicks(b.start + b.length));
-    const int inset = isFrame(b.kind) ? 1 : 3 + std::min(b.depth, 3) * 2;
+    const int inset = isFrame(b.kind) ? 1 : 3 + std::min(b.depth, 2);
     return QRect(QPoint(x0, rowY(b.row) + inset), QPoint(x1 - 1, rowY(b.row) + kRowHeight - inset - 1));
   }
   return {};
@@ -224,7 +224,7 @@ void TimelineWidget::mousePressEvent(QMouseEvent* e) {
   dragPath_ = b->path;
   dragStart_ = dragNow_ = p;
   if (b->kind == "call" && std::abs(p.x() - r.right()) <= kEdge) {
-    if (p.y() >= r.bottom() - 7) {
+    if (p.y() > r.center().y()) {  // the lower half of the edge: the transition out of the call
       drag_ = Drag::Transition;
       dragTicks_ = b->transition.value_or(0.0);
     } else {

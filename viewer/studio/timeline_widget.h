@@ -4,7 +4,7 @@
 // clip instance and every transition window (R7.4), automatic ones with their computed length —
 // and the play cursor. Mouse: click selects (Ctrl/Shift adds) and, on the played strip, seeks;
 // dragging a block reorders it among its siblings; dragging a call's right edge changes its
-// duration, snapping to quarter ticks; dragging the lower corner of its right edge changes its
+// duration, snapping to quarter ticks; dragging the lower half of its right edge changes its
 // transition (R4.8: from the call into what follows).
 #pragma once
 
