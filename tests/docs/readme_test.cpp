@@ -3,8 +3,8 @@
 // linked in, `build/` the build being tested, `../shared` the shared reference folder (when it is
 // there; commands that use it are skipped otherwise, as the corpus tests are). A command must exit
 // 0; when the README shows its output (`# ...` lines right after it) that text must appear, and an
-// `error:` shown there makes exit 1 the expected status. A `pha-view` without --offscreen,
-// --screenshot, --frames or --bench opens a window: it runs under xvfb-run and must still be
+// `error:` shown there makes exit 1 the expected status. A `pha-view` or `pha-studio` without
+// --offscreen, --screenshot, --frames, --bench or --resave opens a window: it runs under xvfb-run and must still be
 // playing after four seconds. A `cmake` command runs in the repository itself (a build folder is
 // keyed to its absolute path), when the build under test is the repository's build/. The two set-up commands and the
 // "Build by hand" block are what scripts/test.sh runs (CI), so they are checked against it, not run inside the suite.
@@ -114,8 +114,9 @@ class Workspace {
 };
 
 bool opensAWindow(const std::string& command) {
-  return command.rfind("build/viewer/pha-view", 0) == 0 && !contains(command, "--offscreen") &&
-         !contains(command, "--screenshot") && !contains(command, "--frames") && !contains(command, "--bench");
+  return (command.rfind("build/viewer/pha-view", 0) == 0 || command.rfind("build/viewer/pha-studio", 0) == 0) &&
+         !contains(command, "--offscreen") && !contains(command, "--screenshot") && !contains(command, "--frames") &&
+         !contains(command, "--bench") && !contains(command, "--resave");
 }
 
 TEST(Readme, EveryCommandRunsAsWritten) {

@@ -12,7 +12,7 @@ if(PHA_TESTS AND TARGET hanim_pha)
   endif()
   # the bake tests convert the sample humanoids and validate the baked X3D with this build's tools;
   # the tool-surface test runs every tool
-  foreach(tool x3d2ogre hanim-validate bvh2hanim)
+  foreach(tool x3d2ogre hanim-validate bvh2hanim pha-view pha-studio)
     if(TARGET ${tool})
       add_dependencies(pha_tests ${tool})
     endif()

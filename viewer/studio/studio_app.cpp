@@ -101,6 +101,9 @@ int runStudio(int argc, char** argv) {
     try {
       outputFormatOf(cli.view.screenshot, "png", {{"png", {".png"}}}, "--screenshot");
       prepareOutputFile(cli.view.screenshot, cli.view.force);
+    } catch (const InputError& e) {
+      std::cerr << e.diagnostic.format();
+      return 2;
     } catch (const std::exception& e) {
       std::cerr << "pha-studio: " << e.what() << "\n";
       return 2;

@@ -27,6 +27,7 @@ const std::string kX3d2ogre = kBin + "/converters/x3d2ogre";
 const std::string kValidate = kBin + "/converters/hanim-validate";
 const std::string kBvh2hanim = kBin + "/converters/bvh2hanim";
 const std::string kPhaView = kBin + "/viewer/pha-view";
+const std::string kPhaStudio = kBin + "/viewer/pha-studio";
 const std::string kTomas = std::string(HANIM_SOURCE_DIR) + "/samples/humanoids/Tomas.x3d";
 
 std::string walks() { return sampleProgramsDir() + "/Walks.pha"; }
@@ -43,6 +44,7 @@ std::vector<Tool> tools() {
                          {"pha", {phaBinary(), "timeline"}}, {"pha", {phaBinary(), "bake"}},
                          {"pha", {phaBinary(), "analyze"}}};
   if (fileExists(kPhaView)) t.push_back({"pha-view", {kPhaView}});
+  if (fileExists(kPhaStudio)) t.push_back({"pha-studio", {kPhaStudio}});
   return t;
 }
 
@@ -154,6 +156,7 @@ TEST(ToolSurface, AnExistingOutputIsRefusedAlikeEverywhereAndKept) {
   hanim::test::writeText(taken + ".skeleton.xml", "mine\n");
   hanim::test::writeText(taken + ".png", "mine\n");
   hanim::test::writeText(taken + ".x3d", "mine\n");
+  hanim::test::writeText(taken + ".pha", "mine\n");
 
   expectExistsRefusal(run({kX3d2ogre, kTomas, "-o", models}), skeleton, "x3d2ogre");
   expectExistsRefusal(run({phaBinary(), "bake", walks(), "--model", skeleton, "-o", taken + ".skeleton.xml"}),
@@ -172,7 +175,13 @@ TEST(ToolSurface, AnExistingOutputIsRefusedAlikeEverywhereAndKept) {
     expectExistsRefusal(
         run({kPhaView, walks(), "--model", models + "/Tomas.mesh.xml", "--offscreen", "--screenshot", taken + ".png"}),
         taken + ".png", "pha-view");
-  for (const char* ext : {".skeleton.xml", ".png", ".x3d"}) EXPECT_EQ(readText(taken + ext), "mine\n");
+  if (fileExists(kPhaStudio)) {
+    expectExistsRefusal(run({kPhaStudio, walks(), "--resave", taken + ".pha"}), taken + ".pha", "pha-studio --resave");
+    expectExistsRefusal(
+        run({kPhaStudio, walks(), "--model", models + "/Tomas.mesh.xml", "--screenshot", taken + ".png"}),
+        taken + ".png", "pha-studio --screenshot");
+  }
+  for (const char* ext : {".skeleton.xml", ".png", ".x3d", ".pha"}) EXPECT_EQ(readText(taken + ext), "mine\n");
 }
 
 TEST(ToolSurface, MissingOutputFoldersAreMade) {
