@@ -1,5 +1,6 @@
 #include "pha/edit/edit_session.h"
 
+#include "pha/blender.h"
 #include "pha/config.h"
 #include "pha/edit/clip_file_cache.h"
 #include "pha/parser.h"
@@ -49,6 +50,7 @@ double EditSession::tickLength() const {
 }
 
 bool EditSession::relink() {
+  automatic_.reset();
   files_->clear();
   diagnostics_ = Diagnostics{};
   timeline_.reset();
@@ -72,6 +74,28 @@ bool EditSession::relink() {
   timeline_ = link(program_, l, diagnostics_);
   if (diagnostics_.hasErrors()) timeline_.reset();
   return timeline_.has_value();
+}
+
+std::optional<double> EditSession::automaticTransition(int line, int column) {
+  if (!timeline_) return std::nullopt;
+  if (!automatic_) {
+    automatic_.emplace();
+    Timeline annotated = *timeline_;
+    try {
+      fillTransitionLengths(annotated);
+    } catch (const std::exception&) {
+      return std::nullopt;  // the player reports what cannot be blended
+    }
+    for (const ClipInstance& c : annotated.instances) {
+      if (!c.hasTransition || c.transition.origin != TransitionOrigin::Auto || !c.transition.known) continue;
+      if (c.transition.call >= annotated.calls.size()) continue;
+      const CallSite& site = annotated.calls[c.transition.call];
+      if (site.file == linkedPath_) automatic_->emplace(std::make_pair(site.line, site.column), c.transition.seconds);
+    }
+  }
+  const auto it = automatic_->find({line, column});
+  if (it == automatic_->end()) return std::nullopt;
+  return it->second;
 }
 
 bool EditSession::apply(const std::function<void(ProgramDocument&)>& edit) {

@@ -12,6 +12,7 @@
 #include "pha/root_files.h"
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -59,6 +60,13 @@ class EditSession {
   const Program& program() const { return program_; }
   const Diagnostics& diagnostics() const { return diagnostics_; }
   uint64_t linkedRevision() const { return linkedRevision_; }
+  /// The length the blending stage computes for the automatic transition (R4.10, R7.3) after the
+  /// call at (line, column) of the edited file, seconds (its first instance's); nullopt when the
+  /// call decides no automatic transition or the program does not link. Computed on first use
+  /// after each link, as `pha timeline --json` computes them (fillTransitionLengths on the first
+  /// clip file's skeleton).
+  std::optional<double> automaticTransition(int line, int column);
+
   /// The `pha` root's tickLength (seconds per tick; 1 when it is missing or not a number).
   double tickLength() const;
 
@@ -89,6 +97,7 @@ class EditSession {
   std::optional<Timeline> timeline_;
   Diagnostics diagnostics_;
   uint64_t linkedRevision_ = 0;
+  std::optional<std::map<std::pair<int, int>, double>> automatic_;  ///< by call place, after a link
 };
 
 }  // namespace hanim::pha::edit

@@ -52,7 +52,7 @@ void BlockForm::clear() {
   }
 }
 
-void BlockForm::show(const ElementPath& path, const ElementPath& procedure, std::optional<double> automaticSeconds) {
+void BlockForm::show(const ElementPath& path, const ElementPath& procedure) {
   clear();
   path_ = path;
   procedure_ = procedure;
@@ -66,7 +66,7 @@ void BlockForm::show(const ElementPath& path, const ElementPath& procedure, std:
   }
   title_->setText(QString::fromStdString(e->name));
   if (e->name == "call") {
-    addCallFields(automaticSeconds);
+    addCallFields();
     addArgs();
   } else if (e->name == "parallel") {
     addText("duration", "duration (ticks)");
@@ -115,8 +115,10 @@ void BlockForm::addText(const char* attribute, const QString& label) {
   });
 }
 
-void BlockForm::addCallFields(std::optional<double> automaticSeconds) {
+void BlockForm::addCallFields() {
   const ProgramDocument& d = session_.document();
+  const auto [line, column] = d.placeOf(path_);
+  const std::optional<double> automaticSeconds = session_.automaticTransition(line, column);
   addText("name", "name");
   const std::string dur = d.attribute(path_, "duration").value_or("");
   const auto durValue = pha::parseDouble(dur);

@@ -24,15 +24,13 @@ class BlockForm : public QWidget {
   BlockForm(pha::edit::EditSession& session, Apply apply, QWidget* parent = nullptr);
 
   /// Shows the element at `path` ({} = nothing selected: the procedure `procedure`'s params).
-  /// `automaticSeconds`: the length the player computed for the call's automatic transition, if any.
-  void show(const pha::edit::ElementPath& path, const pha::edit::ElementPath& procedure,
-            std::optional<double> automaticSeconds = std::nullopt);
+  void show(const pha::edit::ElementPath& path, const pha::edit::ElementPath& procedure);
   const pha::edit::ElementPath& shown() const { return path_; }
 
  private:
   void clear();
   void addText(const char* attribute, const QString& label);
-  void addCallFields(std::optional<double> automaticSeconds);
+  void addCallFields();
   void addJoints();
   void addArgs();
   void addParams();

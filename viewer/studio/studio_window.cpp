@@ -83,12 +83,7 @@ StudioWindow::StudioWindow(std::unique_ptr<pha::edit::EditSession> session, std:
           [this](int) { editProcedure(procedures_->currentText().toStdString()); });
   connect(timeline_, &TimelineWidget::selectionChanged, this, [this] {
     const auto& sel = timeline_->selection();
-    std::optional<double> automatic;
-    if (sel.size() == 1 && preview_) {
-      const auto [line, column] = session_->document().placeOf(sel[0]);
-      automatic = preview_->automaticTransition(line, column);
-    }
-    form_->show(sel.size() == 1 ? sel[0] : ElementPath{}, procedure_, automatic);
+    form_->show(sel.size() == 1 ? sel[0] : ElementPath{}, procedure_);
   });
   connect(timeline_, &TimelineWidget::seekRequested, this, [this](double s) { seek(s); });
   connect(timeline_, &TimelineWidget::durationRequested, this, [this](ElementPath p, double ticks) {

@@ -34,9 +34,6 @@ class PreviewLink {
   virtual double time() const = 0;
   /// The clips and transition windows as the player plays them (seconds).
   virtual viewer::TimelineView played() const = 0;
-  /// The automatic transition length the player computed after the call at (line, column) of the
-  /// edited file, seconds; nullopt when none.
-  virtual std::optional<double> automaticTransition(int line, int column) const = 0;
 };
 
 class StudioWindow : public QMainWindow {

@@ -70,5 +70,34 @@ TEST(EditSession, ACallThatWouldMakeTheProgramCallItselfIsRefusedWithTheChain) {
   ASSERT_TRUE(s.timeline());
 }
 
+// The form shows the automatic transition's computed length (R4.10, R7.3): for the boundary after
+// main's third call of Walks.pha (line 22, normal_walk repeated 5 times, into the turn), the length
+// `pha timeline --json` reports there.
+TEST(EditSession, AutomaticTransitionLengthsAreThoseOfTheTimelineJson) {
+  const std::string walks = kPrograms + "/Walks.pha";
+  EditSession s(ProgramDocument::open(walks), samplesRoot());
+  ASSERT_TRUE(s.timeline()) << s.diagnostics().format();
+  const test::RunResult r =
+      test::run({std::string(HANIM_BINARY_DIR) + "/pha/pha", "timeline", "--json", "--root", kPrograms, walks});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // the 14th clip is the right step of the fifth repetition of main's third call (two clips each,
+  // after 2 + 2 of the first two calls)
+  const size_t at = [&] {
+    size_t p = 0;
+    for (int i = 0; i < 14; ++i) p = r.out.find("{\"clip\"", p + 1);
+    return p;
+  }();
+  const size_t tr = r.out.find("\"transition\":{\"seconds\":", at);
+  ASSERT_NE(tr, std::string::npos);
+  const double expected = std::stod(r.out.substr(tr + 25));
+  EXPECT_EQ(s.document().placeOf({7, 2}), std::make_pair(22, 5));
+  const std::optional<double> got = s.automaticTransition(22, 5);
+  ASSERT_TRUE(got);
+  EXPECT_NEAR(*got, expected, 1e-9);
+  EXPECT_GT(expected, 0.0);
+  // a call with a given transition decides no automatic one
+  EXPECT_FALSE(s.automaticTransition(23, 5));
+}
+
 }  // namespace
 }  // namespace hanim::pha::edit
