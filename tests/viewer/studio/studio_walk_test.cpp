@@ -213,6 +213,10 @@ class StudioWalk : public QObject {
     const hanim::test::RunResult check =
         hanim::test::run({std::string(HANIM_BINARY_DIR) + "/pha/pha", "check", "--root", kPrograms, file});
     QCOMPARE(check.exitCode, 0);
+    // and the schema (xmllint, libxml2's own RELAX NG validator)
+    const hanim::test::RunResult schema = hanim::test::run(
+        {"xmllint", "--noout", "--relaxng", std::string(HANIM_SOURCE_DIR) + "/pha/schema/pha.rng", file});
+    QVERIFY2(schema.exitCode == 0, schema.err.c_str());
     w->close();
   }
 
