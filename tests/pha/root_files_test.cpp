@@ -105,3 +105,75 @@ TEST(MemoryFiles, MissingModulesAndClipFilesAreReportedAsOnDiskR4_4_R4_5) {
   lo.root = "/r/Main.pha";
   EXPECT_THROW(loadProgram("/r/Main.pha", lo, d), UnreadableInput);
 }
+
+TEST(OverlayFiles, AReplacedTextIsReadInsteadOfTheFileOnDiskWhichStaysUntouched) {
+  Root r;
+  r.installSamples();
+  const std::string walks = r.path() + "/Walks.pha";
+  const std::string onDisk = hanim::test::readText(walks);
+  OverlayFiles over;
+  EXPECT_EQ(over.read(walks, 1 << 20), onDisk);  // nothing replaced: the disk
+  EXPECT_EQ(over.version(walks), diskFiles().version(walks));
+  EXPECT_FALSE(diskFiles().version(walks).empty());
+
+  // main plays one normal_walk of 2 ticks: 2 ticks x 0.8 s
+  std::string edited = onDisk;
+  const size_t from = edited.find("<procedure name=\"main\">");
+  const size_t to = edited.find("</procedure>", from);
+  ASSERT_NE(to, std::string::npos);
+  edited.replace(from, to - from, "<procedure name=\"main\">\n    <call name=\"normal_walk\" duration=\"2\"/>\n  ");
+  over.replace(r.path() + "/./Walks.pha", edited);  // the same file by another spelling
+  EXPECT_TRUE(over.replaced(walks));
+  EXPECT_EQ(over.read(walks, 1 << 20), edited);
+  EXPECT_EQ(over.kind(walks), RootFiles::Kind::File);
+  EXPECT_EQ(over.canonical(walks), diskFiles().canonical(walks));
+  EXPECT_NE(over.version(walks), diskFiles().version(walks));
+  const std::string v1 = over.version(walks);
+  over.replace(walks, edited);
+  EXPECT_NE(over.version(walks), v1);  // every replacement is a new version
+
+  LoadOptions lo;
+  lo.files = &over;
+  Diagnostics d;
+  const Program p = loadProgram(walks, lo, d);
+  const auto tl = link(p, {}, d);
+  ASSERT_TRUE(tl) << d.format();
+  EXPECT_DOUBLE_EQ(tl->ticks, 2.0);
+  EXPECT_NEAR(tl->seconds, 1.6, 1e-9);
+  EXPECT_EQ(hanim::test::readText(walks), onDisk);  // the disk is untouched
+
+  // the modules it includes are still read from disk
+  EXPECT_EQ(p.modules.size(), 3u);
+  EXPECT_TRUE(over.restore(walks));
+  EXPECT_FALSE(over.restore(walks));
+  EXPECT_EQ(over.read(walks, 1 << 20), onDisk);
+}
+
+TEST(OverlayFiles, ADocumentNotOnDiskCanBeLoadedAndIncluded) {
+  Root r;
+  r.installSamples();
+  OverlayFiles over;
+  // a new module in a folder that does not exist yet, and an entry that includes it
+  over.replace(r.path() + "/drafts/Mine.pha",
+               module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"twice\">"
+                      "<call name=\"feet_movements1.Steps.left_step\" duration=\"1\"/>"
+                      "<call name=\"feet_movements1.Steps.right_step\" duration=\"1\"/></procedure>"));
+  over.replace(r.path() + "/New.pha", module("<include src=\"drafts.Mine\"/>\n<procedure name=\"main\">"
+                                             "<call name=\"twice\" duration=\"3\"/></procedure>",
+                                             0.5));
+  EXPECT_EQ(diskFiles().kind(r.path() + "/New.pha"), RootFiles::Kind::Missing);
+  EXPECT_EQ(over.kind(r.path() + "/New.pha"), RootFiles::Kind::File);
+  EXPECT_TRUE(over.readable(r.path() + "/drafts/Mine.pha"));
+  EXPECT_EQ(over.canonical(r.path() + "/drafts/../New.pha"), diskFiles().canonical(r.path()) + "/New.pha");
+  EXPECT_EQ(over.canonical(r.path() + "/Nothing.pha"), "");
+  LoadOptions lo;
+  lo.files = &over;
+  Diagnostics d;
+  const Program p = loadProgram(r.path() + "/New.pha", lo, d);
+  const auto tl = link(p, {}, d);
+  ASSERT_TRUE(tl) << d.format();
+  EXPECT_EQ(tl->instances.size(), 2u);
+  EXPECT_NEAR(tl->seconds, 1.5, 1e-9);  // 3 ticks of 0.5 s
+  EXPECT_EQ(p.modules[1].dottedName, "drafts.Mine");
+  EXPECT_FALSE(std::filesystem::exists(r.path() + "/drafts"));
+}
