@@ -11,7 +11,6 @@
 
 #include <map>
 #include <memory>
-#include <vector>
 
 namespace hanim::pha {
 
@@ -35,13 +34,20 @@ class BoundClipCache {
   /// holds it, so the Clip's address cannot be reused by another clip while the cache exists.
   /// Not thread-safe; the bound clips are immutable and may be sampled from any thread.
   const Entry& bind(const Clip& clip, std::shared_ptr<const void> owner);
+  /// Forgets the bindings of clips whose owner nothing but this cache holds any more (an edited
+  /// clip file read again leaves its old version to the cache alone); returns how many. Clips
+  /// bound without an owner are kept.
+  size_t dropUnused();
 
  private:
+  struct Slot {
+    Entry entry;
+    std::shared_ptr<const void> owner;
+  };
   Skeleton skeleton_;
   SkeletonLayout layout_;
   RotationKeys keys_;
-  std::map<const Clip*, Entry> bound_;
-  std::vector<std::shared_ptr<const void>> owners_;
+  std::map<const Clip*, Slot> bound_;
 };
 
 /// True when two skeletons have the same bones (names, parents, bind poses) in the same order.

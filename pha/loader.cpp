@@ -200,24 +200,45 @@ class Loader {
     f.dottedName = ld.src;
     f.source = c.source;
     f.path = c.path;
+    // X3D, BVH and binary OGRE clip files are read from disk whatever `files` is
+    const std::string version =
+        options_.clipCache ? (binaryOrConverted(c.source) ? diskFiles() : files_).version(c.path) : std::string();
+    if (options_.clipCache) f.data = options_.clipCache->find(c.real, version);
+    if (!f.data) {
+      f.data = readClipFile(ld, c);
+      if (options_.clipCache) options_.clipCache->keep(c.real, version, f.data);
+    }
+    const uint32_t index = uint32_t(p.clipFiles.size());
+    p.clipFiles.push_back(std::move(f));
+    clipByReal_[c.real] = index;
+    p.clipFileByName.emplace(ld.src, index);
+    return index;
+  }
+
+  static bool isBinarySkeleton(const std::string& source) {
+    return source.size() > 9 && source.compare(source.size() - 9, 9, ".skeleton") == 0;
+  }
+  static bool binaryOrConverted(const std::string& source) { return isX3dClipFile(source) || isBinarySkeleton(source); }
+
+  // The clip file `c` that `ld` names, read or converted; null (with the errors reported at `ld`)
+  // when it cannot be used.
+  std::shared_ptr<const SkeletonFile> readClipFile(const Load& ld, const Candidate& c) {
     try {
       if (isX3dClipFile(c.source)) {
-        if (!options_.x3dClips) {
-          error(ld.where,
-                "clip file '" + c.path +
-                    "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only",
-                "R4.4");
-        } else {
-          f.data = std::make_shared<const SkeletonFile>(options_.x3dClips(c.path));
-        }
-      } else if (c.source.size() > 9 && c.source.compare(c.source.size() - 9, 9, ".skeleton") == 0) {
+        if (options_.x3dClips) return std::make_shared<const SkeletonFile>(options_.x3dClips(c.path));
+        error(ld.where,
+              "clip file '" + c.path +
+                  "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only",
+              "R4.4");
+        return nullptr;
+      }
+      if (isBinarySkeleton(c.source)) {
         // a binary OGRE skeleton: read as the XML OgreXMLConverter makes of it (core/model_input.h)
         const std::string xml = ogreBinaryAsXml(c.path);
-        f.data = std::make_shared<const SkeletonFile>(readSkeletonXml(XmlDocument::parseMemory(readFile(xml), c.path)));
-      } else {
-        f.data = std::make_shared<const SkeletonFile>(
-            readSkeletonXml(XmlDocument::parseMemory(files_.read(c.path, XmlLimits{}.maxFileBytes), c.path)));
+        return std::make_shared<const SkeletonFile>(readSkeletonXml(XmlDocument::parseMemory(readFile(xml), c.path)));
       }
+      return std::make_shared<const SkeletonFile>(
+          readSkeletonXml(XmlDocument::parseMemory(files_.read(c.path, XmlLimits{}.maxFileBytes), c.path)));
     } catch (const InputError& e) {
       error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
       diags_.items.push_back(e.diagnostic);
@@ -225,11 +246,7 @@ class Loader {
     } catch (const std::exception& e) {
       error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
     }
-    const uint32_t index = uint32_t(p.clipFiles.size());
-    p.clipFiles.push_back(std::move(f));
-    clipByReal_[c.real] = index;
-    p.clipFileByName.emplace(ld.src, index);
-    return index;
+    return nullptr;
   }
 
   const LoadOptions& options_;

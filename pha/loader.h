@@ -5,6 +5,7 @@
 
 #include "core/diagnostics.h"
 #include "core/ogre_xml.h"
+#include "pha/clip_file_cache.h"
 #include "pha/clip_source.h"
 #include "pha/config.h"
 #include "pha/module.h"
@@ -38,6 +39,12 @@ struct LoadOptions {
   /// Where ROOT, the entry file, modules and `.skeleton.xml` clip files are read from; null = the
   /// file system. Not owned; must outlive the call.
   const RootFiles* files = nullptr;
+  /// Clip files kept from earlier loads (pha/clip_file_cache.h): a clip file whose version
+  /// (`files`' for OGRE XML, the disk's for the binary and converted kinds, which are read from
+  /// disk) is the kept one's is not read again, and one read now is kept. A file that cannot be
+  /// read is not kept (so it is reported at every load). Null = read every clip file. Not owned;
+  /// must outlive the call.
+  ClipFileCache* clipCache = nullptr;
 };
 
 /// A clip file as loaded (R5.2: once, whatever the number of modules that load it).
