@@ -2,6 +2,10 @@
 if(NOT HANIM_BUILD_VIEWER)
   return()
 endif()
+# VTK's targets file defines every VTK module in the folder that finds VTK first, this one, and
+# the link interface of GUISupportQt (pha-studio's, viewer/studio) names Qt5::OpenGL: so Qt is
+# found here too when it is installed. The viewer itself links no Qt.
+find_package(Qt5 5.15 QUIET COMPONENTS Widgets OpenGL)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonColor CommonDataModel FiltersCore FiltersSources IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle

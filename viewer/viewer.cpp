@@ -120,11 +120,16 @@ constexpr double kGroundAmbient = 0.3, kGroundDiffuse = 0.7;
 }  // namespace
 
 Viewer::Viewer(const ViewerOptions& options) : options_(options) {
-  window_ = vtkSmartPointer<vtkRenderWindow>::New();
+  stripHeight_ = options_.timelineStrip ? TimelineStrip::kHeight : 0.0;
+  if (options_.window) {
+    window_ = options_.window;
+  } else {
+    window_ = vtkSmartPointer<vtkRenderWindow>::New();
+    window_->SetSize(options_.width, options_.height);
+    window_->SetWindowName(options_.title.c_str());
+    if (options_.offscreen) window_->SetOffScreenRendering(1);
+  }
   window_->SetMultiSamples(0);  // 3-4x faster on llvmpipe (viewers.md §1)
-  window_->SetSize(options_.width, options_.height);
-  window_->SetWindowName(options_.title.c_str());
-  if (options_.offscreen) window_->SetOffScreenRendering(1);
 
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   // a plain sky: VTK's gradient background is a full-window fill that cost ~1 ms of the 16 ms
@@ -177,11 +182,20 @@ Viewer::Viewer(const ViewerOptions& options) : options_(options) {
 
   window_->AddRenderer(renderer_);
   window_->AddRenderer(hudPanel_);
-  window_->AddRenderer(strip_.renderer());
+  if (options_.timelineStrip) window_->AddRenderer(strip_.renderer());
   layoutOverlays();
 
-  interactor_ = vtkSmartPointer<vtkRenderWindowInteractor>::New();
-  interactor_->SetRenderWindow(window_);
+  interactor_ =
+      options_.window && options_.interactor ? options_.interactor : vtkSmartPointer<vtkRenderWindowInteractor>::New();
+  if (interactor_->GetRenderWindow() != window_) interactor_->SetRenderWindow(window_);
+  if (options_.window) {
+    // the widget renders on its own (paint, resize, camera drags): prepare every render as render() does
+    vtkNew<vtkCallbackCommand> prepare;
+    prepare->SetClientData(this);
+    prepare->SetCallback(
+        [](vtkObject*, unsigned long, void* viewer, void*) { static_cast<Viewer*>(viewer)->prepareRender(); });
+    prepareObserver_ = window_->AddObserver(vtkCommand::StartEvent, prepare);
+  }
   vtkNew<ViewerStyle> style;
   style->viewer = this;
   style->SetDefaultRenderer(renderer_);
@@ -199,7 +213,7 @@ void Viewer::layoutOverlays() {
   const int panel = std::min(want, int(kHudMaxFraction * w));
   panelFraction_ = double(panel) / double(w);
   hudColumns_ = size_t(std::max(8.0, std::floor(double(panel - 2 * pad) / advance)));
-  const double bottom = TimelineStrip::kHeight;
+  const double bottom = stripHeight_;
   hudPanel_->SetViewport(0.0, bottom, panelFraction_, 1.0);
   renderer_->SetViewport(panelFraction_, bottom, 1.0, 1.0);
   hud_->GetTextProperty()->SetFontSize(font);
@@ -209,7 +223,13 @@ void Viewer::layoutOverlays() {
 }
 
 Viewer::~Viewer() {
+  if (prepareObserver_) window_->RemoveObserver(prepareObserver_);
   if (interactor_) interactor_->SetInteractorStyle(nullptr);
+  if (options_.window) {
+    window_->RemoveRenderer(renderer_);
+    window_->RemoveRenderer(hudPanel_);
+    window_->RemoveRenderer(strip_.renderer());
+  }
 }
 
 void Viewer::addFigure(std::unique_ptr<Figure> figure) {
@@ -254,6 +274,7 @@ void Viewer::refreshClockLength() {
 }
 
 void Viewer::rebuildTimeline() {
+  if (!options_.timelineStrip) return;
   TimelineView view;
   for (auto& f : figures_)
     if (f->source()) {
@@ -302,8 +323,7 @@ void Viewer::frameCamera() {
   if (figures_.empty()) lo = glm::vec3(-0.5f, 0.0f, -0.5f), hi = glm::vec3(0.5f, 1.8f, 0.5f);
   const glm::vec3 c = 0.5f * (lo + hi), size = hi - lo;
   const int* ws = window_->GetSize();
-  const double aspect =
-      double(ws[0]) * (1.0 - panelFraction_) / std::max(1.0, double(ws[1]) * (1.0 - TimelineStrip::kHeight));
+  const double aspect = double(ws[0]) * (1.0 - panelFraction_) / std::max(1.0, double(ws[1]) * (1.0 - stripHeight_));
   const double halfAngle = 15.0 * M_PI / 180.0;
   const double halfHeight = 1.15 * std::max(0.5 * size.y, 0.5 * size.x / aspect);
   const double dist = std::max(halfHeight / std::tan(halfAngle) + 0.5 * size.z, 0.5);
@@ -341,19 +361,7 @@ void Viewer::updateFrame() {
   auto t0 = Clock::now();
   for (auto& f : figures_) f->pose(t);
   times_.pose = msSince(t0);
-  if (follow_) {
-    // move the camera with the figures' horizontal root motion (X, Z); height stays
-    const glm::vec3 now = rootCentroid(), d = now - followRef_;
-    if (d.x != 0.0f || d.z != 0.0f) {
-      vtkCamera* cam = renderer_->GetActiveCamera();
-      double p[3], f[3];
-      cam->GetPosition(p);
-      cam->GetFocalPoint(f);
-      cam->SetPosition(p[0] + d.x, p[1], p[2] + d.z);
-      cam->SetFocalPoint(f[0] + d.x, f[1], f[2] + d.z);
-    }
-    followRef_ = now;
-  }
+  followFigures();
   t0 = Clock::now();
   for (auto& f : figures_) f->skin();
   times_.skin = msSince(t0);
@@ -361,11 +369,7 @@ void Viewer::updateFrame() {
   // machine, bench/README.md). Frames of the running loop refresh it at most 10 times a second
   // (the tick/time figures change every frame, faster than anyone reads); everything else
   // (keys, clicks, captures) shows the exact text at once.
-  const int* ws = window_->GetSize();
-  if (ws[0] != layoutSize_[0] || ws[1] != layoutSize_[1]) {  // the window was resized
-    layoutOverlays();
-    rebuildTimeline();
-  }
+  relayoutIfResized();
   const auto now = Clock::now();
   if (!throttleHud_ || now - hudShownAt_ >= std::chrono::milliseconds(100)) {
     const std::string text = hudText();
@@ -377,6 +381,34 @@ void Viewer::updateFrame() {
   }
   strip_.setCursor(t, clock_.from(), clock_.to());
   help_->SetVisibility(helpVisible_ ? 1 : 0);
+}
+
+void Viewer::followFigures() {
+  if (!follow_) return;
+  // move the camera with the figures' horizontal root motion (X, Z); height stays
+  const glm::vec3 now = rootCentroid(), d = now - followRef_;
+  if (d.x != 0.0f || d.z != 0.0f) {
+    vtkCamera* cam = renderer_->GetActiveCamera();
+    double p[3], f[3];
+    cam->GetPosition(p);
+    cam->GetFocalPoint(f);
+    cam->SetPosition(p[0] + d.x, p[1], p[2] + d.z);
+    cam->SetFocalPoint(f[0] + d.x, f[1], f[2] + d.z);
+  }
+  followRef_ = now;
+}
+
+bool Viewer::relayoutIfResized() {
+  const int* ws = window_->GetSize();
+  if (ws[0] == layoutSize_[0] && ws[1] == layoutSize_[1]) return false;
+  layoutOverlays();
+  rebuildTimeline();
+  if (options_.window) {
+    // a widget's window: the camera is framed again for the view's new shape
+    frameCamera();
+    followFigures();
+  }
+  return true;
 }
 
 std::string Viewer::hudText() const {
@@ -445,9 +477,23 @@ void Viewer::lightGround() {
   ground_->GetProperty()->SetDiffuseColor(lit);  // no change, no Modified()
 }
 
-void Viewer::render() {
+void Viewer::prepareRender() {
+  if (relayoutIfResized()) {  // the HUD text wrapped for the new panel
+    const std::string text = hudText();
+    hud_->SetInput(wrapText(text, hudColumns_).c_str());
+    hudShown_ = text;
+  }
   renderer_->ResetCameraClippingRange();
   lightGround();
+}
+
+void Viewer::render() {
+  if (options_.window) {
+    prepareRender();  // and again at the window's StartEvent (the same result)
+  } else {
+    renderer_->ResetCameraClippingRange();
+    lightGround();
+  }
   const auto t0 = Clock::now();
   const double c0 = cpuMs();
   window_->Render();
@@ -548,7 +594,7 @@ bool Viewer::handleKey(const std::string& keysym) {
       status_ = std::string("screenshot failed: ") + e.what();
     }
   } else if (k == "escape" || k == "q") {
-    if (!options_.offscreen) interactor_->TerminateApp();
+    if (!options_.offscreen && !options_.window) interactor_->TerminateApp();
   } else {
     return false;
   }
@@ -566,7 +612,7 @@ bool Viewer::clickTimeline(int x, int y) {
   const int* ws = window_->GetSize();
   if (ws[0] <= 0 || ws[1] <= 0) return false;
   const double fy = double(y) / double(ws[1]);
-  if (fy < 0.0 || fy > TimelineStrip::kHeight) return false;
+  if (fy < 0.0 || fy > stripHeight_) return false;
   clock_.seek(strip_.timeAt(double(x) / double(ws[0])));
   char buf[64];
   std::snprintf(buf, sizeof buf, "seek %.2f s", clock_.time());
@@ -677,14 +723,14 @@ PixelBox Viewer::projectedFigureBox() {
 
 PixelBox Viewer::viewBox() const {
   const int* ws = window_->GetSize();
-  const int stripPx = int(std::lround(TimelineStrip::kHeight * ws[1]));
+  const int stripPx = int(std::lround(stripHeight_ * ws[1]));
   const int panelPx = int(std::lround(panelFraction_ * ws[0]));
   return {panelPx, 0, ws[0] - 1, ws[1] - 1 - stripPx};
 }
 
 PixelBox Viewer::hudPanelBox() const {
   const int* ws = window_->GetSize();
-  const int stripPx = int(std::lround(TimelineStrip::kHeight * ws[1]));
+  const int stripPx = int(std::lround(stripHeight_ * ws[1]));
   const int panelPx = int(std::lround(panelFraction_ * ws[0]));
   return {0, 0, panelPx - 1, ws[1] - 1 - stripPx};
 }
@@ -702,7 +748,7 @@ PixelBox Viewer::hudTextBox() {
 std::string Viewer::hudShownText() const { return hud_->GetInput() ? hud_->GetInput() : ""; }
 
 void Viewer::run() {
-  if (options_.offscreen) return;
+  if (options_.offscreen || options_.window) return;
   interactor_->Initialize();
   auto last = std::make_shared<Clock::time_point>(Clock::now());
   vtkNew<vtkCallbackCommand> cb;

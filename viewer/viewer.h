@@ -52,6 +52,20 @@ struct ViewerOptions {
   SkinningMode skinning = SkinningMode::Gpu;
   /// How figures are lit (vertex_lighting.h); the ground, grid and overlays are not affected.
   Shading shading = Shading::Vertex;
+  /// Draw into this window instead of one of the viewer's own: the vtkGenericOpenGLRenderWindow of
+  /// a QVTKOpenGLNativeWidget (viewers.md "Qt 5 + VTK"). Its size is the widget's, so `width`,
+  /// `height` (except for the key help's font size), `offscreen` and `title` are not used; the
+  /// program that owns the widget drives the viewer (tick, handleKey) instead of run(), and Esc/Q
+  /// do not quit. Before each of the window's renders, whoever starts it (the widget's paint, the
+  /// interactor's camera moves), the viewer lays the overlays out for the window's size and sets
+  /// the clipping range and the ground's colour, as render() does.
+  vtkSmartPointer<vtkRenderWindow> window;
+  /// The interactor of `window` (the widget's QVTKInteractor), given with it; the viewer sets its
+  /// interactor style. Null with `window` = one of the viewer's own.
+  vtkSmartPointer<vtkRenderWindowInteractor> interactor;
+  /// The timeline strip under the 3D view (TimelineStrip); false = none, the 3D view and the HUD
+  /// panel reach the bottom of the window and clickTimeline() seeks nowhere.
+  bool timelineStrip = true;
 };
 
 /// An RGB image, rows from the top.
@@ -116,8 +130,12 @@ class Viewer {
   /// Poses and skins every figure at the clock's time and refreshes HUD and timeline cursor.
   void updateFrame();
   /// Renders the window (and waits for the GPU, so FrameTimes::render is honest). Sets the
-  /// ground's colour first: its lit colour for the current camera and lights.
+  /// ground's colour first: its lit colour for the current camera and lights (prepareRender).
   void render();
+  /// What render() does before the window renders: lays the overlays out again when the window's
+  /// size changed (in a ViewerOptions::window also framing the camera again, frameCamera), resets
+  /// the camera's clipping range and sets the ground's lit colour.
+  void prepareRender();
   /// One interactive step: advance the clock by `wallSeconds`, poll for reload once per second
   /// of wall time, update (the HUD text at most every 100 ms of wall time), render.
   void tick(double wallSeconds);
@@ -144,6 +162,9 @@ class Viewer {
   bool following() const { return follow_; }
   /// Shows or hides the HUD text and the timeline strip (both shown by default).
   void setOverlaysVisible(bool visible);
+  /// The strip's height as a fraction of the window: TimelineStrip::kHeight, or 0 without one
+  /// (ViewerOptions::timelineStrip).
+  double stripHeight() const { return stripHeight_; }
   double modelYaw() const { return yaw_; }
   double modelPitch() const { return pitch_; }
   const TimelineStrip& timeline() const { return strip_; }
@@ -192,6 +213,8 @@ class Viewer {
 
  private:
   void placeFigures();
+  void followFigures();      // key F's camera move with the figures' root motion since the last one
+  bool relayoutIfResized();  // overlays (and, in a widget's window, the camera) for a new window size
   void layoutOverlays();
   void lightGround();
   void rebuildTimeline();
@@ -199,6 +222,8 @@ class Viewer {
   void applySettings(const PlaySettings& s, const std::string& what);
 
   ViewerOptions options_;
+  double stripHeight_ = TimelineStrip::kHeight;
+  unsigned long prepareObserver_ = 0;  // the window's StartEvent observer (external windows)
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
