@@ -1,5 +1,10 @@
 #include "viewer/model_loader.h"
 
+#include "core/model_input.h"
+#include "viewer/x3d_clip_tool.h"
+
+#include <iostream>
+
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -57,6 +62,13 @@ ViewerModel loadModel(const std::string& meshPath, const std::vector<std::string
   }
   for (const std::string& d : dirs) m.materials.loadFolder(d, report);
   return m;
+}
+
+ViewerModel loadAnyModel(const std::string& model, const std::vector<std::string>& resourceDirs, Diagnostics& report) {
+  const OgreXmlModel xml = ogreXmlModel(model, x3dModelTool(std::cerr), report);
+  std::vector<std::string> dirs = resourceDirs;
+  if (xml.form != ModelForm::OgreXml) dirs.insert(dirs.begin(), xml.sourceDir);
+  return loadModel(xml.path, dirs, report);
 }
 
 }  // namespace hanim::viewer

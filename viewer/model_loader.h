@@ -32,4 +32,11 @@ std::string findInDirs(const std::string& name, const std::vector<std::string>& 
 /// Warnings (material problems) go to `report`.
 ViewerModel loadModel(const std::string& meshPath, const std::vector<std::string>& resourceDirs, Diagnostics& report);
 
+/// pha-view's `--model FILE`: an OGRE XML mesh, a binary OGRE .mesh or an X3D humanoid, the last
+/// two converted to OGRE XML first (core/model_input.h; X3D by running x3d2ogre,
+/// viewer/x3d_clip_tool.h, whose diagnostics go to stderr), then loadModel with `resourceDirs`
+/// (for a converted model its source folder first, for its materials and textures). Throws what
+/// those throw.
+ViewerModel loadAnyModel(const std::string& model, const std::vector<std::string>& resourceDirs, Diagnostics& report);
+
 }  // namespace hanim::viewer

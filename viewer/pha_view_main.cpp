@@ -195,13 +195,7 @@ ViewerModel mannequinModel() {
 /// 5. The models; --bench shows three humanoids: the given models repeated, or the mannequin.
 std::vector<ViewerModel> loadModels(const ViewSettings& settings, const CommandLine& cli, Diagnostics& report) {
   std::vector<ViewerModel> models;
-  for (const std::string& m : settings.models) {
-    // binary OGRE and X3D humanoids become OGRE XML first (core/model_input.h)
-    const OgreXmlModel xml = ogreXmlModel(m, x3dModelTool(std::cerr), report);
-    std::vector<std::string> dirs = settings.resourceDirs;
-    if (xml.form != ModelForm::OgreXml) dirs.insert(dirs.begin(), xml.sourceDir);
-    models.push_back(loadModel(xml.path, dirs, report));
-  }
+  for (const std::string& m : settings.models) models.push_back(loadAnyModel(m, settings.resourceDirs, report));
   if (!cli.bench) return models;
   std::vector<ViewerModel> three;
   for (size_t i = 0; i < 3; ++i) three.push_back(models.empty() ? mannequinModel() : models[i % models.size()]);
