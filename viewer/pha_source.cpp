@@ -34,8 +34,12 @@ pha::BlendSettings blendSettings(const PlaySettings& s) {
 
 class PhaSource : public AnimationSource {
  public:
-  PhaSource(pha::Program program, pha::Timeline timeline, const Skeleton& skeleton, const PlaySettings& settings)
-      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton) {
+  PhaSource(pha::Program program, pha::Timeline timeline, const Skeleton& skeleton, const PlaySettings& settings,
+            std::shared_ptr<pha::BoundClipCache> bindings)
+      : program_(std::move(program)),
+        timeline_(std::move(timeline)),
+        skeleton_(skeleton),
+        bindings_(std::move(bindings)) {
     configure(settings);
   }
 
@@ -121,7 +125,9 @@ class PhaSource : public AnimationSource {
 
   void configure(const PlaySettings& settings) override {
     lanes_.reset();
-    blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, blendSettings(settings));
+    pha::BlendSettings b = blendSettings(settings);
+    b.clipCache = bindings_;
+    blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, b);
     retarget_ = std::make_unique<pha::Retarget>(timeline_, skeleton_, blender_->rootBone());
     lanes_ = std::make_unique<ProgramLanes>(timeline_, *blender_);
     skinning_ = pha::SkinningMatrices(blender_->layout(), skeleton_);
@@ -138,6 +144,7 @@ class PhaSource : public AnimationSource {
   pha::Program program_;
   pha::Timeline timeline_;
   Skeleton skeleton_;
+  std::shared_ptr<pha::BoundClipCache> bindings_;  // null = the blender binds its own
   std::unique_ptr<pha::Blender> blender_;
   std::unique_ptr<pha::Retarget> retarget_;
   std::unique_ptr<ProgramLanes> lanes_;  // refers to timeline_ and *blender_
@@ -147,12 +154,27 @@ class PhaSource : public AnimationSource {
 
 }  // namespace
 
+std::shared_ptr<pha::BoundClipCache> PhaSourceCache::bindings(const Skeleton& skeleton) {
+  for (const auto& b : bound_)
+    if (pha::sameSkeleton(b->skeleton(), skeleton)) return b;
+  bound_.push_back(std::make_shared<pha::BoundClipCache>(skeleton));
+  return bound_.back();
+}
+
+size_t PhaSourceCache::dropUnused() {
+  size_t n = 0;
+  for (const auto& b : bound_) n += b->dropUnused();
+  return n;
+}
+
 std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton& skeleton,
-                                               const PlaySettings& settings) {
+                                               const PlaySettings& settings, Diagnostics* report) {
   Diagnostics diags;
   pha::LoadOptions lo;
   lo.root = spec.root;
   lo.x3dClips = x3dClipTool(std::cerr);
+  lo.files = spec.files;
+  lo.clipCache = spec.cache ? &spec.cache->clipFiles : nullptr;
   pha::Program program;
   try {
     program = pha::loadProgram(spec.file, lo, diags);
@@ -168,7 +190,10 @@ std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const
   std::optional<pha::Timeline> tl;
   if (!diags.hasErrors()) tl = pha::link(program, opt, diags);
   if (!tl || diags.hasErrors()) throw SourceError(diags);
-  return std::make_unique<PhaSource>(std::move(program), std::move(*tl), skeleton, settings);
+  auto source = std::make_unique<PhaSource>(std::move(program), std::move(*tl), skeleton, settings,
+                                            spec.cache ? spec.cache->bindings(skeleton) : nullptr);
+  if (report) report->items.insert(report->items.end(), diags.items.begin(), diags.items.end());
+  return source;
 }
 
 }  // namespace hanim::viewer
