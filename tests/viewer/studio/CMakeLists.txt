@@ -1,5 +1,8 @@
 # The Qt Test suites of pha-studio: each *_test.cpp is a QObject test class run by its own
 # program (studio_test_main.h), a ctest test named Studio.<file stem>.
+# Imported targets are seen only below the folder that found them (viewer/studio): found again here.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Test)
+find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt)
 file(GLOB STUDIO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${STUDIO_TESTS})
   get_filename_component(stem ${src} NAME_WE)

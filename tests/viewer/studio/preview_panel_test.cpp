@@ -1,0 +1,284 @@
+// The studio's preview (viewer/studio/preview_panel.h) driven as the studio drives it: its
+// picture against pha-view's screenshot of the same program, an edit from unsaved text, a broken
+// edit, and the viewer's keys through Qt key events.
+#include "viewer/studio/preview_panel.h"
+#include "tests/support/png_image.h"
+#include "tests/viewer/studio/studio_test_main.h"
+#include "tests/viewer/viewer_fixture.h"
+#include "viewer/viewer.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+using namespace hanim;
+using hanim::studio::PreviewOptions;
+using hanim::studio::PreviewPanel;
+using hanim::test::RgbImage;
+
+namespace {
+
+constexpr int kWidth = 480, kHeight = 360;
+
+RgbImage rgbOf(const QImage& picture) {
+  const QImage img = picture.convertToFormat(QImage::Format_RGB888);
+  RgbImage out;
+  out.width = img.width();
+  out.height = img.height();
+  out.rgb.resize(size_t(out.width) * size_t(out.height) * 3);
+  for (int y = 0; y < img.height(); ++y)
+    std::copy_n(img.constScanLine(y), size_t(out.width) * 3, &out.rgb[size_t(y) * size_t(out.width) * 3]);
+  return out;
+}
+
+int channelDifference(const uint8_t* a, const uint8_t* b) {
+  int d = 0;
+  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+  return d;
+}
+
+// Pixels of `box` where the two images differ by more than `tolerance` in some channel.
+long differingPixels(const RgbImage& a, const RgbImage& b, const viewer::PixelBox& box, int tolerance) {
+  long n = 0;
+  for (int y = box.y0; y <= box.y1; ++y)
+    for (int x = box.x0; x <= box.x1; ++x)
+      if (channelDifference(a.at(x, y), b.at(x, y)) > tolerance) ++n;
+  return n;
+}
+
+// Everything but the HUD panel (whose text tells paused or playing, and the last key's effect):
+// the 3D view and the strip under both.
+std::vector<viewer::PixelBox> comparedBoxes(viewer::Viewer& v) {
+  const viewer::PixelBox hud = v.hudPanelBox(), view = v.viewBox();
+  std::vector<viewer::PixelBox> boxes{view};
+  if (hud.y1 + 1 < kHeight) boxes.push_back({0, hud.y1 + 1, kWidth - 1, kHeight - 1});
+  return boxes;
+}
+
+long differing(const RgbImage& a, const RgbImage& b, const std::vector<viewer::PixelBox>& boxes, int tolerance) {
+  long n = 0;
+  for (const viewer::PixelBox& box : boxes) n += differingPixels(a, b, box, tolerance);
+  return n;
+}
+
+long area(const std::vector<viewer::PixelBox>& boxes) {
+  long n = 0;
+  for (const viewer::PixelBox& b : boxes) n += long(b.x1 - b.x0 + 1) * long(b.y1 - b.y0 + 1);
+  return n;
+}
+
+// Walks.pha with main replaced by `body`.
+std::string walksWithMain(const std::string& walks, const std::string& body) {
+  std::string text = walks;
+  const size_t from = text.find("<procedure name=\"main\">");
+  const size_t to = text.find("</procedure>", from);
+  return text.replace(from, to - from, "<procedure name=\"main\">\n" + body + "  ");
+}
+
+}  // namespace
+
+class PreviewPanelTest : public QObject {
+  Q_OBJECT
+
+  hanim::test::TempDir dir_;
+  viewer::test::WalkingMira mira_;
+
+  std::unique_ptr<PreviewPanel> panel(bool strip) {
+    PreviewOptions o;
+    o.models = {mira_.mesh};
+    o.size = QSize(kWidth, kHeight);
+    o.timelineStrip = strip;
+    auto p = std::make_unique<PreviewPanel>(o);
+    p->resize(kWidth, kHeight);
+    p->show();
+    if (!QTest::qWaitForWindowExposed(p.get())) return nullptr;
+    return p;
+  }
+  viewer::PhaProgramSpec walks() const {
+    return {mira_.program, std::filesystem::path(mira_.program).parent_path().string(), "main"};
+  }
+
+ private slots:
+  void initTestCase() {
+    mira_ = viewer::test::convertMira(dir_.path());
+    if (!mira_.skip.empty()) QSKIP(mira_.skip.c_str());
+    QVERIFY2(mira_.error.empty(), mira_.error.c_str());
+  }
+
+  // The panel draws what pha-view draws: the same program, model, size and time give the same
+  // picture (MSAA is off in both), at two times whose poses differ.
+  void pictureEqualsPhaViewScreenshot() {
+    auto p = panel(true);
+    QVERIFY(p);
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    QCOMPARE(p->view()->size(), QSize(kWidth, kHeight));
+    p->setPlaying(false);
+    std::vector<RgbImage> pictures;
+    for (const double t : {1.0, 3.2}) {
+      p->seek(t);
+      QCOMPARE(p->time(), t);
+      const RgbImage mine = rgbOf(p->picture());
+      QCOMPARE(mine.width, kWidth);
+      QCOMPARE(mine.height, kHeight);
+      const std::string png = dir_.file("pha-view-" + std::to_string(int(t * 10)) + ".png");
+      const auto r = hanim::test::run({HANIM_BINARY_DIR "/viewer/pha-view", mira_.program, "--model", mira_.mesh,
+                                       "--offscreen", "--time", std::to_string(t), "--screenshot", png, "--size",
+                                       std::to_string(kWidth) + "x" + std::to_string(kHeight), "--force"});
+      QVERIFY2(r.exitCode == 0, r.err.c_str());
+      const RgbImage theirs = hanim::test::decodePng(hanim::test::readText(png));
+      QCOMPARE(theirs.width, kWidth);
+      QCOMPARE(theirs.height, kHeight);
+      const auto boxes = comparedBoxes(p->viewer());
+      const long off = differing(mine, theirs, boxes, 8);
+      QVERIFY2(off * 1000 < area(boxes), (std::to_string(off) + " pixels differ at t = " + std::to_string(t)).c_str());
+      qInfo("t = %g: %ld of %ld pixels differ from pha-view's", t, off, area(boxes));
+      pictures.push_back(mine);
+    }
+    // the figure moved between the two times: the pictures differ where it is
+    const long moved = differingPixels(pictures[0], pictures[1], p->viewer().viewBox(), 30);
+    qInfo("%ld pixels differ between the two times", moved);
+    QVERIFY2(moved > 500, std::to_string(moved).c_str());
+  }
+
+  // An edit in unsaved text (an overlay over the disk) plays at once; a broken one keeps the last
+  // good program and says where it is broken.
+  void editsFromUnsavedTextAndBrokenEdits() {
+    auto p = panel(false);
+    QVERIFY(p);
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    const size_t readOnce = p->cache().clipFiles.misses();
+    QVERIFY(readOnce >= 2);  // Steps and Cool_Steps at least
+    p->setPlaying(false);
+    p->seek(2.0);
+    const RgbImage before = rgbOf(p->picture());
+    const double walkLength = p->length();
+
+    const std::string onDisk = hanim::test::readText(mira_.program);
+    pha::OverlayFiles edited;
+    edited.replace(mira_.program, walksWithMain(onDisk, "    <call name=\"turn_left\" duration=\"4\"/>\n"));
+    QSignalSpy moved(p.get(), &PreviewPanel::timeChanged);
+    QVERIFY2(p->setProgram(walks(), &edited), p->diagnostics().format().c_str());
+    QCOMPARE(p->time(), 2.0);                     // the time is kept
+    QVERIFY(std::abs(p->length() - 3.2) < 1e-9);  // 4 ticks of 0.8 s
+    QVERIFY(p->length() < walkLength);
+    QCOMPARE(hanim::test::readText(mira_.program), onDisk);  // the file on disk is untouched
+    // no clip file was read again for the edit
+    QCOMPARE(p->cache().clipFiles.misses(), readOnce);
+    QVERIFY(p->cache().clipFiles.hits() >= 2);
+    const RgbImage turned = rgbOf(p->picture());
+    const auto view = p->viewer().viewBox();
+    const long changed = differingPixels(before, turned, view, 30);
+    QVERIFY2(changed > 500, std::to_string(changed).c_str());
+
+    // line 23 calls a procedure that does not exist
+    std::string broken = walksWithMain(onDisk, "    <call name=\"no_such_walk\" duration=\"2\"/>\n");
+    const int brokenLine = 1 + int(std::count(broken.begin(), broken.begin() + broken.find("no_such_walk"), '\n'));
+    edited.replace(mira_.program, broken);
+    QVERIFY(!p->setProgram(walks(), &edited));
+    QVERIFY(p->hasProgram());
+    bool found = false;
+    for (const Diagnostic& d : p->diagnostics().items)
+      if (d.severity == Severity::Error && d.line == brokenLine && d.file == mira_.program) found = true;
+    QVERIFY2(found, (std::to_string(brokenLine) + ": " + p->diagnostics().format()).c_str());
+    QVERIFY(p->viewer().errorText().find("no_such_walk") != std::string::npos);
+    // the turn keeps playing, at the same time
+    QCOMPARE(p->time(), 2.0);
+    QVERIFY(std::abs(p->length() - 3.2) < 1e-9);
+    const RgbImage still = rgbOf(p->picture());
+    QCOMPARE(differingPixels(turned, still, view, 8), 0L);
+    QVERIFY(moved.isEmpty());  // nothing moved the time
+  }
+
+  // The viewer's keys (docs/viewer.md) as Qt key events on the panel and on its view.
+  void keysAreThePhaViewKeys() {
+    auto p = panel(false);
+    QVERIFY(p);
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    p->setPlaying(false);
+    p->seek(1.0);
+    QSignalSpy times(p.get(), &PreviewPanel::timeChanged);
+    QSignalSpy plays(p.get(), &PreviewPanel::playingChanged);
+    const double frame = p->viewer().options().frameSeconds;
+
+    QTest::keyClick(p.get(), Qt::Key_Period);  // one frame forward (paused)
+    QVERIFY(std::abs(p->time() - (1.0 + frame)) < 1e-12);
+    QTest::keyClick(p.get(), Qt::Key_Comma);
+    QTest::keyClick(p.get(), Qt::Key_Comma);  // two back
+    QVERIFY(std::abs(p->time() - (1.0 - frame)) < 1e-12);
+    QCOMPARE(times.count(), 3);
+    QCOMPARE(times.last().at(0).toDouble(), p->time());
+
+    // Left / Right: the camera goes round the figures by 10 degrees; the clock stays
+    vtkCamera* cam = p->viewer().renderer()->GetActiveCamera();
+    double before[3], after[3], focal[3];
+    cam->GetPosition(before);
+    cam->GetFocalPoint(focal);
+    QTest::keyClick(p->view(), Qt::Key_Right);
+    cam->GetPosition(after);
+    // about the view-up axis through the focal point, which is at right angles to the line of sight
+    double dot = 0.0, n0 = 0.0, n1 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      dot += (before[k] - focal[k]) * (after[k] - focal[k]);
+      n0 += (before[k] - focal[k]) * (before[k] - focal[k]);
+      n1 += (after[k] - focal[k]) * (after[k] - focal[k]);
+    }
+    const double turned = std::acos(std::clamp(dot / std::sqrt(n0 * n1), -1.0, 1.0)) * 180.0 / M_PI;
+    QVERIFY2(std::abs(turned - 10.0) < 1e-6, std::to_string(turned).c_str());
+    QTest::keyClick(p.get(), Qt::Key_Left);
+    cam->GetPosition(after);
+    QVERIFY(std::abs(after[0] - before[0]) < 1e-9 && std::abs(after[2] - before[2]) < 1e-9);
+    QVERIFY(std::abs(p->time() - (1.0 - frame)) < 1e-12);
+
+    // P plays (the timer moves the time) and pauses again; Space restarts
+    QVERIFY(!p->playing());
+    QTest::keyClick(p.get(), Qt::Key_P);
+    QVERIFY(p->playing());
+    QCOMPARE(plays.count(), 1);
+    const double started = p->time();
+    QTRY_VERIFY_WITH_TIMEOUT(p->time() > started + 0.1, 5000);
+    QTest::keyClick(p->view(), Qt::Key_P);
+    QVERIFY(!p->playing());
+    QCOMPARE(plays.count(), 2);
+    const double stopped = p->time();
+    QTest::qWait(200);
+    QCOMPARE(p->time(), stopped);
+    QTest::keyClick(p.get(), Qt::Key_Space);
+    QCOMPARE(p->time(), 0.0);
+    QCOMPARE(times.last().at(0).toDouble(), 0.0);
+    QVERIFY(p->viewer().statusText() == "restart");
+  }
+
+  // Without the viewer's strip the 3D view and the HUD reach the bottom; with it a click on the
+  // strip seeks, as in pha-view.
+  void stripHiddenOrClickedToSeek() {
+    auto bare = panel(false);
+    QVERIFY(bare);
+    QVERIFY2(bare->setProgram(walks()), bare->diagnostics().format().c_str());
+    QCOMPARE(bare->viewer().stripHeight(), 0.0);
+    QCOMPARE(bare->viewer().viewBox().y1, kHeight - 1);
+    QCOMPARE(bare->viewer().hudPanelBox().y1, kHeight - 1);
+    QVERIFY(!bare->viewer().clickTimeline(kWidth / 2, 5));
+    bare.reset();
+
+    auto p = panel(true);
+    QVERIFY(p);
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    p->setPlaying(false);
+    QSignalSpy times(p.get(), &PreviewPanel::timeChanged);
+    QTest::mouseClick(p->view(), Qt::LeftButton, {}, QPoint(kWidth / 2, kHeight - 8));
+    QCOMPARE(times.count(), 1);
+    QVERIFY2(std::abs(p->time() - p->length() / 2) < 0.02 * p->length(), std::to_string(p->time()).c_str());
+  }
+};
+
+HANIM_STUDIO_TEST_MAIN(PreviewPanelTest)
+#include "preview_panel_test.moc"
