@@ -11,7 +11,11 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include <algorithm>
@@ -255,6 +259,25 @@ class PreviewPanelTest : public QObject {
     QCOMPARE(p->time(), 0.0);
     QCOMPARE(times.last().at(0).toDouble(), 0.0);
     QVERIFY(p->viewer().statusText() == "restart");
+  }
+
+  // A redraw renders the window once: the paint Qt does after it shows the frame VTK drew.
+  void aRedrawRendersOnce() {
+    auto p = panel(false);
+    QVERIFY(p);
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    p->setPlaying(false);
+    QTest::qWait(100);
+    int renders = 0;
+    vtkNew<vtkCallbackCommand> count;
+    count->SetClientData(&renders);
+    count->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+    const unsigned long tag = p->viewer().window()->AddObserver(vtkCommand::StartEvent, count);
+    p->seek(2.0);
+    QTest::qWait(200);
+    qInfo("renders after a seek: %d", renders);
+    p->viewer().window()->RemoveObserver(tag);
+    QCOMPARE(renders, 1);
   }
 
   // Without the viewer's strip the 3D view and the HUD reach the bottom; with it a click on the
