@@ -204,12 +204,23 @@ void PreviewPanel::redraw() {
 }
 
 void PreviewPanel::syncTimer() {
-  if (playing() && !timer_.isActive()) {
+  const bool run = playing() && isVisible();
+  if (run && !timer_.isActive()) {
     sinceTick_.start();
     timer_.start();
-  } else if (!playing() && timer_.isActive()) {
+  } else if (!run && timer_.isActive()) {
     timer_.stop();
   }
+}
+
+void PreviewPanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  syncTimer();
+}
+
+void PreviewPanel::hideEvent(QHideEvent* event) {
+  QWidget::hideEvent(event);
+  syncTimer();
 }
 
 }  // namespace hanim::studio

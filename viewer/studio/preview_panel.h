@@ -56,7 +56,8 @@ struct PreviewOptions {
 /// defaultFormat()) before the QApplication is made.
 ///
 /// Playing: a QTimer ticks the viewer (Viewer::tick: the clock advanced by the wall time since the
-/// last tick, at most 0.25 s) every 1/30 s while playing, and the panel emits timeChanged. Keys
+/// last tick, at most 0.25 s) every 1/30 s while playing and shown, and the panel emits
+/// timeChanged. Keys
 /// pressed on the panel or its view are the viewer's (docs/viewer.md "Keys": P pause, Space
 /// restart, `,`/`.` frame steps while paused, Left/Right orbit, ...; Esc and Q do not quit), as
 /// VTK's Qt interactor names them, which are the keysyms pha-view gets from X11.
@@ -121,6 +122,9 @@ class PreviewPanel : public QWidget {
  protected:
   void keyPressEvent(QKeyEvent* event) override;
   void keyReleaseEvent(QKeyEvent* event) override;
+  /// The timer runs only while the panel is shown.
+  void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
   /// The view's key events are handled as the panel's (and go no further).
   bool eventFilter(QObject* watched, QEvent* event) override;
 

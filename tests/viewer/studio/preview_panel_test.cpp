@@ -261,6 +261,25 @@ class PreviewPanelTest : public QObject {
     QVERIFY(p->viewer().statusText() == "restart");
   }
 
+  // The timer moves the time while the panel plays and is shown, and only then.
+  void playsWhileShown() {
+    auto p = panel(false);
+    QVERIFY(p);
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    p->seek(1.0);
+    QSignalSpy times(p.get(), &PreviewPanel::timeChanged);
+    p->setPlaying(true);
+    QTRY_VERIFY_WITH_TIMEOUT(times.count() >= 3, 5000);
+    QVERIFY(p->time() > 1.0);
+    p->hide();
+    const double hidden = p->time();
+    QTest::qWait(200);
+    QCOMPARE(p->time(), hidden);
+    QVERIFY(p->playing());  // still playing, only not ticking
+    p->show();
+    QTRY_VERIFY_WITH_TIMEOUT(p->time() > hidden, 5000);
+  }
+
   // A redraw renders the window once: the paint Qt does after it shows the frame VTK drew.
   void aRedrawRendersOnce() {
     auto p = panel(false);
