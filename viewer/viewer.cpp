@@ -612,7 +612,7 @@ bool Viewer::clickTimeline(int x, int y) {
   const int* ws = window_->GetSize();
   if (ws[0] <= 0 || ws[1] <= 0) return false;
   const double fy = double(y) / double(ws[1]);
-  if (fy < 0.0 || fy > stripHeight_) return false;
+  if (stripHeight_ <= 0.0 || fy < 0.0 || fy > stripHeight_) return false;
   clock_.seek(strip_.timeAt(double(x) / double(ws[0])));
   char buf[64];
   std::snprintf(buf, sizeof buf, "seek %.2f s", clock_.time());

@@ -145,6 +145,15 @@ class PreviewPanelTest : public QObject {
       const long off = differing(mine, theirs, boxes, 8);
       QVERIFY2(off * 1000 < area(boxes), (std::to_string(off) + " pixels differ at t = " + std::to_string(t)).c_str());
       qInfo("t = %g: %ld of %ld pixels differ from pha-view's", t, off, area(boxes));
+      // the viewer's own read-back (key S, Viewer::capture) gives the same picture in the widget
+      const viewer::Image captured = p->viewer().capture();
+      QCOMPARE(captured.width, kWidth);
+      QCOMPARE(captured.height, kHeight);
+      RgbImage viaVtk;
+      viaVtk.width = captured.width;
+      viaVtk.height = captured.height;
+      viaVtk.rgb = captured.rgb;
+      QCOMPARE(differing(mine, viaVtk, {{0, 0, kWidth - 1, kHeight - 1}}, 0), 0L);
       pictures.push_back(mine);
     }
     // the figure moved between the two times: the pictures differ where it is
@@ -308,7 +317,7 @@ class PreviewPanelTest : public QObject {
     QCOMPARE(bare->viewer().stripHeight(), 0.0);
     QCOMPARE(bare->viewer().viewBox().y1, kHeight - 1);
     QCOMPARE(bare->viewer().hudPanelBox().y1, kHeight - 1);
-    QVERIFY(!bare->viewer().clickTimeline(kWidth / 2, 5));
+    for (const int y : {0, 5, kHeight / 2}) QVERIFY(!bare->viewer().clickTimeline(kWidth / 2, y));
     bare.reset();
 
     auto p = panel(true);
