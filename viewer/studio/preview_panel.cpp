@@ -24,6 +24,15 @@ namespace {
 constexpr double kLongestTick = 0.25;  // seconds: a stalled frame must not jump far (as pha-view)
 }
 
+PreviewOptions previewOptions(const viewer::ViewSettings& settings) {
+  PreviewOptions o;
+  o.models = settings.models;
+  o.resourceDirs = settings.resourceDirs;
+  o.material = settings.material;
+  o.play = settings.play;
+  return o;
+}
+
 PreviewPanel::PreviewPanel(const PreviewOptions& options, QWidget* parent)
     : QWidget(parent), cache_(std::make_shared<viewer::PhaSourceCache>()) {
   if (options.models.empty()) throw InputError("", 0, 0, "the preview needs a model to play on", "R11.4");

@@ -11,6 +11,7 @@
 #include "viewer/pha_source.h"
 #include "viewer/skinning_mode.h"
 #include "viewer/vertex_lighting.h"
+#include "viewer/view_options.h"
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -50,6 +51,11 @@ struct PreviewOptions {
   /// The view's size until a layout gives it another (pixels).
   QSize size{800, 600};
 };
+
+/// The preview options of pha-view's merged settings (viewer/view_options.h mergeSettings: the
+/// command line over pha.config.xml and resources.cfg, models found by name in the resource
+/// folders): their models, resource folders, material and blending options.
+PreviewOptions previewOptions(const viewer::ViewSettings& settings);
 
 /// The preview panel. Needs an X display with GLX (Xvfb in tests; Qt's offscreen platform cannot
 /// make the OpenGL context) and QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::

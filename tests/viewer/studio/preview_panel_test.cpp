@@ -162,6 +162,53 @@ class PreviewPanelTest : public QObject {
     QVERIFY2(moved > 500, std::to_string(moved).c_str());
   }
 
+  // pha-view's options make the panel's options (previewOptions of mergeSettings): a model found
+  // by name in --resources, blend mode 1, SLERP, no transitions; the picture is still pha-view's,
+  // and differs from the one with the default options.
+  void phaViewOptionsGiveThePhaViewPicture() {
+    const std::vector<std::string> options{"--model", "Mira.mesh.xml", "--resources",     dir_.path(), "--mode",
+                                           "1",       "--slerp",       "--no-transitions"};
+    std::vector<std::string> args{"pha-view", mira_.program};
+    args.insert(args.end(), options.begin(), options.end());
+    std::vector<const char*> argv;
+    for (const std::string& a : args) argv.push_back(a.c_str());
+    const viewer::ViewSettings settings =
+        viewer::mergeSettings(viewer::parseCommandLine(int(argv.size()), argv.data()), nullptr);
+    PreviewOptions o = studio::previewOptions(settings);
+    QCOMPARE(o.models, std::vector<std::string>{dir_.file("Mira.mesh.xml")});
+    QCOMPARE(o.play.blendMode, 1);
+    QVERIFY(o.play.interpolation.slerp && !o.play.transitions);
+    o.size = QSize(kWidth, kHeight);
+    o.timelineStrip = true;
+    PreviewPanel p(o);
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    QVERIFY2(p.setProgram(walks()), p.diagnostics().format().c_str());
+    p.setPlaying(false);
+    // just after the walk turns left (at 14.1 ticks of 0.8 s = 11.28 s): inside the transition
+    // into the turn in mode 2, after it in mode 1, and turning at once without transitions
+    const double t = 11.32;
+    p.seek(t);
+    const RgbImage mine = rgbOf(p.picture());
+    const std::string png = dir_.file("pha-view-options.png");
+    args.insert(args.end(), {"--offscreen", "--time", std::to_string(t), "--screenshot", png, "--size",
+                             std::to_string(kWidth) + "x" + std::to_string(kHeight), "--force"});
+    args[0] = HANIM_BINARY_DIR "/viewer/pha-view";
+    const auto r = hanim::test::run(args);
+    QVERIFY2(r.exitCode == 0, r.err.c_str());
+    const RgbImage theirs = hanim::test::decodePng(hanim::test::readText(png));
+    const auto boxes = comparedBoxes(p.viewer());
+    const long off = differing(mine, theirs, boxes, 8);
+    QVERIFY2(off * 1000 < area(boxes), std::to_string(off).c_str());
+
+    p.setPlaySettings(viewer::PlaySettings{});  // the defaults: mode 2, NLERP, transitions
+    QCOMPARE(p.viewer().settings().blendMode, 2);
+    const RgbImage defaults = rgbOf(p.picture());
+    const long changed = differingPixels(mine, defaults, p.viewer().viewBox(), 30);
+    qInfo("%ld pixels differ from the default options' picture", changed);
+    QVERIFY2(changed > 50, std::to_string(changed).c_str());
+  }
+
   // An edit in unsaved text (an overlay over the disk) plays at once; a broken one keeps the last
   // good program and says where it is broken.
   void editsFromUnsavedTextAndBrokenEdits() {
