@@ -35,11 +35,8 @@ pha::BlendSettings blendSettings(const PlaySettings& s) {
 class PhaSource : public AnimationSource {
  public:
   PhaSource(pha::Program program, pha::Timeline timeline, const Skeleton& skeleton, const PlaySettings& settings,
-            std::shared_ptr<pha::BoundClipCache> bindings)
-      : program_(std::move(program)),
-        timeline_(std::move(timeline)),
-        skeleton_(skeleton),
-        bindings_(std::move(bindings)) {
+            std::shared_ptr<PhaSourceCache> cache)
+      : program_(std::move(program)), timeline_(std::move(timeline)), skeleton_(skeleton), cache_(std::move(cache)) {
     configure(settings);
   }
 
@@ -126,7 +123,7 @@ class PhaSource : public AnimationSource {
   void configure(const PlaySettings& settings) override {
     lanes_.reset();
     pha::BlendSettings b = blendSettings(settings);
-    b.clipCache = bindings_;
+    if (cache_) b.clipCache = cache_->bindings(skeleton_, b.rotationKeys);
     blender_ = std::make_unique<pha::Blender>(timeline_, skeleton_, b);
     retarget_ = std::make_unique<pha::Retarget>(timeline_, skeleton_, blender_->rootBone());
     lanes_ = std::make_unique<ProgramLanes>(timeline_, *blender_);
@@ -144,7 +141,7 @@ class PhaSource : public AnimationSource {
   pha::Program program_;
   pha::Timeline timeline_;
   Skeleton skeleton_;
-  std::shared_ptr<pha::BoundClipCache> bindings_;  // null = the blender binds its own
+  std::shared_ptr<PhaSourceCache> cache_;  // null = the blender binds its own clips
   std::unique_ptr<pha::Blender> blender_;
   std::unique_ptr<pha::Retarget> retarget_;
   std::unique_ptr<ProgramLanes> lanes_;  // refers to timeline_ and *blender_
@@ -154,10 +151,10 @@ class PhaSource : public AnimationSource {
 
 }  // namespace
 
-std::shared_ptr<pha::BoundClipCache> PhaSourceCache::bindings(const Skeleton& skeleton) {
+std::shared_ptr<pha::BoundClipCache> PhaSourceCache::bindings(const Skeleton& skeleton, pha::RotationKeys keys) {
   for (const auto& b : bound_)
-    if (pha::sameSkeleton(b->skeleton(), skeleton)) return b;
-  bound_.push_back(std::make_shared<pha::BoundClipCache>(skeleton));
+    if (b->rotationKeys() == keys && pha::sameSkeleton(b->skeleton(), skeleton)) return b;
+  bound_.push_back(std::make_shared<pha::BoundClipCache>(skeleton, keys));
   return bound_.back();
 }
 
@@ -190,8 +187,7 @@ std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const
   std::optional<pha::Timeline> tl;
   if (!diags.hasErrors()) tl = pha::link(program, opt, diags);
   if (!tl || diags.hasErrors()) throw SourceError(diags);
-  auto source = std::make_unique<PhaSource>(std::move(program), std::move(*tl), skeleton, settings,
-                                            spec.cache ? spec.cache->bindings(skeleton) : nullptr);
+  auto source = std::make_unique<PhaSource>(std::move(program), std::move(*tl), skeleton, settings, spec.cache);
   if (report) report->items.insert(report->items.end(), diags.items.begin(), diags.items.end());
   return source;
 }

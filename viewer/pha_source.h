@@ -22,8 +22,10 @@ namespace hanim::viewer {
 class PhaSourceCache {
  public:
   pha::ClipFileCache clipFiles;
-  /// The bindings to `skeleton` (one cache per distinct skeleton, made on first use).
-  std::shared_ptr<pha::BoundClipCache> bindings(const Skeleton& skeleton);
+  /// The bindings to `skeleton` with rotation keys stored as `keys` (one cache per distinct
+  /// skeleton and key format, made on first use).
+  std::shared_ptr<pha::BoundClipCache> bindings(const Skeleton& skeleton,
+                                                pha::RotationKeys keys = pha::RotationKeys::Exact);
   /// Forgets the bindings of clips no source plays any more (pha::BoundClipCache::dropUnused);
   /// returns how many.
   size_t dropUnused();

@@ -87,3 +87,51 @@ TEST(PhaSource, HudShowsTheArgumentsOfTheClipsPath) {
 
 }  // namespace
 }  // namespace hanim::viewer
+
+namespace hanim::viewer {
+namespace {
+
+// With a PhaSourceCache the second source reads no clip file and binds no clip again, and plays
+// exactly the poses of a source made without one; each skeleton and key format gets its own
+// bindings.
+TEST(PhaSource, ACacheKeepsClipFilesAndBindingsAndChangesNoPose) {
+  hanim::test::TempDir dir;
+  const test::WalkingMira mira = test::convertMira(dir.path());
+  if (!mira.skip.empty()) GTEST_SKIP() << mira.skip;
+  ASSERT_EQ(mira.error, "");
+  Diagnostics report;
+  const ViewerModel model = loadModel(mira.mesh, {}, report);
+  const Skeleton& sk = model.skeleton.skeleton;
+  ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
+  PhaProgramSpec spec{mira.program, std::filesystem::path(mira.program).parent_path().string(), "main"};
+  const auto plain = makePhaSource(spec, sk, {});
+  spec.cache = std::make_shared<PhaSourceCache>();
+  const auto first = makePhaSource(spec, sk, {});
+  const size_t read = spec.cache->clipFiles.misses();
+  EXPECT_EQ(read, spec.cache->clipFiles.size());  // Walks.pha loads two clip files, Turns one more
+  EXPECT_EQ(read, 3u);
+  const size_t bound = spec.cache->bindings(sk)->size();
+  EXPECT_GT(bound, 0u);
+  const auto second = makePhaSource(spec, sk, {});
+  EXPECT_EQ(spec.cache->clipFiles.misses(), read);
+  EXPECT_EQ(spec.cache->clipFiles.hits(), read);
+  EXPECT_EQ(spec.cache->bindings(sk)->size(), bound);
+  EXPECT_EQ(spec.cache->dropUnused(), 0u);  // both sources still play them
+  EXPECT_NE(spec.cache->bindings(sk, pha::RotationKeys::Quantized), spec.cache->bindings(sk));
+  for (double t = 0.0; t < plain->length(); t += 0.53) {
+    std::vector<Transform> a, b, c;
+    plain->pose(t, a);
+    first->pose(t, b);
+    second->pose(t, c);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].translation, b[i].translation) << t;
+      EXPECT_EQ(a[i].rotation, b[i].rotation) << t;
+      EXPECT_EQ(b[i].translation, c[i].translation) << t;
+      EXPECT_EQ(b[i].rotation, c[i].rotation) << t;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hanim::viewer
