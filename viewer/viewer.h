@@ -110,6 +110,7 @@ class Viewer {
   int maxVertexUniforms() const { return maxVertexUniforms_; }
   size_t figureCount() const { return figures_.size(); }
   Figure& figure(size_t i) { return *figures_[i]; }
+  const Figure& figure(size_t i) const { return *figures_[i]; }
 
   /// Sets how sources are made and builds every figure's source now (throws what the factory
   /// throws). The clock takes the longest source's length; the watcher watches their files.

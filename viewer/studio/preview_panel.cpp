@@ -159,6 +159,11 @@ void PreviewPanel::setPlaying(bool on) {
   redraw();
 }
 
+viewer::TimelineView PreviewPanel::timelineView() const {
+  if (!hasProgram_ || viewer_->figureCount() == 0 || !viewer_->figure(0).source()) return {};
+  return viewer_->figure(0).source()->timeline();
+}
+
 void PreviewPanel::setPlaySettings(const viewer::PlaySettings& settings) {
   viewer_->setSettings(settings);
   redraw();

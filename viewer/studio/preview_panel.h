@@ -104,6 +104,11 @@ class PreviewPanel : public QWidget {
   void setPlaying(bool playing);
   bool playing() const;
 
+  /// The program playing as the viewer's strip draws it: every clip instance (start, end, label,
+  /// row) and every transition window with its length as blended (an automatic one's computed
+  /// length), in seconds, for the first figure; empty without a program.
+  viewer::TimelineView timelineView() const;
+
   /// Applies new blending options to the program playing (as keys I, M, T do); on failure the old
   /// ones stay and the HUD shows the error.
   void setPlaySettings(const viewer::PlaySettings& settings);

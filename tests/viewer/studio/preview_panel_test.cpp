@@ -2,10 +2,13 @@
 // picture against pha-view's screenshot of the same program, an edit from unsaved text, a broken
 // edit, and the viewer's keys through Qt key events.
 #include "viewer/studio/preview_panel.h"
+#include "pha/linker.h"
+#include "pha/loader.h"
 #include "tests/support/png_image.h"
 #include "tests/viewer/studio/studio_test_main.h"
 #include "tests/viewer/viewer_fixture.h"
 #include "viewer/viewer.h"
+#include "viewer/x3d_clip_tool.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QSignalSpy>
@@ -22,6 +25,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 
 using namespace hanim;
@@ -334,6 +338,30 @@ class PreviewPanelTest : public QObject {
     QVERIFY(p->playing());  // still playing, only not ticking
     p->show();
     QTRY_VERIFY_WITH_TIMEOUT(p->time() > hidden, 5000);
+  }
+
+  // The timeline the studio draws from: one block per clip instance of the linked program (linked
+  // here by the pha library itself), and the transition into the turn across its joint.
+  void timelineViewIsTheLinkedProgram() {
+    auto p = panel(false);
+    QVERIFY(p);
+    QVERIFY(p->timelineView().clips.empty());  // no program yet
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    pha::LoadOptions lo;
+    lo.x3dClips = viewer::x3dClipTool(std::cerr);
+    Diagnostics d;
+    const auto tl = pha::link(pha::loadProgram(mira_.program, lo, d), {}, d);
+    QVERIFY2(tl, d.format().c_str());
+    const viewer::TimelineView v = p->timelineView();
+    QCOMPARE(v.clips.size(), tl->instances.size());
+    for (size_t i = 0; i < v.clips.size(); ++i) QVERIFY(std::abs(v.clips[i].start - tl->instances[i].start) < 1e-9);
+    QVERIFY(std::abs(v.clips.back().end - p->length()) < 1e-9);
+    // the walk turns left at 14.1 ticks of 0.8 s (pha-spec §12); mode 2 blends across the joint
+    const double joint = 14.1 * 0.8;
+    bool across = false;
+    for (const viewer::TimelineBand& b : v.transitions)
+      if (b.start < joint && joint < b.end) across = true;
+    QVERIFY(across);
   }
 
   // A redraw renders the window once: the paint Qt does after it shows the frame VTK drew.
