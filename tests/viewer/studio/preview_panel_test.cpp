@@ -364,6 +364,26 @@ class PreviewPanelTest : public QObject {
     QVERIFY(across);
   }
 
+  // A panel not shown yet loads, plays and draws (the studio builds it before its window shows).
+  void worksBeforeItIsShown() {
+    PreviewOptions o;
+    o.models = {mira_.mesh};
+    o.size = QSize(kWidth, kHeight);
+    PreviewPanel hidden(o);
+    QVERIFY(!hidden.isVisible());
+    QVERIFY2(hidden.setProgram(walks()), hidden.diagnostics().format().c_str());
+    hidden.seek(3.2);
+    const RgbImage before = rgbOf(hidden.picture());
+    QCOMPARE(before.width, kWidth);
+    auto shown = panel(false);
+    QVERIFY(shown);
+    QVERIFY2(shown->setProgram(walks()), shown->diagnostics().format().c_str());
+    shown->setPlaying(false);
+    shown->seek(3.2);
+    const RgbImage after = rgbOf(shown->picture());
+    QCOMPARE(differingPixels(before, after, shown->viewer().viewBox(), 8), 0L);
+  }
+
   // A redraw renders the window once: the paint Qt does after it shows the frame VTK drew.
   void aRedrawRendersOnce() {
     auto p = panel(false);
