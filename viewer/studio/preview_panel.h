@@ -63,10 +63,9 @@ PreviewOptions previewOptions(const viewer::ViewSettings& settings);
 ///
 /// Playing: a QTimer ticks the viewer (Viewer::tick: the clock advanced by the wall time since the
 /// last tick, at most 0.25 s) every 1/30 s while playing and shown, and the panel emits
-/// timeChanged. Keys
-/// pressed on the panel or its view are the viewer's (docs/viewer.md "Keys": P pause, Space
-/// restart, `,`/`.` frame steps while paused, Left/Right orbit, ...; Esc and Q do not quit), as
-/// VTK's Qt interactor names them, which are the keysyms pha-view gets from X11.
+/// timeChanged. Keys pressed on the panel or its view are the viewer's (docs/viewer.md "Keys": P
+/// pause, Space restart, `,`/`.` frame steps while paused, Left/Right orbit, ...; Esc and Q do not
+/// quit), as VTK's Qt interactor names them, which are the keysyms pha-view gets from X11.
 class PreviewPanel : public QWidget {
   Q_OBJECT
 
@@ -94,7 +93,8 @@ class PreviewPanel : public QWidget {
   /// The warnings of loading the models.
   const Diagnostics& modelReport() const { return modelReport_; }
 
-  /// Moves to `seconds` (clamped to the play range), redraws, and emits timeChanged.
+  /// Moves to `seconds` (clamped to the play range) and redraws; emits timeChanged when the time
+  /// moved.
   void seek(double seconds);
   /// The current time, seconds.
   double time() const;
