@@ -68,7 +68,8 @@ long differingPixels(const RgbImage& a, const RgbImage& b, const viewer::PixelBo
 std::vector<viewer::PixelBox> comparedBoxes(viewer::Viewer& v) {
   const viewer::PixelBox hud = v.hudPanelBox(), view = v.viewBox();
   std::vector<viewer::PixelBox> boxes{view};
-  if (hud.y1 + 1 < kHeight) boxes.push_back({0, hud.y1 + 1, kWidth - 1, kHeight - 1});
+  const int* size = v.window()->GetSize();
+  if (hud.y1 + 1 < size[1]) boxes.push_back({0, hud.y1 + 1, size[0] - 1, size[1] - 1});
   return boxes;
 }
 
@@ -164,6 +165,34 @@ class PreviewPanelTest : public QObject {
     const long moved = differingPixels(pictures[0], pictures[1], p->viewer().viewBox(), 30);
     qInfo("%ld pixels differ between the two times", moved);
     QVERIFY2(moved > 500, std::to_string(moved).c_str());
+  }
+
+  // Resized, the view lays the HUD out and frames the camera again for its new shape: what
+  // pha-view draws at that size.
+  void aResizedViewDrawsAsPhaViewAtThatSize() {
+    auto p = panel(true);
+    QVERIFY(p);
+    QVERIFY2(p->setProgram(walks()), p->diagnostics().format().c_str());
+    p->setPlaying(false);
+    p->seek(3.2);
+    const RgbImage small = rgbOf(p->picture());
+    const QSize bigger(600, 420);
+    p->resize(bigger);
+    QTRY_COMPARE(p->view()->size(), bigger);
+    const RgbImage mine = rgbOf(p->picture());
+    QCOMPARE(mine.width, bigger.width());
+    QCOMPARE(mine.height, bigger.height());
+    QVERIFY(small.width != mine.width);
+    const std::string png = dir_.file("pha-view-resized.png");
+    const auto r =
+        hanim::test::run({HANIM_BINARY_DIR "/viewer/pha-view", mira_.program, "--model", mira_.mesh, "--offscreen",
+                          "--time", "3.2", "--screenshot", png, "--size", "600x420", "--force"});
+    QVERIFY2(r.exitCode == 0, r.err.c_str());
+    const RgbImage theirs = hanim::test::decodePng(hanim::test::readText(png));
+    const auto boxes = comparedBoxes(p->viewer());
+    const long off = differing(mine, theirs, boxes, 8);
+    qInfo("resized: %ld of %ld pixels differ from pha-view's", off, area(boxes));
+    QVERIFY2(off * 1000 < area(boxes), std::to_string(off).c_str());
   }
 
   // pha-view's options make the panel's options (previewOptions of mergeSettings): a model found
