@@ -2,14 +2,15 @@
 
 #include "pha/blender.h"
 #include "pha/config.h"
-#include "pha/edit/clip_file_cache.h"
 #include "pha/parser.h"
 
 namespace hanim::pha::edit {
 
 EditSession::EditSession(ProgramDocument document, SessionOptions options)
-    : doc_(std::move(document)), options_(std::move(options)), files_(std::make_shared<OverlayFiles>()) {
-  if (options_.x3dClips) options_.x3dClips = cachingClipLoader(options_.x3dClips);
+    : doc_(std::move(document)),
+      options_(std::move(options)),
+      files_(std::make_shared<OverlayFiles>()),
+      clipCache_(std::make_shared<ClipFileCache>()) {
   if (options_.choice.procedure.empty()) options_.choice.procedure = "main";
   place();
   relink();
@@ -26,6 +27,7 @@ void EditSession::place() {
   load_.config = options_.config;
   load_.x3dClips = options_.x3dClips;
   load_.files = files_.get();
+  load_.clipCache = clipCache_.get();
 }
 
 std::vector<std::pair<std::string, std::string>> EditSession::arguments() const {
@@ -51,12 +53,11 @@ double EditSession::tickLength() const {
 
 bool EditSession::relink() {
   automatic_.reset();
-  files_->clear();
   diagnostics_ = Diagnostics{};
   timeline_.reset();
   linkedRevision_ = doc_.revision();
   try {
-    files_->set(linkedPath_, doc_.text());
+    files_->replace(linkedPath_, doc_.text());
     program_ = loadProgram(linkedPath_, load_, diagnostics_);
   } catch (const UnreadableInput& e) {
     diagnostics_.error(linkedPath_, 0, 0, e.what(), "io");
@@ -127,6 +128,7 @@ void EditSession::save() { doc_.save(); }
 
 void EditSession::saveAs(const std::string& path, bool overwrite) {
   doc_.saveAs(path, overwrite);
+  files_->restore(linkedPath_);  // the old name is read from disk again
   place();
   relink();
 }

@@ -4,6 +4,7 @@
 // preview and the diagnostics always show the edited program.
 #pragma once
 
+#include "pha/clip_file_cache.h"
 #include "pha/edit/library.h"
 #include "pha/edit/program_document.h"
 #include "pha/linker.h"
@@ -22,7 +23,7 @@ namespace hanim::pha::edit {
 struct SessionOptions {
   ProgramChoice choice;    ///< --root, --procedure, --arg, --mode, limits (the shared program options)
   Config config;           ///< the pha.config.xml read for the program (rootDir, transition, args)
-  X3dClipLoader x3dClips;  ///< converts X3D and BVH clip files (wrapped in cachingClipLoader here)
+  X3dClipLoader x3dClips;  ///< converts X3D and BVH clip files
 };
 
 class EditSession {
@@ -43,7 +44,8 @@ class EditSession {
   const std::string& procedure() const { return options_.choice.procedure; }
   const SessionOptions& options() const { return options_; }
   /// How the studio loads programs and clip files: ROOT, the overlay holding the document's text,
-  /// the caching clip converter (valid while the session lives).
+  /// the clip files kept from one link to the next (pha/clip_file_cache.h); valid while the
+  /// session lives.
   const LoadOptions& loadOptions() const { return load_; }
   /// The entry arguments (the configuration's `<arg>`s under --arg).
   std::vector<std::pair<std::string, std::string>> arguments() const;
@@ -91,6 +93,7 @@ class EditSession {
   SessionOptions options_;
   std::string root_, rootOrigin_, moduleName_, linkedPath_;
   std::shared_ptr<OverlayFiles> files_;
+  std::shared_ptr<ClipFileCache> clipCache_;
   LoadOptions load_;
   std::optional<Library> library_;
   Program program_;
