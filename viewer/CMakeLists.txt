@@ -24,8 +24,9 @@ if(HANIM_VIEWER_SOURCES)
       target_sources(pha-view PRIVATE leak_check.cpp)  # see leak_check.cpp
     endif()
     target_link_libraries(pha-view PRIVATE hanim_viewer)
-    # `.x3d` clip files are converted by running the x3d2ogre program (x3d_clip_tool.h). No
-    # add_dependencies on it: `cmake --graphviz` draws build-order edges like links, and the
+    # `.x3d` clip files are converted by running the x3d2ogre program, `.bvh` ones by bvh2hanim and
+    # x3d2ogre (x3d_clip_tool.h). No
+    # add_dependencies on them: `cmake --graphviz` draws build-order edges like links, and the
     # viewer's graph is to show that it reaches neither the converters nor libxslt.
     vtk_module_autoinit(TARGETS pha-view MODULES ${VTK_LIBRARIES})
   endif()

@@ -18,8 +18,8 @@ ClipSource resolveClip(const std::string& name, const std::string& root, const V
     std::string rel = module;
     for (char& c : rel)
       if (c == '.') c = '/';
-    // R4.4: the first of FILE.skeleton.xml, FILE.skeleton (binary) and FILE.x3d that exists
-    for (const char* ext : {".skeleton.xml", ".skeleton", ".x3d"}) {
+    // R4.4: the first of FILE.skeleton.xml, FILE.skeleton (binary), FILE.x3d and FILE.bvh that exists
+    for (const char* ext : {".skeleton.xml", ".skeleton", ".x3d", ".bvh"}) {
       const std::string file = (fs::path(root) / (rel + ext)).string();
       std::error_code ec;
       tried += (tried.empty() ? "" : ", ") + file;
@@ -27,7 +27,8 @@ ClipSource resolveClip(const std::string& name, const std::string& root, const V
       const std::string clip = name.substr(dot + 1);
       if (std::string(ext) == ".skeleton.xml") return loadClipSource(file, clip, sk);
       if (std::string(ext) == ".skeleton") return loadClipSource(ogreBinaryAsXml(file), clip, sk);
-      SkeletonFile f = x3dClipTool(std::cerr)(file);  // converted by x3d2ogre --clips-only
+      // converted by x3d2ogre --clips-only; a capture by bvh2hanim first, retargeted onto the model
+      SkeletonFile f = x3dClipTool(std::cerr, &sk)(file);
       for (Clip& c : f.clips)
         if (c.name == clip) return ClipSource(std::move(c), f.skeleton, sk, file);
       std::string have;

@@ -152,7 +152,7 @@ std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const
   Diagnostics diags;
   pha::LoadOptions lo;
   lo.root = spec.root;
-  lo.x3dClips = x3dClipTool(std::cerr);
+  lo.x3dClips = x3dClipTool(std::cerr, &skeleton);  // .bvh captures retargeted onto it
   pha::Program program;
   try {
     program = pha::loadProgram(spec.file, lo, diags);

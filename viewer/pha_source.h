@@ -20,7 +20,9 @@ struct PhaProgramSpec {
 };
 
 /// Loads and links `spec` and binds it to `skeleton` with `settings`. `.x3d` clip files are
-/// converted by running x3d2ogre (viewer/x3d_clip_tool.h; its diagnostics go to stderr). Throws
+/// converted by running x3d2ogre, `.bvh` captures by running bvh2hanim with `skeleton` as its
+/// --model and then x3d2ogre, so they are retargeted as `pha bake --model` retargets them
+/// (viewer/x3d_clip_tool.h; the tools' diagnostics go to stderr). Throws
 /// SourceError (every diagnostic) when loading or linking fails, or std::runtime_error when the
 /// viewer was built without the pha library.
 std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const Skeleton& skeleton,

@@ -14,7 +14,11 @@ if(VIEWER_TESTS AND TARGET hanim_viewer)
     add_dependencies(viewer_tests pha)
   endif()
 endif()
-# The corpus test converts a real humanoid with the converter of this build.
+# The corpus test converts a real humanoid with the converter of this build; the .bvh clip tests
+# run this build's bvh2hanim.
 if(TARGET viewer_tests AND TARGET x3d2ogre)
   add_dependencies(viewer_tests x3d2ogre)
+endif()
+if(TARGET viewer_tests AND TARGET bvh2hanim)
+  add_dependencies(viewer_tests bvh2hanim)
 endif()

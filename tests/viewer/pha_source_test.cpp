@@ -7,9 +7,14 @@
 
 #include "pha/simd.h"
 
+#include "core/ogre_xml.h"
+#include "core/quaternion.h"
+#include "tests/converters/bvh2hanim/test_figure.h"
 #include "tests/viewer/viewer_fixture.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace hanim::viewer {
 namespace {
@@ -83,6 +88,100 @@ TEST(PhaSource, HudShowsTheArgumentsOfTheClipsPath) {
   ASSERT_EQ(info.playing.size(), 1u);
   EXPECT_EQ(info.playing[0].path, (std::vector<std::string>{"Args.main(n=3)", "Args.walk(steps=4)"}));
   EXPECT_NEAR(src->length(), 2.0, 1e-12);  // 4 ticks x 0.5 s
+}
+
+/// The angle between two rotations, radians (core's, in doubles: 2 acos of a float dot product
+/// cannot tell rotations apart below 7e-4 rad).
+double angleBetween(const glm::quat& a, const glm::quat& b) {
+  return hanim::angleBetween(glm::dquat(a), glm::dquat(b));
+}
+
+// A program calling a motion capture (R4.4: caps/Swing.bvh) plays in the viewer as `pha bake
+// --model` bakes it for the same model: the viewer runs bvh2hanim with the figure's skeleton as its
+// --model and x3d2ogre on the result (viewer/x3d_clip_tool.h), pha converts in memory. At every key
+// of the bake (the capture's frames on program time) every baked bone has the viewer's rotation and
+// translation. The two differ only by float rounding: the viewer reads the clip from x3d2ogre's
+// .skeleton.xml (keys as %.9g deltas from the bind pose), and the bake is read back from its own.
+TEST(PhaSource, ACaptureClipFilePlaysAsPhaBakeBakesItR4_4) {
+  hanim::test::TempDir dir;
+  const WalkingMira mira = convertMira(dir.path());
+  if (!mira.skip.empty()) GTEST_SKIP() << mira.skip;
+  ASSERT_EQ(mira.error, "");
+  const std::string bin = HANIM_BINARY_DIR, pha = bin + "/pha/pha";
+  if (!hanim::test::fileExists(bin + "/converters/bvh2hanim") || !hanim::test::fileExists(pha))
+    GTEST_SKIP() << "bvh2hanim or pha missing";
+  ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
+  ::setenv("HANIM_BVH2HANIM", HANIM_BINARY_DIR "/converters/bvh2hanim", 0);
+  hanim::test::TestFigureOptions capture;
+  capture.frames = 21;
+  capture.amplitude = 30.0;
+  std::filesystem::create_directories(dir.path() + "/prog/caps");
+  hanim::test::writeText(dir.path() + "/prog/caps/Swing.bvh", hanim::test::testFigureBvh(capture));
+  const std::string program = dir.path() + "/prog/M.pha";
+  hanim::test::writeText(program,
+                         "<?xml version=\"1.0\"?>\n<pha tickLength=\"0.5\"><load src=\"caps.Swing\"/>\n"
+                         "<procedure name=\"main\"><call name=\"Swing\" duration=\"3\"/></procedure>\n</pha>\n");
+  const std::string baked = dir.path() + "/baked.skeleton.xml";
+  const hanim::test::RunResult bake = hanim::test::run({pha, "bake", program, "--model", mira.mesh, "-o", baked});
+  ASSERT_EQ(bake.exitCode, 0) << bake.err;
+  const SkeletonFile want = readSkeletonXmlFile(baked);
+  ASSERT_EQ(want.clips.size(), 1u);
+  const Clip& clip = want.clips[0];
+
+  Diagnostics report;
+  const ViewerModel model = loadModel(mira.mesh, {}, report);
+  const Skeleton& sk = model.skeleton.skeleton;
+  std::unique_ptr<AnimationSource> src = makePhaSource({program, dir.path() + "/prog", "main"}, sk, PlaySettings{});
+  EXPECT_NEAR(src->length(), clip.length, 1e-5);  // 3 ticks x 0.5 s
+  double worstAngle = 0.0, worstMove = 0.0, turned = 0.0;
+  size_t keys = 0;
+  std::vector<Transform> local;
+  for (const Track& track : clip.tracks) {
+    const int b = sk.find(track.bone);
+    ASSERT_GE(b, 0) << track.bone;
+    for (const Key& k : track.keys) {
+      src->pose(k.time, local);
+      ASSERT_EQ(local.size(), sk.bones.size());
+      worstAngle = std::max(worstAngle, angleBetween(local[size_t(b)].rotation, k.pose.rotation));
+      worstMove = std::max(worstMove, double(glm::length(local[size_t(b)].translation - k.pose.translation)));
+      turned = std::max(turned, angleBetween(k.pose.rotation, sk.bones[size_t(b)].bind.rotation));
+      ++keys;
+    }
+  }
+  EXPECT_GT(keys, 20u * 10u);              // the capture's 21 frames on a dozen bones and more
+  EXPECT_GT(turned, 20.0 * M_PI / 180.0);  // the capture moves the figure (30 degree swings)
+  EXPECT_LE(worstAngle, 1e-5);             // radians
+  EXPECT_LE(worstMove, 1e-5);              // metres
+}
+
+// A capture the converter rejects fails the program's load with bvh2hanim's error as its note, at
+// the capture's line and column, as `pha` reports it (tests/pha/bvh_clip_test.cpp).
+TEST(PhaSource, ABadCaptureFailsTheLoadWithTheConvertersLineR4_4) {
+  const std::string bin = HANIM_BINARY_DIR;
+  if (!hanim::test::fileExists(bin + "/converters/bvh2hanim")) GTEST_SKIP() << "bvh2hanim missing";
+  ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
+  ::setenv("HANIM_BVH2HANIM", HANIM_BINARY_DIR "/converters/bvh2hanim", 0);
+  hanim::test::TempDir dir;
+  std::filesystem::create_directories(dir.path() + "/caps");
+  hanim::test::writeText(dir.path() + "/caps/Bad.bvh", "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 4 Xrotation\n");
+  const std::string program = dir.path() + "/M.pha";
+  hanim::test::writeText(program,
+                         "<?xml version=\"1.0\"?>\n<pha tickLength=\"1\">\n<load src=\"caps.Bad\"/>\n"
+                         "<procedure name=\"main\"><call name=\"Bad\" duration=\"1\"/></procedure>\n</pha>\n");
+  const Mannequin m = makeMannequin(MannequinDetail::small(), {0.25f, 0.35f, 0.75f}, {0.85f, 0.65f, 0.5f});
+  try {
+    makePhaSource({program, dir.path(), "main"}, m.skeleton, PlaySettings{});
+    FAIL() << "no error";
+  } catch (const SourceError& e) {
+    const std::string text = e.diagnostics.format();
+    EXPECT_NE(text.find(program + ":3:1: error: clip file '" + dir.path() + "/caps/Bad.bvh' cannot be used:"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find(dir.path() + "/caps/Bad.bvh:5:10: note: CHANNELS 4: a joint has 0, 3 or 6 channels "
+                                     "[bvh.channels]"),
+              std::string::npos)
+        << text;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The pha-view program (architecture.md §4): off-screen pictures and frame sequences on the
 // sample program, exit statuses, no partial or replaced output; and a converted corpus humanoid
 // playing the sample walk.
+#include "tests/converters/bvh2hanim/test_figure.h"
 #include "tests/viewer/viewer_fixture.h"
 
 #include "viewer/pha_source.h"
@@ -217,6 +218,20 @@ TEST(PhaViewCli, OneLowLevelClip) {
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("no animation named 'moonwalk' (it has: walk)"), std::string::npos) << bad.err;
   EXPECT_FALSE(fileExists(dir.file("c.png")));
+  // a capture, ROOT/caps/Swing.bvh, retargeted onto the mannequin by bvh2hanim: its one clip is
+  // named after the file, and it moves the figure
+  hanim::test::TestFigureOptions capture;
+  capture.frames = 11;
+  std::filesystem::create_directories(dir.file("caps"));
+  writeText(dir.file("caps/Swing.bvh"), hanim::test::testFigureBvh(capture));
+  for (const char* t : {"0", "0.2"}) {
+    const auto swing =
+        run({kPhaView, "--model", mesh, "--root", dir.path(), "--clip", "caps.Swing.Swing", "--time", t, "--offscreen",
+             "--screenshot", dir.file(std::string("swing") + t + ".png"), "--size", "160x120"});
+    EXPECT_EQ(swing.exitCode, 0) << swing.err;
+    EXPECT_NE(swing.err.find("retargeted onto the figure's model"), std::string::npos) << swing.err;
+  }
+  EXPECT_NE(readText(dir.file("swing0.png")), readText(dir.file("swing0.2.png")));
 }
 
 TEST(PhaViewCli, TheSourceTreeSampleFindsItsModelAndClipsInTheirX3dForm) {
