@@ -30,34 +30,101 @@ bool roundedScaled(double v, int decimals, long long& rounded) {
   return true;
 }
 
+/// Writes the decimal of r / 10^decimals (|r| < 10^15, 0 <= decimals <= 12) with trailing zeros
+/// of the fraction and "-0" removed at `w` (at most 18 characters); returns the end.
+char* writeScaled(char* w, long long r, int decimals) {
+  if (r == 0) {
+    *w++ = '0';
+    return w;
+  }
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
+  const bool negative = r < 0;
+  unsigned long long u = negative ? 0ull - (unsigned long long)r : (unsigned long long)r;
+  // the digits of u, right-aligned in `digits`, two at a time
+  char digits[32];
+  char* const end = digits + sizeof digits;
+  char* p = end;
+  while (u >= 100) {
+    const unsigned d = unsigned(u % 100);
+    u /= 100;
+    p -= 2;
+    p[0] = kPairs[2 * d];
+    p[1] = kPairs[2 * d + 1];
+  }
+  if (u >= 10) {
+    p -= 2;
+    p[0] = kPairs[2 * u];
+    p[1] = kPairs[2 * u + 1];
+  } else {
+    *--p = char('0' + u);
+  }
+  while (end - p <= decimals) *--p = '0';    // at least one digit before the point
+  const char* const point = end - decimals;  // the fraction's digits: point[0 .. decimals)
+  int fraction = decimals;                   // those written: trailing zeros go
+  while (fraction > 0 && point[fraction - 1] == '0') --fraction;
+  if (negative) *w++ = '-';
+  for (const char* d = p; d < point; ++d) *w++ = *d;
+  if (fraction > 0) {
+    *w++ = '.';
+    for (int i = 0; i < fraction; ++i) *w++ = point[i];
+  }
+  return w;
+}
+
+/// Appends text and decimals to a string through a block of its own, one append per block: the
+/// interpolators' key values, millions of numbers for a long clip. The same characters as
+/// appendDecimal and std::string::append.
+class NumberWriter {
+ public:
+  explicit NumberWriter(std::string& out) : out_(out) {}
+  NumberWriter(const NumberWriter&) = delete;
+  NumberWriter& operator=(const NumberWriter&) = delete;
+  ~NumberWriter() { flush(); }
+
+  void text(std::string_view t) {
+    if (t.size() > kRoom) {
+      flush();
+      out_.append(t);
+      return;
+    }
+    room(t.size());
+    for (const char c : t) block_[n_++] = c;
+  }
+  void decimal(double v, int decimals) {
+    long long r = 0;
+    if (roundedScaled(v, decimals, r)) {
+      room(kScaledChars);
+      n_ = size_t(writeScaled(block_ + n_, r, decimals) - block_);
+    } else {
+      flush();
+      appendDecimal(out_, v, decimals);
+    }
+  }
+  void flush() {
+    out_.append(block_, n_);
+    n_ = 0;
+  }
+
+ private:
+  static constexpr size_t kBlock = 1 << 15, kRoom = 256, kScaledChars = 18;
+  void room(size_t k) {
+    if (n_ + k > kBlock) flush();
+  }
+  std::string& out_;
+  char block_[kBlock];
+  size_t n_ = 0;
+};
+
 }  // namespace
 
 void appendDecimal(std::string& out, double v, int decimals) {
   char buf[48];
   long long r = 0;
   if (roundedScaled(v, decimals, r)) {
-    // the digits of |r| with the point `decimals` from the right, trailing zeros and "-0" removed
-    if (r == 0) {
-      out += '0';
-      return;
-    }
-    const bool negative = r < 0;
-    unsigned long long u = negative ? 0ull - (unsigned long long)r : (unsigned long long)r;
-    char digits[24];
-    int n = 0;
-    while (u) {
-      digits[n++] = char('0' + u % 10);
-      u /= 10;
-    }
-    while (n <= decimals) digits[n++] = '0';  // at least one digit before the point
-    int last = 0;                             // lowest digit written: trailing zeros of the fraction go
-    while (last < decimals && digits[last] == '0') ++last;
-    char* w = buf;
-    if (negative) *w++ = '-';
-    for (int i = n - 1; i >= last; --i) {
-      if (i == decimals - 1) *w++ = '.';
-      *w++ = digits[i];
-    }
+    char* const w = writeScaled(buf, r, decimals);
     out.append(buf, size_t(w - buf));
     return;
   }
@@ -164,22 +231,22 @@ class Writer {
  public:
   explicit Writer(const X3dHumanoidScene& s) : s_(s) {}
 
-  static void appendVec(std::string& out, const glm::dvec3& v, int decimals) {
-    appendDecimal(out, v.x, decimals);
-    out += ' ';
-    appendDecimal(out, v.y, decimals);
-    out += ' ';
-    appendDecimal(out, v.z, decimals);
+  static void writeVec(NumberWriter& out, const glm::dvec3& v, int decimals) {
+    out.decimal(v.x, decimals);
+    out.text(" ");
+    out.decimal(v.y, decimals);
+    out.text(" ");
+    out.decimal(v.z, decimals);
   }
-  void appendRotation(std::string& out, const glm::dquat& q) const {
+  void writeRotation(NumberWriter& out, const glm::dquat& q) const {
     const AxisAngle a = toAxisAngle(q);
     if (a.angle < 1e-9) {
-      out += "0 0 1 0";
+      out.text("0 0 1 0");
       return;
     }
-    appendVec(out, a.axis, s_.rotationDecimals);
-    out += ' ';
-    appendDecimal(out, a.angle, s_.rotationDecimals);
+    writeVec(out, a.axis, s_.rotationDecimals);
+    out.text(" ");
+    out.decimal(a.angle, s_.rotationDecimals);
   }
   std::string vec(const glm::dvec3& v, int decimals) const {
     return formatDecimal(v.x, decimals) + " " + formatDecimal(v.y, decimals) + " " + formatDecimal(v.z, decimals);
@@ -363,9 +430,12 @@ class Writer {
       const std::string& joint = s_.joints[size_t(t.joint)].name;
       const std::string def = c.name + "_" + joint + "_translation";
       o << "    <PositionInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
-      for (size_t i = 0; i < t.translations.size(); ++i) {
-        if (i) o << ", ";
-        appendVec(o.str(), t.translations[i], s_.positionDecimals);
+      {
+        NumberWriter values(o.str());
+        for (size_t i = 0; i < t.translations.size(); ++i) {
+          if (i) values.text(", ");
+          writeVec(values, t.translations[i], s_.positionDecimals);
+        }
       }
       o << "'/>\n";
       routes.push_back({def, "hanim_" + joint + " translation"});
@@ -375,9 +445,12 @@ class Writer {
       const std::string& joint = s_.joints[size_t(t.joint)].name;
       const std::string def = c.name + "_" + joint + "_rotation";
       o << "    <OrientationInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
-      for (size_t i = 0; i < t.rotations.size(); ++i) {
-        if (i) o << ", ";
-        appendRotation(o.str(), t.rotations[i]);
+      {
+        NumberWriter values(o.str());
+        for (size_t i = 0; i < t.rotations.size(); ++i) {
+          if (i) values.text(", ");
+          writeRotation(values, t.rotations[i]);
+        }
       }
       o << "'/>\n";
       routes.push_back({def, "hanim_" + joint + " rotation"});

@@ -74,11 +74,17 @@ bool isZero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0
 
 glm::dquat channelRotation(const BvhFile& f, int joint, int frame) {
   const Joint& j = f.joints[size_t(joint)];
+  const double* row = &f.values[size_t(frame) * size_t(f.channelCount) + size_t(j.firstChannel)];
   glm::dquat r(1.0, 0.0, 0.0, 0.0);
-  for (size_t k = 0; k < j.channels.size(); ++k)
-    if (isRotation(j.channels[k]))
-      r = r *
-          quatFromAxisAngle(kAxes[channelAxis(j.channels[k])], glm::radians(f.value(frame, j.firstChannel + int(k))));
+  for (size_t k = 0; k < j.channels.size(); ++k) {
+    if (!isRotation(j.channels[k])) continue;
+    // quatFromAxisAngle(axis, angle) for a unit axis, the same operations without its checks
+    // (the reader's values are finite, at most 1e9 degrees): (cos h, axis * sin h), h = angle / 2
+    const glm::dvec3& axis = kAxes[channelAxis(j.channels[k])];
+    const double h = glm::radians(row[k]) * 0.5;
+    const double s = std::sin(h);
+    r = r * glm::dquat(std::cos(h), axis.x * s, axis.y * s, axis.z * s);
+  }
   return r;
 }
 
