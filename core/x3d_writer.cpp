@@ -30,48 +30,92 @@ bool roundedScaled(double v, int decimals, long long& rounded) {
   return true;
 }
 
-/// Writes the decimal of r / 10^decimals (|r| < 10^15, 0 <= decimals <= 12) with trailing zeros
-/// of the fraction and "-0" removed at `w` (at most 18 characters); returns the end.
-char* writeScaled(char* w, long long r, int decimals) {
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/// Writes the n digits of u < 10^n (leading zeros included) ending at `end`.
+inline void writeDigits(char* end, unsigned long long u, int n) {
+  for (; n >= 2; n -= 2) {
+    const unsigned d = unsigned(u % 100);
+    u /= 100;
+    end -= 2;
+    end[0] = kDigitPairs[2 * d];
+    end[1] = kDigitPairs[2 * d + 1];
+  }
+  if (n) end[-1] = char('0' + u);
+}
+
+/// The number of decimal digits of u (1 for 0).
+inline int digitCount(unsigned long long u) {
+  int n = 1;
+  for (; u >= 100; u /= 100) n += 2;
+  return u >= 10 ? n + 1 : n;
+}
+
+/// Writes the decimal of r / 10^D (|r| < 10^15) with trailing zeros of the fraction and "-0"
+/// removed at `w` (at most 18 characters); returns the end. D a constant, so that the divisions
+/// are multiplications.
+template <int D>
+char* writeScaledFixed(char* w, long long r) {
   if (r == 0) {
     *w++ = '0';
     return w;
   }
-  static constexpr char kPairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
-  const bool negative = r < 0;
-  unsigned long long u = negative ? 0ull - (unsigned long long)r : (unsigned long long)r;
-  // the digits of u, right-aligned in `digits`, two at a time
-  char digits[32];
-  char* const end = digits + sizeof digits;
-  char* p = end;
-  while (u >= 100) {
-    const unsigned d = unsigned(u % 100);
-    u /= 100;
-    p -= 2;
-    p[0] = kPairs[2 * d];
-    p[1] = kPairs[2 * d + 1];
+  constexpr unsigned long long kScale = [] {
+    unsigned long long p = 1;
+    for (int i = 0; i < D; ++i) p *= 10;
+    return p;
+  }();
+  if (r < 0) *w++ = '-';
+  const unsigned long long u = r < 0 ? 0ull - (unsigned long long)r : (unsigned long long)r;
+  const unsigned long long whole = u / kScale;
+  unsigned long long fraction = u % kScale;
+  const int n = digitCount(whole);
+  writeDigits(w + n, whole, n);
+  w += n;
+  if (fraction == 0) return w;
+  int digits = D;  // the fraction's digits, trailing zeros dropped
+  while (fraction % 10 == 0) {
+    fraction /= 10;
+    --digits;
   }
-  if (u >= 10) {
-    p -= 2;
-    p[0] = kPairs[2 * u];
-    p[1] = kPairs[2 * u + 1];
-  } else {
-    *--p = char('0' + u);
+  *w++ = '.';
+  writeDigits(w + digits, fraction, digits);
+  return w + digits;
+}
+
+/// writeScaledFixed<decimals>, 0 <= decimals <= 12.
+char* writeScaled(char* w, long long r, int decimals) {
+  switch (decimals) {
+    case 0:
+      return writeScaledFixed<0>(w, r);
+    case 1:
+      return writeScaledFixed<1>(w, r);
+    case 2:
+      return writeScaledFixed<2>(w, r);
+    case 3:
+      return writeScaledFixed<3>(w, r);
+    case 4:
+      return writeScaledFixed<4>(w, r);
+    case 5:
+      return writeScaledFixed<5>(w, r);
+    case 6:
+      return writeScaledFixed<6>(w, r);
+    case 7:
+      return writeScaledFixed<7>(w, r);
+    case 8:
+      return writeScaledFixed<8>(w, r);
+    case 9:
+      return writeScaledFixed<9>(w, r);
+    case 10:
+      return writeScaledFixed<10>(w, r);
+    case 11:
+      return writeScaledFixed<11>(w, r);
+    default:
+      return writeScaledFixed<12>(w, r);
   }
-  while (end - p <= decimals) *--p = '0';    // at least one digit before the point
-  const char* const point = end - decimals;  // the fraction's digits: point[0 .. decimals)
-  int fraction = decimals;                   // those written: trailing zeros go
-  while (fraction > 0 && point[fraction - 1] == '0') --fraction;
-  if (negative) *w++ = '-';
-  for (const char* d = p; d < point; ++d) *w++ = *d;
-  if (fraction > 0) {
-    *w++ = '.';
-    for (int i = 0; i < fraction; ++i) *w++ = point[i];
-  }
-  return w;
 }
 
 /// Appends text and decimals to a string through a block of its own, one append per block: the
