@@ -47,6 +47,19 @@ inline void writeDigits(char* end, unsigned long long u, int n) {
   if (n) end[-1] = char('0' + u);
 }
 
+/// writeDigits with the count a constant (the loop unrolled).
+template <int N>
+inline void writeDigitsFixed(char* end, unsigned long long u) {
+  if constexpr (N >= 2) {
+    const unsigned d = unsigned(u % 100);
+    end[-2] = kDigitPairs[2 * d];
+    end[-1] = kDigitPairs[2 * d + 1];
+    writeDigitsFixed<N - 2>(end - 2, u / 100);
+  } else if constexpr (N == 1) {
+    end[-1] = char('0' + u);
+  }
+}
+
 /// The number of decimal digits of u (1 for 0).
 inline int digitCount(unsigned long long u) {
   int n = 1;
@@ -56,7 +69,7 @@ inline int digitCount(unsigned long long u) {
 
 /// Writes the decimal of r / 10^D (|r| < 10^15) with trailing zeros of the fraction and "-0"
 /// removed at `w` (at most 18 characters); returns the end. D a constant, so that the divisions
-/// are multiplications.
+/// are multiplications and the digit loops unrolled.
 template <int D>
 char* writeScaledFixed(char* w, long long r) {
   if (r == 0) {
@@ -70,20 +83,20 @@ char* writeScaledFixed(char* w, long long r) {
   }();
   if (r < 0) *w++ = '-';
   const unsigned long long u = r < 0 ? 0ull - (unsigned long long)r : (unsigned long long)r;
-  const unsigned long long whole = u / kScale;
-  unsigned long long fraction = u % kScale;
-  const int n = digitCount(whole);
-  writeDigits(w + n, whole, n);
-  w += n;
-  if (fraction == 0) return w;
-  int digits = D;  // the fraction's digits, trailing zeros dropped
-  while (fraction % 10 == 0) {
-    fraction /= 10;
-    --digits;
+  const unsigned long long whole = u / kScale, fraction = u % kScale;
+  if (whole < 10) {
+    *w++ = char('0' + whole);
+  } else {
+    const int n = digitCount(whole);
+    writeDigits(w + n, whole, n);
+    w += n;
   }
-  *w++ = '.';
-  writeDigits(w + digits, fraction, digits);
-  return w + digits;
+  if (fraction == 0) return w;
+  *w = '.';
+  char* end = w + 1 + D;
+  writeDigitsFixed<D>(end, fraction);
+  while (end[-1] == '0') --end;  // trailing zeros go (a digit of the fraction is not 0)
+  return end;
 }
 
 /// writeScaledFixed<decimals>, 0 <= decimals <= 12.
