@@ -106,17 +106,28 @@ class Cursor {
   }
 
   /// Numbers until the end of the current line, appended to `out`; returns how many.
+  /// (The motion's millions of numbers: no line end inside a line, so the column moves by the
+  /// characters passed, without advance()'s test of each.)
   size_t numbersOnLine(std::vector<double>& out, size_t most, Place& first) {
     size_t n = 0;
-    while (skipBlanksOnLine()) {
-      Place at = place();
+    const char* const s = text_.data();
+    const size_t size = text_.size();
+    for (;;) {
+      size_t p = pos_;
+      while (p < size && s[p] != '\n' && isSpace(s[p])) ++p;
+      column_ += int(p - pos_);
+      pos_ = p;
+      if (p >= size || s[p] == '\n') break;
+      const Place at = place();
       if (n == 0) first = at;
-      const size_t start = pos_;
-      while (pos_ < text_.size() && !isSpace(text_[pos_])) advance();
-      if (n < most) out.push_back(parseNumber(text_.substr(start, pos_ - start), at, "a channel value"));
+      while (p < size && !isSpace(s[p])) ++p;
+      column_ += int(p - pos_);
+      const std::string_view word(s + pos_, p - pos_);
+      pos_ = p;
+      if (n < most) out.push_back(parseNumber(word, at, "a channel value"));
       ++n;
     }
-    if (pos_ < text_.size()) advance();  // the line end
+    if (pos_ < size) advance();  // the line end
     return n;
   }
 
