@@ -335,6 +335,7 @@ HumanoidConversion bvhToHumanoid(const BvhFile& f, const HumanoidOptions& option
   clip.loop = true;
   for (int k = 0; k < keys; ++k) clip.fractions.push_back(frames > 1 ? double(k) / (frames - 1) : double(k));
   const glm::dquat unturn = glm::conjugate(turn);
+  const bool turned = turn != glm::dquat(1.0, 0.0, 0.0, 0.0);
   for (size_t j = 0; j < n; ++j) {
     const Joint& bj = f.joints[j];
     if (r.joints[j].folded || bj.channels.empty()) continue;
@@ -348,7 +349,11 @@ HumanoidConversion bvhToHumanoid(const BvhFile& f, const HumanoidOptions& option
     for (int k = 0; k < keys; ++k) {
       const int fr = f.frames > 0 ? std::min(k, f.frames - 1) : -1;
       if (rotates) {
-        glm::dquat q = fr >= 0 ? turn * channelRotation(f, int(j), fr) * unturn : glm::dquat(1.0, 0.0, 0.0, 0.0);
+        // unturned, turn is the identity: a product with it gives every non-zero component back as
+        // it was, so it is left out
+        glm::dquat q = fr < 0   ? glm::dquat(1.0, 0.0, 0.0, 0.0)
+                       : turned ? turn * channelRotation(f, int(j), fr) * unturn
+                                : channelRotation(f, int(j), fr);
         q = glm::normalize(q);
         if (k && glm::dot(prev, q) < 0.0) q = -q;
         prev = q;
