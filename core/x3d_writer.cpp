@@ -30,34 +30,158 @@ bool roundedScaled(double v, int decimals, long long& rounded) {
   return true;
 }
 
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/// Writes the n digits of u < 10^n (leading zeros included) ending at `end`.
+inline void writeDigits(char* end, unsigned long long u, int n) {
+  for (; n >= 2; n -= 2) {
+    const unsigned d = unsigned(u % 100);
+    u /= 100;
+    end -= 2;
+    end[0] = kDigitPairs[2 * d];
+    end[1] = kDigitPairs[2 * d + 1];
+  }
+  if (n) end[-1] = char('0' + u);
+}
+
+/// writeDigits with the count a constant (the loop unrolled).
+template <int N>
+inline void writeDigitsFixed(char* end, unsigned long long u) {
+  if constexpr (N >= 2) {
+    const unsigned d = unsigned(u % 100);
+    end[-2] = kDigitPairs[2 * d];
+    end[-1] = kDigitPairs[2 * d + 1];
+    writeDigitsFixed<N - 2>(end - 2, u / 100);
+  } else if constexpr (N == 1) {
+    end[-1] = char('0' + u);
+  }
+}
+
+/// The number of decimal digits of u (1 for 0).
+inline int digitCount(unsigned long long u) {
+  int n = 1;
+  for (; u >= 100; u /= 100) n += 2;
+  return u >= 10 ? n + 1 : n;
+}
+
+/// Writes the decimal of r / 10^D (|r| < 10^15) with trailing zeros of the fraction and "-0"
+/// removed at `w` (at most 18 characters); returns the end. D a constant, so that the divisions
+/// are multiplications and the digit loops unrolled.
+template <int D>
+char* writeScaledFixed(char* w, long long r) {
+  if (r == 0) {
+    *w++ = '0';
+    return w;
+  }
+  constexpr unsigned long long kScale = [] {
+    unsigned long long p = 1;
+    for (int i = 0; i < D; ++i) p *= 10;
+    return p;
+  }();
+  if (r < 0) *w++ = '-';
+  const unsigned long long u = r < 0 ? 0ull - (unsigned long long)r : (unsigned long long)r;
+  const unsigned long long whole = u / kScale, fraction = u % kScale;
+  if (whole < 10) {
+    *w++ = char('0' + whole);
+  } else {
+    const int n = digitCount(whole);
+    writeDigits(w + n, whole, n);
+    w += n;
+  }
+  if (fraction == 0) return w;
+  *w = '.';
+  char* end = w + 1 + D;
+  writeDigitsFixed<D>(end, fraction);
+  while (end[-1] == '0') --end;  // trailing zeros go (a digit of the fraction is not 0)
+  return end;
+}
+
+/// writeScaledFixed<decimals>, 0 <= decimals <= 12.
+char* writeScaled(char* w, long long r, int decimals) {
+  switch (decimals) {
+    case 0:
+      return writeScaledFixed<0>(w, r);
+    case 1:
+      return writeScaledFixed<1>(w, r);
+    case 2:
+      return writeScaledFixed<2>(w, r);
+    case 3:
+      return writeScaledFixed<3>(w, r);
+    case 4:
+      return writeScaledFixed<4>(w, r);
+    case 5:
+      return writeScaledFixed<5>(w, r);
+    case 6:
+      return writeScaledFixed<6>(w, r);
+    case 7:
+      return writeScaledFixed<7>(w, r);
+    case 8:
+      return writeScaledFixed<8>(w, r);
+    case 9:
+      return writeScaledFixed<9>(w, r);
+    case 10:
+      return writeScaledFixed<10>(w, r);
+    case 11:
+      return writeScaledFixed<11>(w, r);
+    default:
+      return writeScaledFixed<12>(w, r);
+  }
+}
+
+/// Appends text and decimals to a string through a block of its own, one append per block: the
+/// interpolators' key values, millions of numbers for a long clip. The same characters as
+/// appendDecimal and std::string::append.
+class NumberWriter {
+ public:
+  explicit NumberWriter(std::string& out) : out_(out) {}
+  NumberWriter(const NumberWriter&) = delete;
+  NumberWriter& operator=(const NumberWriter&) = delete;
+  ~NumberWriter() { flush(); }
+
+  void text(std::string_view t) {
+    if (t.size() > kRoom) {
+      flush();
+      out_.append(t);
+      return;
+    }
+    room(t.size());
+    for (const char c : t) block_[n_++] = c;
+  }
+  void decimal(double v, int decimals) {
+    long long r = 0;
+    if (roundedScaled(v, decimals, r)) {
+      room(kScaledChars);
+      n_ = size_t(writeScaled(block_ + n_, r, decimals) - block_);
+    } else {
+      flush();
+      appendDecimal(out_, v, decimals);
+    }
+  }
+  void flush() {
+    out_.append(block_, n_);
+    n_ = 0;
+  }
+
+ private:
+  static constexpr size_t kBlock = 1 << 15, kRoom = 256, kScaledChars = 18;
+  void room(size_t k) {
+    if (n_ + k > kBlock) flush();
+  }
+  std::string& out_;
+  char block_[kBlock];
+  size_t n_ = 0;
+};
+
 }  // namespace
 
 void appendDecimal(std::string& out, double v, int decimals) {
   char buf[48];
   long long r = 0;
   if (roundedScaled(v, decimals, r)) {
-    // the digits of |r| with the point `decimals` from the right, trailing zeros and "-0" removed
-    if (r == 0) {
-      out += '0';
-      return;
-    }
-    const bool negative = r < 0;
-    unsigned long long u = negative ? 0ull - (unsigned long long)r : (unsigned long long)r;
-    char digits[24];
-    int n = 0;
-    while (u) {
-      digits[n++] = char('0' + u % 10);
-      u /= 10;
-    }
-    while (n <= decimals) digits[n++] = '0';  // at least one digit before the point
-    int last = 0;                             // lowest digit written: trailing zeros of the fraction go
-    while (last < decimals && digits[last] == '0') ++last;
-    char* w = buf;
-    if (negative) *w++ = '-';
-    for (int i = n - 1; i >= last; --i) {
-      if (i == decimals - 1) *w++ = '.';
-      *w++ = digits[i];
-    }
+    char* const w = writeScaled(buf, r, decimals);
     out.append(buf, size_t(w - buf));
     return;
   }
@@ -164,22 +288,22 @@ class Writer {
  public:
   explicit Writer(const X3dHumanoidScene& s) : s_(s) {}
 
-  static void appendVec(std::string& out, const glm::dvec3& v, int decimals) {
-    appendDecimal(out, v.x, decimals);
-    out += ' ';
-    appendDecimal(out, v.y, decimals);
-    out += ' ';
-    appendDecimal(out, v.z, decimals);
+  static void writeVec(NumberWriter& out, const glm::dvec3& v, int decimals) {
+    out.decimal(v.x, decimals);
+    out.text(" ");
+    out.decimal(v.y, decimals);
+    out.text(" ");
+    out.decimal(v.z, decimals);
   }
-  void appendRotation(std::string& out, const glm::dquat& q) const {
+  void writeRotation(NumberWriter& out, const glm::dquat& q) const {
     const AxisAngle a = toAxisAngle(q);
     if (a.angle < 1e-9) {
-      out += "0 0 1 0";
+      out.text("0 0 1 0");
       return;
     }
-    appendVec(out, a.axis, s_.rotationDecimals);
-    out += ' ';
-    appendDecimal(out, a.angle, s_.rotationDecimals);
+    writeVec(out, a.axis, s_.rotationDecimals);
+    out.text(" ");
+    out.decimal(a.angle, s_.rotationDecimals);
   }
   std::string vec(const glm::dvec3& v, int decimals) const {
     return formatDecimal(v.x, decimals) + " " + formatDecimal(v.y, decimals) + " " + formatDecimal(v.z, decimals);
@@ -363,9 +487,12 @@ class Writer {
       const std::string& joint = s_.joints[size_t(t.joint)].name;
       const std::string def = c.name + "_" + joint + "_translation";
       o << "    <PositionInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
-      for (size_t i = 0; i < t.translations.size(); ++i) {
-        if (i) o << ", ";
-        appendVec(o.str(), t.translations[i], s_.positionDecimals);
+      {
+        NumberWriter values(o.str());
+        for (size_t i = 0; i < t.translations.size(); ++i) {
+          if (i) values.text(", ");
+          writeVec(values, t.translations[i], s_.positionDecimals);
+        }
       }
       o << "'/>\n";
       routes.push_back({def, "hanim_" + joint + " translation"});
@@ -375,9 +502,12 @@ class Writer {
       const std::string& joint = s_.joints[size_t(t.joint)].name;
       const std::string def = c.name + "_" + joint + "_rotation";
       o << "    <OrientationInterpolator DEF='" << def << "' key='" << keys << "'\n      keyValue='";
-      for (size_t i = 0; i < t.rotations.size(); ++i) {
-        if (i) o << ", ";
-        appendRotation(o.str(), t.rotations[i]);
+      {
+        NumberWriter values(o.str());
+        for (size_t i = 0; i < t.rotations.size(); ++i) {
+          if (i) values.text(", ");
+          writeRotation(values, t.rotations[i]);
+        }
       }
       o << "'/>\n";
       routes.push_back({def, "hanim_" + joint + " rotation"});

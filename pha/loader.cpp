@@ -200,9 +200,12 @@ class Loader {
     f.dottedName = ld.src;
     f.source = c.source;
     f.path = c.path;
-    // X3D, BVH and binary OGRE clip files are read from disk whatever `files` is
-    const std::string version =
-        options_.clipCache ? (binaryOrConverted(c.source) ? diskFiles() : files_).version(c.path) : std::string();
+    // X3D, BVH and binary OGRE clip files are read from disk whatever `files` is. A BVH capture is
+    // not kept: what it becomes depends on the model it is retargeted onto (the converter's).
+    const bool capture = c.source.size() > 4 && c.source.compare(c.source.size() - 4, 4, ".bvh") == 0;
+    const std::string version = options_.clipCache && !capture
+                                    ? (binaryOrConverted(c.source) ? diskFiles() : files_).version(c.path)
+                                    : std::string();
     if (options_.clipCache) f.data = options_.clipCache->find(c.real, version);
     if (!f.data) {
       f.data = readClipFile(ld, c);

@@ -42,7 +42,8 @@ struct LoadOptions {
   /// Clip files kept from earlier loads (pha/clip_file_cache.h): a clip file whose version
   /// (`files`' for OGRE XML, the disk's for the binary and converted kinds, which are read from
   /// disk) is the kept one's is not read again, and one read now is kept. A file that cannot be
-  /// read is not kept (so it is reported at every load). Null = read every clip file. Not owned;
+  /// read is not kept (so it is reported at every load), nor a BVH capture (what it becomes
+  /// depends on the model `x3dClips` retargets it onto). Null = read every clip file. Not owned;
   /// must outlive the call.
   ClipFileCache* clipCache = nullptr;
 };

@@ -169,7 +169,7 @@ std::unique_ptr<AnimationSource> makePhaSource(const PhaProgramSpec& spec, const
   Diagnostics diags;
   pha::LoadOptions lo;
   lo.root = spec.root;
-  lo.x3dClips = x3dClipTool(std::cerr);
+  lo.x3dClips = x3dClipTool(std::cerr, &skeleton);  // .bvh captures retargeted onto it
   lo.files = spec.files;
   lo.clipCache = spec.cache ? &spec.cache->clipFiles : nullptr;
   pha::Program program;

@@ -74,11 +74,17 @@ bool isZero(const glm::dvec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0
 
 glm::dquat channelRotation(const BvhFile& f, int joint, int frame) {
   const Joint& j = f.joints[size_t(joint)];
+  const double* row = &f.values[size_t(frame) * size_t(f.channelCount) + size_t(j.firstChannel)];
   glm::dquat r(1.0, 0.0, 0.0, 0.0);
-  for (size_t k = 0; k < j.channels.size(); ++k)
-    if (isRotation(j.channels[k]))
-      r = r *
-          quatFromAxisAngle(kAxes[channelAxis(j.channels[k])], glm::radians(f.value(frame, j.firstChannel + int(k))));
+  for (size_t k = 0; k < j.channels.size(); ++k) {
+    if (!isRotation(j.channels[k])) continue;
+    // quatFromAxisAngle(axis, angle) for a unit axis, the same operations without its checks
+    // (the reader's values are finite, at most 1e9 degrees): (cos h, axis * sin h), h = angle / 2
+    const glm::dvec3& axis = kAxes[channelAxis(j.channels[k])];
+    const double h = glm::radians(row[k]) * 0.5;
+    const double s = std::sin(h);
+    r = r * glm::dquat(std::cos(h), axis.x * s, axis.y * s, axis.z * s);
+  }
   return r;
 }
 
@@ -329,6 +335,7 @@ HumanoidConversion bvhToHumanoid(const BvhFile& f, const HumanoidOptions& option
   clip.loop = true;
   for (int k = 0; k < keys; ++k) clip.fractions.push_back(frames > 1 ? double(k) / (frames - 1) : double(k));
   const glm::dquat unturn = glm::conjugate(turn);
+  const bool turned = turn != glm::dquat(1.0, 0.0, 0.0, 0.0);
   for (size_t j = 0; j < n; ++j) {
     const Joint& bj = f.joints[j];
     if (r.joints[j].folded || bj.channels.empty()) continue;
@@ -342,7 +349,11 @@ HumanoidConversion bvhToHumanoid(const BvhFile& f, const HumanoidOptions& option
     for (int k = 0; k < keys; ++k) {
       const int fr = f.frames > 0 ? std::min(k, f.frames - 1) : -1;
       if (rotates) {
-        glm::dquat q = fr >= 0 ? turn * channelRotation(f, int(j), fr) * unturn : glm::dquat(1.0, 0.0, 0.0, 0.0);
+        // unturned, turn is the identity: a product with it gives every non-zero component back as
+        // it was, so it is left out
+        glm::dquat q = fr < 0   ? glm::dquat(1.0, 0.0, 0.0, 0.0)
+                       : turned ? turn * channelRotation(f, int(j), fr) * unturn
+                                : channelRotation(f, int(j), fr);
         q = glm::normalize(q);
         if (k && glm::dot(prev, q) < 0.0) q = -q;
         prev = q;
