@@ -4,6 +4,7 @@
 #include "core/output_policy.h"
 #include "pha/config.h"
 #include "viewer/headless_display.h"
+#include "viewer/studio/preview_panel.h"
 #include "viewer/studio/studio_window.h"
 #include "viewer/x3d_clip_tool.h"
 
@@ -54,8 +55,6 @@ StudioInputs openStudioInputs(const StudioCommandLine& cli, std::ostream& err) {
 
 namespace {
 
-std::unique_ptr<PreviewLink> makePreview(const viewer::ViewSettings&, const viewer::CommandLine&) { return nullptr; }
-
 int resave(const StudioCommandLine& cli) {
   try {
     if (!cli.view.program && viewer::configFor(cli.view).empty())
@@ -79,6 +78,16 @@ int resave(const StudioCommandLine& cli) {
 }
 
 }  // namespace
+
+std::unique_ptr<PreviewPanel> makeStudioPreview(const viewer::ViewSettings& settings, const viewer::CommandLine& cli) {
+  if (settings.models.empty()) return nullptr;
+  PreviewOptions o = previewOptions(settings);
+  o.skinning = cli.skinning;
+  o.shading = cli.shading;
+  auto panel = std::make_unique<PreviewPanel>(o);
+  std::cerr << panel->modelReport().format();
+  return panel;
+}
 
 int runStudio(int argc, char** argv) {
   StudioCommandLine cli;
@@ -131,7 +140,14 @@ int runStudio(int argc, char** argv) {
     return 2;
   }
   std::cerr << in.session->diagnostics().format();
-  StudioWindow window(std::move(in.session), makePreview(in.settings, cli.view));
+  std::unique_ptr<PreviewPanel> preview;
+  try {
+    preview = makeStudioPreview(in.settings, cli.view);
+  } catch (const InputError& e) {
+    std::cerr << e.diagnostic.format();
+    return 2;
+  }
+  StudioWindow window(std::move(in.session), std::move(preview));
   window.resize(cli.view.sizeGiven ? cli.view.width : 1280, cli.view.sizeGiven ? cli.view.height : 800);
   window.show();
   if (cli.view.screenshot.empty()) return app.exec();

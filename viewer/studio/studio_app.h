@@ -11,6 +11,8 @@
 
 namespace hanim::studio {
 
+class PreviewPanel;
+
 /// What a run edits: the session and the merged settings (models, play settings) for the preview.
 struct StudioInputs {
   std::unique_ptr<pha::edit::EditSession> session;
@@ -22,6 +24,11 @@ struct StudioInputs {
 /// (viewer/x3d_clip_tool.h), their notes written to `err`. Throws viewer::UsageError (a missing
 /// model or configuration) and InputError (the program cannot be read or is not XML).
 StudioInputs openStudioInputs(const StudioCommandLine& cli, std::ostream& err);
+
+/// The preview on the merged settings' models, with the display options of `cli` (--skinning,
+/// --shading); null when there is no model. Needs the QApplication and an X display. Throws
+/// InputError when a model cannot be loaded.
+std::unique_ptr<PreviewPanel> makeStudioPreview(const viewer::ViewSettings& settings, const viewer::CommandLine& cli);
 
 /// The whole program: returns the exit status.
 int runStudio(int argc, char** argv);

@@ -4,7 +4,9 @@
 #include "pha/edit/program_layout.h"
 #include "viewer/studio/block_form.h"
 #include "viewer/studio/library_panel.h"
+#include "viewer/studio/preview_panel.h"
 #include "viewer/studio/timeline_widget.h"
+#include "viewer/viewer.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -36,13 +38,14 @@ bool isContainer(const std::string& kind) {
 
 }  // namespace
 
-StudioWindow::StudioWindow(std::unique_ptr<pha::edit::EditSession> session, std::unique_ptr<PreviewLink> preview)
+StudioWindow::StudioWindow(std::unique_ptr<pha::edit::EditSession> session, std::unique_ptr<PreviewPanel> preview)
     : session_(std::move(session)), preview_(std::move(preview)) {
   setObjectName("studioWindow");
   resize(1280, 800);
   // centre: the preview
   if (preview_) {
-    setCentralWidget(preview_->widget());
+    preview_->setParent(this);
+    setCentralWidget(preview_.get());
   } else {
     placeholder_ = new QLabel("(no preview: no model)", this);
     placeholder_->setAlignment(Qt::AlignCenter);
@@ -86,6 +89,7 @@ StudioWindow::StudioWindow(std::unique_ptr<pha::edit::EditSession> session, std:
     form_->show(sel.size() == 1 ? sel[0] : ElementPath{}, procedure_);
   });
   connect(timeline_, &TimelineWidget::seekRequested, this, [this](double s) { seek(s); });
+  if (preview_) connect(preview_.get(), &PreviewPanel::timeChanged, timeline_, &TimelineWidget::setPlayCursor);
   connect(timeline_, &TimelineWidget::durationRequested, this, [this](ElementPath p, double ticks) {
     apply([p, ticks](ProgramDocument& d) { pha::edit::setDuration(d, p, ticks); });
   });
@@ -190,12 +194,8 @@ void StudioWindow::refresh() {
   if (shown) {
     procedure_ = shown->path;
     procedures_->setCurrentText(QString::fromStdString(shown->name));
-    if (preview_) preview_->showProgram(*session_);
+    showInPreview();
     timeline_->setProcedure(*shown, session_->tickLength(), shown->name == session_->procedure());
-    if (preview_) {
-      timeline_->setPlayed(preview_->played());
-      timeline_->setPlayCursor(preview_->time());
-    }
   }
   diagnostics_->clear();
   for (const Diagnostic& x : session_->diagnostics().items) {
@@ -210,6 +210,22 @@ void StudioWindow::refresh() {
   undo_->setText(d.canUndo() ? "&Undo " + QString::fromStdString(d.undoLabel()) : "&Undo");
   redo_->setText(d.canRedo() ? "&Redo " + QString::fromStdString(d.redoLabel()) : "&Redo");
   refreshTitle();
+}
+
+void StudioWindow::showInPreview() {
+  if (!preview_) return;
+  viewer::PhaProgramSpec spec;
+  spec.file = session_->linkedPath();
+  spec.root = session_->root();
+  spec.procedure = session_->procedure();
+  spec.limits = session_->options().choice.limits;
+  spec.arguments = session_->arguments();
+  // a program that does not link keeps the last good one playing; the diagnostics list shows why
+  preview_->setProgram(spec, session_->loadOptions().files);
+  const viewer::AnimationSource* source =
+      preview_->viewer().figureCount() > 0 ? preview_->viewer().figure(0).source() : nullptr;
+  timeline_->setPlayed(source && preview_->hasProgram() ? source->timeline() : viewer::TimelineView{});
+  timeline_->setPlayCursor(preview_->time());
 }
 
 void StudioWindow::refreshTitle() {
@@ -377,7 +393,7 @@ bool StudioWindow::saveAs(const QString& path) {
 
 void StudioWindow::seek(double seconds) {
   if (preview_) {
-    preview_->seek(seconds);
+    preview_->seek(seconds);  // timeChanged moves the cursor
     timeline_->setPlayCursor(preview_->time());
   } else {
     timeline_->setPlayCursor(seconds);

@@ -21,32 +21,20 @@ namespace hanim::studio {
 class LibraryPanel;
 class TimelineWidget;
 class BlockForm;
-
-/// What the window needs of the preview (PreviewPanel gives it): the widget, the program to play
-/// after every edit, seeking, and the program as played for the timeline.
-class PreviewLink {
- public:
-  virtual ~PreviewLink() = default;
-  virtual QWidget* widget() = 0;
-  /// Plays the session's document as linked now; false when it cannot (the old program plays on).
-  virtual bool showProgram(const pha::edit::EditSession& session) = 0;
-  virtual void seek(double seconds) = 0;
-  virtual double time() const = 0;
-  /// The clips and transition windows as the player plays them (seconds).
-  virtual viewer::TimelineView played() const = 0;
-};
+class PreviewPanel;
 
 class StudioWindow : public QMainWindow {
   Q_OBJECT
  public:
-  StudioWindow(std::unique_ptr<pha::edit::EditSession> session, std::unique_ptr<PreviewLink> preview = nullptr);
+  /// `preview` null: the window has no preview (the centre says so); the rest works the same.
+  StudioWindow(std::unique_ptr<pha::edit::EditSession> session, std::unique_ptr<PreviewPanel> preview = nullptr);
   ~StudioWindow() override;
 
   pha::edit::EditSession& session() { return *session_; }
   LibraryPanel* library() const { return library_; }
   TimelineWidget* timeline() const { return timeline_; }
   BlockForm* form() const { return form_; }
-  PreviewLink* preview() const { return preview_.get(); }
+  PreviewPanel* preview() const { return preview_.get(); }
   QListWidget* diagnostics() const { return diagnostics_; }
   QComboBox* procedureChooser() const { return procedures_; }
   /// The procedure being edited (its element).
@@ -85,12 +73,14 @@ class StudioWindow : public QMainWindow {
 
  private:
   void refresh();
+  /// Plays the session's program in the preview as linked now (its unsaved text).
+  void showInPreview();
   void refreshTitle();
   void showMessage(const QString& text);
   pha::edit::ElementPath insertionParent(uint32_t* index) const;
 
   std::unique_ptr<pha::edit::EditSession> session_;
-  std::unique_ptr<PreviewLink> preview_;
+  std::unique_ptr<PreviewPanel> preview_;
   LibraryPanel* library_;
   TimelineWidget* timeline_;
   BlockForm* form_;

@@ -7,9 +7,12 @@
 #include "core/atomic_file.h"
 #include "pha/edit/program_layout.h"
 #include "tests/support/test_util.h"
+#include "tests/viewer/studio/pictures.h"
 #include "tests/viewer/studio/studio_test_main.h"
+#include "tests/viewer/viewer_fixture.h"
 #include "viewer/studio/block_form.h"
 #include "viewer/studio/library_panel.h"
+#include "viewer/studio/preview_panel.h"
 #include "viewer/studio/studio_app.h"
 #include "viewer/studio/studio_window.h"
 #include "viewer/studio/timeline_widget.h"
@@ -38,12 +41,21 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kPrograms = std::string(HANIM_SOURCE_DIR) + "/samples/programs";
 
-std::unique_ptr<StudioWindow> openWindow(std::vector<std::string> args) {
+/// The window on `args` (pha-studio's command line); with `model`, a preview of it that draws
+/// pha-view's timeline strip too, so that its picture is pha-view's.
+std::unique_ptr<StudioWindow> openWindow(std::vector<std::string> args, const std::string& model = {}) {
   std::vector<const char*> argv{"pha-studio"};
   for (const std::string& a : args) argv.push_back(a.c_str());
   const hanim::studio::StudioCommandLine cli = hanim::studio::parseStudioCommandLine(int(argv.size()), argv.data());
   hanim::studio::StudioInputs in = hanim::studio::openStudioInputs(cli, std::cerr);
-  auto w = std::make_unique<StudioWindow>(std::move(in.session));
+  std::unique_ptr<hanim::studio::PreviewPanel> preview;
+  if (!model.empty()) {
+    hanim::studio::PreviewOptions o;
+    o.models = {model};
+    o.timelineStrip = true;
+    preview = std::make_unique<hanim::studio::PreviewPanel>(o);
+  }
+  auto w = std::make_unique<StudioWindow>(std::move(in.session), std::move(preview));
   w->resize(1280, 800);
   w->show();
   if (!QTest::qWaitForWindowExposed(w.get())) std::cerr << "the window was not exposed\n";
@@ -107,7 +119,11 @@ class StudioWalk : public QObject {
  private slots:
   void buildTheWalkFromTheLibraryAndSaveIt() {
     const hanim::test::TempDir tmp;
-    auto w = openWindow({"--root", kPrograms});
+    const hanim::viewer::test::WalkingMira mira = hanim::viewer::test::convertMira(tmp.path());
+    if (!mira.skip.empty()) QSKIP(mira.skip.c_str());
+    QVERIFY2(mira.error.empty(), mira.error.c_str());
+    auto w = openWindow({"--root", kPrograms}, mira.mesh);
+    QVERIFY(w->preview());
     addFromLibrary(*w, "movements1.Steps.left_step");
     // the new call is selected: the next one goes after it
     QCOMPARE(w->timeline()->selection(), (std::vector<ElementPath>{{1, 0}}));
@@ -217,6 +233,32 @@ class StudioWalk : public QObject {
     const hanim::test::RunResult schema = hanim::test::run(
         {"xmllint", "--noout", "--relaxng", std::string(HANIM_SOURCE_DIR) + "/pha/schema/pha.rng", file});
     QVERIFY2(schema.exitCode == 0, schema.err.c_str());
+
+    // the preview plays the saved program as pha-view plays it: the same picture at two times
+    hanim::studio::PreviewPanel& preview = *w->preview();
+    preview.setPlaying(false);
+    const QSize size = preview.view()->size();
+    std::vector<hanim::studio::test::RgbImage> pictures;
+    for (const double t : {0.8, 2.4}) {
+      w->seek(t);
+      QCOMPARE(preview.time(), t);
+      QCOMPARE(w->timeline()->playCursor(), t);
+      const auto mine = hanim::studio::test::rgbOf(preview.picture());
+      const std::string png = tmp.file("pha-view-" + std::to_string(int(t * 10)) + ".png");
+      const auto r = hanim::test::run({HANIM_BINARY_DIR "/viewer/pha-view", file, "--root", kPrograms, "--model",
+                                       mira.mesh, "--offscreen", "--time", std::to_string(t), "--screenshot", png,
+                                       "--size", std::to_string(size.width()) + "x" + std::to_string(size.height())});
+      QVERIFY2(r.exitCode == 0, r.err.c_str());
+      const auto theirs = hanim::test::decodePng(hanim::test::readText(png));
+      QCOMPARE(theirs.width, mine.width);
+      QCOMPARE(theirs.height, mine.height);
+      const auto boxes = hanim::studio::test::comparedBoxes(preview.viewer());
+      const long off = hanim::studio::test::differing(mine, theirs, boxes, 8);
+      QVERIFY2(off * 1000 < hanim::studio::test::area(boxes), (std::to_string(off) + " pixels differ").c_str());
+      pictures.push_back(mine);
+    }
+    // and the figure moved between them (the comparison can fail)
+    QVERIFY(hanim::studio::test::differingPixels(pictures[0], pictures[1], preview.viewer().viewBox(), 30) > 500);
     w->close();
   }
 
