@@ -103,7 +103,7 @@ Studio& studio() {
   s.panel = std::make_unique<studio::PreviewPanel>(o);
   s.panel->show();
   QApplication::processEvents();
-  s.files.replace(kProgram, program(-1, 0.0));
+  s.files.set(kProgram, program(-1, 0.0));
   if (!s.panel->setProgram(s.spec, &s.files)) s.problem = s.panel->diagnostics().format();
   s.panel->seek(10.0);
   return s;
@@ -129,7 +129,7 @@ void BM_SetProgramEdit(benchmark::State& state) {
   int n = 0;
   for (auto _ : state) {
     ++n;
-    s.files.replace(kProgram, program(n % kCalls, 1.0 + 0.5 * (n % 4)));  // the edit
+    s.files.set(kProgram, program(n % kCalls, 1.0 + 0.5 * (n % 4)));  // the edit
     if (!s.panel->setProgram(s.spec, &s.files)) {
       state.SkipWithError(s.panel->diagnostics().format().c_str());
       break;

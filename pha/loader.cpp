@@ -205,7 +205,7 @@ class Loader {
         options_.clipCache ? (binaryOrConverted(c.source) ? diskFiles() : files_).version(c.path) : std::string();
     if (options_.clipCache) f.data = options_.clipCache->find(c.real, version);
     if (!f.data) {
-      f.data = readClipFile(ld, c);
+      f.data = readClipFileAt(ld, c);
       if (options_.clipCache) options_.clipCache->keep(c.real, version, f.data);
     }
     const uint32_t index = uint32_t(p.clipFiles.size());
@@ -220,25 +220,18 @@ class Loader {
   }
   static bool binaryOrConverted(const std::string& source) { return isX3dClipFile(source) || isBinarySkeleton(source); }
 
-  // The clip file `c` that `ld` names, read or converted; null (with the errors reported at `ld`)
-  // when it cannot be used.
-  std::shared_ptr<const SkeletonFile> readClipFile(const Load& ld, const Candidate& c) {
+  // The clip file `c` that `ld` names, read or converted (readClipFile); null (with the errors
+  // reported at `ld`) when it cannot be used.
+  std::shared_ptr<const SkeletonFile> readClipFileAt(const Load& ld, const Candidate& c) {
     try {
-      if (isX3dClipFile(c.source)) {
-        if (options_.x3dClips) return std::make_shared<const SkeletonFile>(options_.x3dClips(c.path));
+      if (isX3dClipFile(c.source) && !options_.x3dClips) {
         error(ld.where,
               "clip file '" + c.path +
                   "' is X3D, and this build of pha has no X3D converter; convert it with x3d2ogre --clips-only",
               "R4.4");
         return nullptr;
       }
-      if (isBinarySkeleton(c.source)) {
-        // a binary OGRE skeleton: read as the XML OgreXMLConverter makes of it (core/model_input.h)
-        const std::string xml = ogreBinaryAsXml(c.path);
-        return std::make_shared<const SkeletonFile>(readSkeletonXml(XmlDocument::parseMemory(readFile(xml), c.path)));
-      }
-      return std::make_shared<const SkeletonFile>(
-          readSkeletonXml(XmlDocument::parseMemory(files_.read(c.path, XmlLimits{}.maxFileBytes), c.path)));
+      return std::make_shared<const SkeletonFile>(readClipFile(c.path, options_));
     } catch (const InputError& e) {
       error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
       diags_.items.push_back(e.diagnostic);
@@ -291,6 +284,21 @@ std::string dottedNameOf(const std::string& file, const std::string& root, const
   for (char& c : rel)
     if (c == '/') c = '.';
   return rel;
+}
+
+SkeletonFile readClipFile(const std::string& path, const LoadOptions& options) {
+  if (isX3dClipFile(path)) {
+    if (!options.x3dClips)
+      throw InputError(path, 0, 0, "this build has no X3D converter; convert it with x3d2ogre --clips-only", "R4.4");
+    return options.x3dClips(path);
+  }
+  if (path.size() > 9 && path.compare(path.size() - 9, 9, ".skeleton") == 0) {
+    // a binary OGRE skeleton: read as the XML OgreXMLConverter makes of it (core/model_input.h)
+    const std::string xml = ogreBinaryAsXml(path);
+    return readSkeletonXml(XmlDocument::parseMemory(readFile(xml), path));
+  }
+  const RootFiles& files = options.files ? *options.files : diskFiles();
+  return readSkeletonXml(XmlDocument::parseMemory(files.read(path, XmlLimits{}.maxFileBytes), path));
 }
 
 Program loadProgram(const std::string& entryFile, const LoadOptions& options, Diagnostics& diags) {

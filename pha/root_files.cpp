@@ -107,55 +107,55 @@ std::string MemoryFiles::read(const std::string& path, uint64_t maxBytes) const 
   return it->second.contents;
 }
 
-std::string OverlayFiles::keyOf(const std::string& path) const {
+std::string OverlayFiles::key(const std::string& path) const {
   if (std::string c = base_.canonical(path); !c.empty()) return c;
-  // not in base: the canonical path of the nearest existing folder above, the rest appended
-  std::string head = path, rest;
-  while (!head.empty()) {
-    const size_t slash = head.find_last_of('/');
-    const std::string name = slash == std::string::npos ? head : head.substr(slash + 1);
-    rest = rest.empty() ? name : name + "/" + rest;
-    head = slash == std::string::npos ? std::string() : head.substr(0, slash);
-    if (slash == 0) head = "/";
-    if (head.empty()) break;
-    if (std::string c = base_.canonical(head); !c.empty()) return MemoryFiles::normalise(c + "/" + rest);
-    if (head == "/") break;
-  }
-  const std::string here = base_.canonical(".");
-  return MemoryFiles::normalise((path.empty() || path[0] != '/' ? here + "/" : std::string()) + rest);
+  const size_t slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string f = base_.canonical(folder);
+  if (f.empty() || name.empty() || name == "." || name == "..") return {};
+  return (f == "/" ? "" : f) + "/" + name;
 }
 
-void OverlayFiles::replace(const std::string& path, std::string text) {
-  overlay_[keyOf(path)] = Text{std::move(text), nextTextVersion()};
+const OverlayFiles::Text* OverlayFiles::find(const std::string& path) const {
+  const std::string k = key(path);
+  if (k.empty()) return nullptr;
+  auto it = texts_.find(k);
+  return it == texts_.end() ? nullptr : &it->second;
 }
 
-bool OverlayFiles::restore(const std::string& path) { return overlay_.erase(keyOf(path)) != 0; }
+void OverlayFiles::set(const std::string& path, std::string contents) {
+  const std::string k = key(path);
+  if (k.empty()) throw InputError(path, 0, 0, "its folder does not exist", "io");
+  texts_[k] = Text{std::move(contents), nextTextVersion()};
+}
+
+bool OverlayFiles::restore(const std::string& path) {
+  const std::string k = key(path);
+  return !k.empty() && texts_.erase(k) != 0;
+}
+
+bool OverlayFiles::replaced(const std::string& path) const { return find(path) != nullptr; }
 
 std::string OverlayFiles::canonical(const std::string& path) const {
-  if (std::string c = base_.canonical(path); !c.empty()) return c;
-  const std::string key = keyOf(path);
-  return overlay_.count(key) ? key : std::string();
+  return find(path) ? key(path) : base_.canonical(path);
 }
 
-RootFiles::Kind OverlayFiles::kind(const std::string& path) const {
-  return overlay_.count(keyOf(path)) ? Kind::File : base_.kind(path);
-}
+RootFiles::Kind OverlayFiles::kind(const std::string& path) const { return find(path) ? Kind::File : base_.kind(path); }
 
-bool OverlayFiles::readable(const std::string& path) const {
-  return overlay_.count(keyOf(path)) != 0 || base_.readable(path);
-}
+bool OverlayFiles::readable(const std::string& path) const { return find(path) || base_.readable(path); }
 
 std::string OverlayFiles::read(const std::string& path, uint64_t maxBytes) const {
-  auto it = overlay_.find(keyOf(path));
-  if (it == overlay_.end()) return base_.read(path, maxBytes);
-  if (uint64_t(it->second.contents.size()) > maxBytes)
+  const Text* t = find(path);
+  if (!t) return base_.read(path, maxBytes);
+  if (uint64_t(t->contents.size()) > maxBytes)
     throw InputError(path, 0, 0, "file is larger than the limit of " + std::to_string(maxBytes) + " bytes", "limit");
-  return it->second.contents;
+  return t->contents;
 }
 
 std::string OverlayFiles::version(const std::string& path) const {
-  auto it = overlay_.find(keyOf(path));
-  return it == overlay_.end() ? base_.version(path) : "overlay:" + std::to_string(it->second.version);
+  const Text* t = find(path);
+  return t ? "overlay:" + std::to_string(t->version) : base_.version(path);
 }
 
 }  // namespace hanim::pha

@@ -63,24 +63,25 @@ class MemoryFiles final : public RootFiles {
   std::map<std::string, Text> files_;
 };
 
-/// The files of `base` (the file system unless told) with the texts of some files replaced: an
-/// editor's unsaved documents over what is on disk. A replaced file is a readable file whatever
-/// `base` says of its path, so a document not yet saved (or saved elsewhere) can be loaded and
-/// included; every other path is answered by `base`. Paths are keyed by `base`'s canonical path
-/// when it has one, else by the canonical path of the nearest folder above that exists with the
-/// rest appended (relative paths from the working folder). Every replace() gives the file a new
-/// version (a number unique in the process). `base` is not owned and must outlive this.
+/// Another RootFiles (the disk by default) with the texts of some files replaced: the program
+/// editor links the document being edited, saved or not, with everything else read as it is.
+/// A replaced file that does not exist in the base exists here (its folder must exist there).
+/// Every set() gives the file a new version (a number unique in the process); the other files
+/// have the base's versions. `base` is not owned and must outlive this.
 class OverlayFiles final : public RootFiles {
  public:
   explicit OverlayFiles(const RootFiles& base = diskFiles()) : base_(base) {}
-
-  /// Reads `path` as `text` from now on.
-  void replace(const std::string& path, std::string text);
-  /// Reads `path` from `base` again; false when it was not replaced.
+  /// Replaces the text of `path` (relative paths are taken from the current folder). Throws
+  /// InputError (rule "io") when its folder does not exist in the base.
+  void set(const std::string& path, std::string contents);
+  /// Reads `path` from the base again; false when it was not replaced.
   bool restore(const std::string& path);
+  /// Forgets every replacement.
+  void clear() { texts_.clear(); }
   /// Whether `path` is replaced.
-  bool replaced(const std::string& path) const { return overlay_.count(keyOf(path)) != 0; }
-  size_t size() const { return overlay_.size(); }
+  bool replaced(const std::string& path) const;
+  /// How many files are replaced.
+  size_t size() const { return texts_.size(); }
 
   std::string canonical(const std::string& path) const override;
   Kind kind(const std::string& path) const override;
@@ -89,13 +90,17 @@ class OverlayFiles final : public RootFiles {
   std::string version(const std::string& path) const override;
 
  private:
-  std::string keyOf(const std::string& path) const;
-  const RootFiles& base_;
   struct Text {
     std::string contents;
     uint64_t version = 0;
   };
-  std::map<std::string, Text> overlay_;
+  /// The key of `path`: its canonical path in the base when it exists there, else its folder's
+  /// canonical path and its name.
+  std::string key(const std::string& path) const;
+  /// The replaced text of `path`, or null.
+  const Text* find(const std::string& path) const;
+  const RootFiles& base_;
+  std::map<std::string, Text> texts_;
 };
 
 }  // namespace hanim::pha

@@ -2,10 +2,10 @@
 if(NOT HANIM_BUILD_VIEWER)
   return()
 endif()
-# VTK's targets file defines every VTK module in the folder that finds VTK first, this one, and
-# the link interface of GUISupportQt (pha-studio's, viewer/studio) names Qt5::OpenGL: so Qt is
-# found here too when it is installed. The viewer itself links no Qt.
-find_package(Qt5 5.15 QUIET COMPONENTS Widgets OpenGL)
+# Qt 5 first, when it is installed: Debian's VTK exports its Qt module (GUISupportQt, for
+# pha-studio) with Qt5::OpenGL in its link interface, and that target must exist when VTK's
+# targets are read. The viewer itself does not link Qt.
+find_package(Qt5 5.15 QUIET COMPONENTS Widgets OpenGL Test)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonColor CommonDataModel FiltersCore FiltersSources IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle

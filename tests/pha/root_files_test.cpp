@@ -122,14 +122,14 @@ TEST(OverlayFiles, AReplacedTextIsReadInsteadOfTheFileOnDiskWhichStaysUntouched)
   const size_t to = edited.find("</procedure>", from);
   ASSERT_NE(to, std::string::npos);
   edited.replace(from, to - from, "<procedure name=\"main\">\n    <call name=\"normal_walk\" duration=\"2\"/>\n  ");
-  over.replace(r.path() + "/./Walks.pha", edited);  // the same file by another spelling
+  over.set(r.path() + "/./Walks.pha", edited);  // the same file by another spelling
   EXPECT_TRUE(over.replaced(walks));
   EXPECT_EQ(over.read(walks, 1 << 20), edited);
   EXPECT_EQ(over.kind(walks), RootFiles::Kind::File);
   EXPECT_EQ(over.canonical(walks), diskFiles().canonical(walks));
   EXPECT_NE(over.version(walks), diskFiles().version(walks));
   const std::string v1 = over.version(walks);
-  over.replace(walks, edited);
+  over.set(walks, edited);
   EXPECT_NE(over.version(walks), v1);  // every replacement is a new version
 
   LoadOptions lo;
@@ -153,19 +153,22 @@ TEST(OverlayFiles, ADocumentNotOnDiskCanBeLoadedAndIncluded) {
   Root r;
   r.installSamples();
   OverlayFiles over;
-  // a new module in a folder that does not exist yet, and an entry that includes it
-  over.replace(r.path() + "/drafts/Mine.pha",
-               module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"twice\">"
-                      "<call name=\"feet_movements1.Steps.left_step\" duration=\"1\"/>"
-                      "<call name=\"feet_movements1.Steps.right_step\" duration=\"1\"/></procedure>"));
-  over.replace(r.path() + "/New.pha", module("<include src=\"drafts.Mine\"/>\n<procedure name=\"main\">"
-                                             "<call name=\"twice\" duration=\"3\"/></procedure>",
-                                             0.5));
+  // a new module beside the sample ones, and a new entry that includes it
+  over.set(r.path() + "/basic_movements/Mine.pha",
+           module("<load src=\"feet_movements1.Steps\"/>\n<procedure name=\"twice\">"
+                  "<call name=\"feet_movements1.Steps.left_step\" duration=\"1\"/>"
+                  "<call name=\"feet_movements1.Steps.right_step\" duration=\"1\"/></procedure>"));
+  over.set(r.path() + "/New.pha", module("<include src=\"basic_movements.Mine\"/>\n<procedure name=\"main\">"
+                                         "<call name=\"twice\" duration=\"3\"/></procedure>",
+                                         0.5));
+  EXPECT_EQ(over.size(), 2u);
   EXPECT_EQ(diskFiles().kind(r.path() + "/New.pha"), RootFiles::Kind::Missing);
   EXPECT_EQ(over.kind(r.path() + "/New.pha"), RootFiles::Kind::File);
-  EXPECT_TRUE(over.readable(r.path() + "/drafts/Mine.pha"));
-  EXPECT_EQ(over.canonical(r.path() + "/drafts/../New.pha"), diskFiles().canonical(r.path()) + "/New.pha");
+  EXPECT_TRUE(over.readable(r.path() + "/basic_movements/Mine.pha"));
+  EXPECT_EQ(over.canonical(r.path() + "/basic_movements/../New.pha"), diskFiles().canonical(r.path()) + "/New.pha");
   EXPECT_EQ(over.canonical(r.path() + "/Nothing.pha"), "");
+  // a folder that does not exist is refused
+  EXPECT_THROW(over.set(r.path() + "/drafts/Mine.pha", "x"), InputError);
   LoadOptions lo;
   lo.files = &over;
   Diagnostics d;
@@ -174,6 +177,8 @@ TEST(OverlayFiles, ADocumentNotOnDiskCanBeLoadedAndIncluded) {
   ASSERT_TRUE(tl) << d.format();
   EXPECT_EQ(tl->instances.size(), 2u);
   EXPECT_NEAR(tl->seconds, 1.5, 1e-9);  // 3 ticks of 0.5 s
-  EXPECT_EQ(p.modules[1].dottedName, "drafts.Mine");
-  EXPECT_FALSE(std::filesystem::exists(r.path() + "/drafts"));
+  EXPECT_EQ(p.modules[1].dottedName, "basic_movements.Mine");
+  EXPECT_FALSE(std::filesystem::exists(r.path() + "/basic_movements/Mine.pha"));
+  over.clear();
+  EXPECT_EQ(over.kind(r.path() + "/New.pha"), RootFiles::Kind::Missing);
 }

@@ -1,7 +1,7 @@
 # pha-studio: the visual PHA program editor. Qt 5 Widgets (Debian's qtbase5-dev) with the viewer
 # (hanim_viewer) drawn in VTK's QVTKOpenGLNativeWidget (libvtk9-qt-dev, VTK component
 # GUISupportQt), on the editable program of pha/edit.
-find_package(Qt5 5.15 QUIET COMPONENTS Widgets Test)
+find_package(Qt5 5.15 QUIET COMPONENTS Widgets OpenGL Test)
 find_package(VTK 9.1 QUIET COMPONENTS GUISupportQt)
 if(NOT Qt5_FOUND OR NOT VTK_GUISupportQt_FOUND OR NOT TARGET hanim_viewer)
   message(STATUS "pha-studio not built: it needs Qt 5 Widgets and VTK's GUISupportQt (scripts/install-deps.sh)")
@@ -23,6 +23,8 @@ if(HANIM_STUDIO_SOURCES)
       target_sources(pha-studio PRIVATE ${CMAKE_SOURCE_DIR}/viewer/leak_check.cpp)
     endif()
     target_link_libraries(pha-studio PRIVATE hanim_studio)
+    # beside pha-view, so both find the converter programs the same way (viewer/x3d_clip_tool.h)
+    set_target_properties(pha-studio PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/..)
     vtk_module_autoinit(TARGETS pha-studio MODULES VTK::GUISupportQt ${VTK_LIBRARIES})
   endif()
 endif()

@@ -118,6 +118,8 @@ class PreviewPanelTest : public QObject {
 
  private slots:
   void initTestCase() {
+    // the viewer converts the samples' .x3d clip files with this build's x3d2ogre (ctest sets it too)
+    ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
     mira_ = viewer::test::convertMira(dir_.path());
     if (!mira_.skip.empty()) QSKIP(mira_.skip.c_str());
     QVERIFY2(mira_.error.empty(), mira_.error.c_str());
@@ -257,7 +259,7 @@ class PreviewPanelTest : public QObject {
 
     const std::string onDisk = hanim::test::readText(mira_.program);
     pha::OverlayFiles edited;
-    edited.replace(mira_.program, walksWithMain(onDisk, "    <call name=\"turn_left\" duration=\"4\"/>\n"));
+    edited.set(mira_.program, walksWithMain(onDisk, "    <call name=\"turn_left\" duration=\"4\"/>\n"));
     QSignalSpy moved(p.get(), &PreviewPanel::timeChanged);
     QVERIFY2(p->setProgram(walks(), &edited), p->diagnostics().format().c_str());
     QCOMPARE(p->time(), 2.0);                     // the time is kept
@@ -275,7 +277,7 @@ class PreviewPanelTest : public QObject {
     // line 23 calls a procedure that does not exist
     std::string broken = walksWithMain(onDisk, "    <call name=\"no_such_walk\" duration=\"2\"/>\n");
     const int brokenLine = 1 + int(std::count(broken.begin(), broken.begin() + broken.find("no_such_walk"), '\n'));
-    edited.replace(mira_.program, broken);
+    edited.set(mira_.program, broken);
     QVERIFY(!p->setProgram(walks(), &edited));
     QVERIFY(p->hasProgram());
     bool found = false;

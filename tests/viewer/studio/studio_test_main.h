@@ -1,8 +1,6 @@
-// The main of a pha-studio Qt Test suite: HANIM_STUDIO_TEST_MAIN(TestClass) makes an X display
-// (viewer/headless_display.h: DISPLAY as given, else a private Xvfb; Qt's offscreen platform
-// cannot make the VTK view's OpenGL context), sets the surface format QVTKOpenGLNativeWidget needs
-// before the QApplication exists, points the viewer at this build's x3d2ogre (the suites run from
-// build/tests/viewer/studio, where the viewer's own search does not find it), and runs the suite.
+// The main of a pha-studio Qt Test suite: an X display first (DISPLAY as given, else a private
+// Xvfb: viewer/headless_display.h), the OpenGL format of the VTK view with MSAA off, then the
+// QApplication and the suite's test object.
 #pragma once
 
 #include "viewer/headless_display.h"
@@ -14,18 +12,17 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 
-#define HANIM_STUDIO_TEST_MAIN(TestClass)                                      \
-  int main(int argc, char** argv) {                                            \
-    const std::string noDisplay = hanim::viewer::ensureDisplay();              \
-    if (!noDisplay.empty()) {                                                  \
-      std::fprintf(stderr, "%s\n", noDisplay.c_str());                         \
-      return 1;                                                                \
-    }                                                                          \
-    ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);    \
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); \
-    QApplication app(argc, argv);                                              \
-    TestClass suite;                                                           \
-    return QTest::qExec(&suite, argc, argv);                                   \
+#define HANIM_STUDIO_TEST_MAIN(TestClass)                                       \
+  int main(int argc, char** argv) {                                             \
+    if (const std::string why = hanim::viewer::ensureDisplay(); !why.empty()) { \
+      std::fprintf(stderr, "no X display: %s\n", why.c_str());                  \
+      return 1;                                                                 \
+    }                                                                           \
+    QSurfaceFormat format = QVTKOpenGLNativeWidget::defaultFormat();            \
+    format.setSamples(0);                                                       \
+    QSurfaceFormat::setDefaultFormat(format);                                   \
+    QApplication app(argc, argv);                                               \
+    TestClass suite;                                                            \
+    return QTest::qExec(&suite, argc, argv);                                    \
   }
