@@ -2,11 +2,13 @@
 // picture against pha-view's screenshot of the same program, an edit from unsaved text, a broken
 // edit, and the viewer's keys through Qt key events.
 #include "viewer/studio/preview_panel.h"
+#include "pha/edit/edit_session.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
 #include "tests/support/png_image.h"
 #include "tests/viewer/studio/studio_test_main.h"
 #include "tests/viewer/viewer_fixture.h"
+#include "viewer/studio/preview_link.h"
 #include "viewer/viewer.h"
 #include "viewer/x3d_clip_tool.h"
 
@@ -413,6 +415,39 @@ class PreviewPanelTest : public QObject {
     shown->seek(3.2);
     const RgbImage after = rgbOf(shown->picture());
     QCOMPARE(differingPixels(before, after, shown->viewer().viewBox(), 8), 0L);
+  }
+
+  // The studio window's preview (PanelPreview): the session's document as linked, an edit not
+  // yet saved included.
+  void panelPreviewPlaysTheEditSession() {
+    pha::edit::SessionOptions so;
+    so.x3dClips = viewer::x3dClipTool(std::cerr);
+    pha::edit::EditSession session(pha::edit::ProgramDocument::open(mira_.program), so);
+    QVERIFY2(session.timeline(), session.diagnostics().format().c_str());
+    PreviewOptions o;
+    o.models = {mira_.mesh};
+    o.size = QSize(kWidth, kHeight);
+    studio::PanelPreview preview(std::make_unique<PreviewPanel>(o));
+    QVERIFY2(preview.showProgram(session), preview.panel().diagnostics().format().c_str());
+    QCOMPARE(preview.played().clips.size(), session.timeline()->instances.size());
+    const double before = preview.panel().length();
+    QVERIFY(std::abs(before - 32.1 * 0.8) < 1e-9);  // pha-spec §12: 32.1 ticks
+
+    // the last call, turn_right, from 4 to 8 ticks
+    const std::string onDisk = hanim::test::readText(mira_.program);
+    const size_t at = onDisk.find("<call name=\"turn_right\"");
+    const int line = 1 + int(std::count(onDisk.begin(), onDisk.begin() + long(at), '\n'));
+    const int column = int(at - onDisk.rfind('\n', at));
+    const auto call = session.document().pathAt(line, column);
+    QVERIFY(call);
+    QVERIFY(session.apply([&](pha::edit::ProgramDocument& d) { d.setAttribute(*call, "duration", "8"); }));
+    QVERIFY(preview.showProgram(session));
+    QVERIFY2(std::abs(preview.panel().length() - (before + 4 * 0.8)) < 1e-9,
+             std::to_string(preview.panel().length()).c_str());
+    QCOMPARE(preview.played().clips.size(), session.timeline()->instances.size());
+    QCOMPARE(hanim::test::readText(mira_.program), onDisk);  // not saved
+    preview.seek(27.0);                                      // in the longer turn, past the old end (25.68 s)
+    QCOMPARE(preview.time(), 27.0);
   }
 
   // A redraw renders the window once: the paint Qt does after it shows the frame VTK drew.
