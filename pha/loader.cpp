@@ -208,7 +208,7 @@ class Loader {
                                     : std::string();
     if (options_.clipCache) f.data = options_.clipCache->find(c.real, version);
     if (!f.data) {
-      f.data = readClipFile(ld, c);
+      f.data = readClipFileAt(ld, c);
       if (options_.clipCache) options_.clipCache->keep(c.real, version, f.data);
     }
     const uint32_t index = uint32_t(p.clipFiles.size());
@@ -223,9 +223,9 @@ class Loader {
   }
   static bool binaryOrConverted(const std::string& source) { return isX3dClipFile(source) || isBinarySkeleton(source); }
 
-  // The clip file `c` that `ld` names, read or converted; null (with the errors reported at `ld`)
-  // when it cannot be used.
-  std::shared_ptr<const SkeletonFile> readClipFile(const Load& ld, const Candidate& c) {
+  // The clip file `c` that `ld` names, read or converted (readClipFile); null (with the errors
+  // reported at `ld`) when it cannot be used.
+  std::shared_ptr<const SkeletonFile> readClipFileAt(const Load& ld, const Candidate& c) {
     try {
       if (isX3dClipFile(c.source) && !options_.x3dClips) {
         error(ld.where,
@@ -234,7 +234,7 @@ class Loader {
               "R4.4");
         return nullptr;
       }
-      return std::make_shared<const SkeletonFile>(pha::readClipFile(c.path, options_));
+      return std::make_shared<const SkeletonFile>(readClipFile(c.path, options_));
     } catch (const InputError& e) {
       error(ld.where, "clip file '" + c.path + "' cannot be used: " + e.what(), "D4.11");
       diags_.items.push_back(e.diagnostic);

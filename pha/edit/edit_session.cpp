@@ -57,7 +57,7 @@ bool EditSession::relink() {
   timeline_.reset();
   linkedRevision_ = doc_.revision();
   try {
-    files_->replace(linkedPath_, doc_.text());
+    files_->set(linkedPath_, doc_.text());
     program_ = loadProgram(linkedPath_, load_, diagnostics_);
   } catch (const UnreadableInput& e) {
     diagnostics_.error(linkedPath_, 0, 0, e.what(), "io");

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "pha/edit/edit_session.h"
+#include "viewer/studio/preview_panel.h"
 #include "viewer/animation_source.h"
 
 #include <QMainWindow>
@@ -21,7 +22,6 @@ namespace hanim::studio {
 class LibraryPanel;
 class TimelineWidget;
 class BlockForm;
-class PreviewPanel;
 
 class StudioWindow : public QMainWindow {
   Q_OBJECT

@@ -2,16 +2,20 @@
 // picture against pha-view's screenshot of the same program, an edit from unsaved text, a broken
 // edit, and the viewer's keys through Qt key events.
 #include "viewer/studio/preview_panel.h"
+#include "pha/edit/edit_session.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
 #include "tests/support/png_image.h"
 #include "tests/viewer/studio/pictures.h"
 #include "tests/viewer/studio/studio_test_main.h"
 #include "tests/viewer/viewer_fixture.h"
+#include "viewer/studio/studio_window.h"
+#include "viewer/studio/timeline_widget.h"
 #include "viewer/viewer.h"
 #include "viewer/x3d_clip_tool.h"
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <QMessageBox>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -72,6 +76,8 @@ class PreviewPanelTest : public QObject {
 
  private slots:
   void initTestCase() {
+    // the viewer converts the samples' .x3d clip files with this build's x3d2ogre (ctest sets it too)
+    ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
     mira_ = viewer::test::convertMira(dir_.path());
     if (!mira_.skip.empty()) QSKIP(mira_.skip.c_str());
     QVERIFY2(mira_.error.empty(), mira_.error.c_str());
@@ -211,7 +217,7 @@ class PreviewPanelTest : public QObject {
 
     const std::string onDisk = hanim::test::readText(mira_.program);
     pha::OverlayFiles edited;
-    edited.replace(mira_.program, walksWithMain(onDisk, "    <call name=\"turn_left\" duration=\"4\"/>\n"));
+    edited.set(mira_.program, walksWithMain(onDisk, "    <call name=\"turn_left\" duration=\"4\"/>\n"));
     QSignalSpy moved(p.get(), &PreviewPanel::timeChanged);
     QVERIFY2(p->setProgram(walks(), &edited), p->diagnostics().format().c_str());
     QCOMPARE(p->time(), 2.0);                     // the time is kept
@@ -229,7 +235,7 @@ class PreviewPanelTest : public QObject {
     // line 23 calls a procedure that does not exist
     std::string broken = walksWithMain(onDisk, "    <call name=\"no_such_walk\" duration=\"2\"/>\n");
     const int brokenLine = 1 + int(std::count(broken.begin(), broken.begin() + broken.find("no_such_walk"), '\n'));
-    edited.replace(mira_.program, broken);
+    edited.set(mira_.program, broken);
     QVERIFY(!p->setProgram(walks(), &edited));
     QVERIFY(p->hasProgram());
     bool found = false;
@@ -365,6 +371,41 @@ class PreviewPanelTest : public QObject {
     shown->seek(3.2);
     const RgbImage after = rgbOf(shown->picture());
     QCOMPARE(differingPixels(before, after, shown->viewer().viewBox(), 8), 0L);
+  }
+
+  // The studio window's preview: the session's document as linked, an edit not yet saved
+  // included, and the as-played strip of the window's timeline from it.
+  void theWindowsPreviewPlaysTheEditSession() {
+    pha::edit::SessionOptions so;
+    so.x3dClips = viewer::x3dClipTool(std::cerr);
+    auto session = std::make_unique<pha::edit::EditSession>(pha::edit::ProgramDocument::open(mira_.program), so);
+    QVERIFY2(session->timeline(), session->diagnostics().format().c_str());
+    const size_t instances = session->timeline()->instances.size();
+    PreviewOptions o;
+    o.models = {mira_.mesh};
+    o.size = QSize(kWidth, kHeight);
+    studio::StudioWindow w(std::move(session), std::make_unique<PreviewPanel>(o));
+    PreviewPanel& preview = *w.preview();
+    QVERIFY2(preview.hasProgram(), preview.diagnostics().format().c_str());
+    QCOMPARE(w.timeline()->played().clips.size(), instances);
+    const double before = preview.length();
+    QVERIFY(std::abs(before - 32.1 * 0.8) < 1e-9);  // pha-spec §12: 32.1 ticks
+
+    // the last call, turn_right, from 4 to 8 ticks
+    const std::string onDisk = hanim::test::readText(mira_.program);
+    const size_t at = onDisk.find("<call name=\"turn_right\"");
+    const int line = 1 + int(std::count(onDisk.begin(), onDisk.begin() + long(at), '\n'));
+    const int column = int(at - onDisk.rfind('\n', at));
+    const auto call = w.session().document().pathAt(line, column);
+    QVERIFY(call);
+    QVERIFY(w.apply([&](pha::edit::ProgramDocument& d) { d.setAttribute(*call, "duration", "8"); }));
+    QVERIFY2(std::abs(preview.length() - (before + 4 * 0.8)) < 1e-9, std::to_string(preview.length()).c_str());
+    QCOMPARE(w.timeline()->played().clips.size(), w.session().timeline()->instances.size());
+    QCOMPARE(hanim::test::readText(mira_.program), onDisk);  // not saved
+    w.seek(27.0);                                            // in the longer turn, past the old end (25.68 s)
+    QCOMPARE(preview.time(), 27.0);
+    QCOMPARE(w.timeline()->playCursor(), 27.0);
+    w.setCloseQuestion([] { return int(QMessageBox::Discard); });
   }
 
   // A redraw renders the window once: the paint Qt does after it shows the frame VTK drew.
