@@ -5,8 +5,8 @@
 #pragma once
 
 #include "pha/edit/edit_session.h"
-#include "viewer/studio/preview_panel.h"
 #include "viewer/animation_source.h"
+#include "viewer/studio/preview_panel.h"
 
 #include <QMainWindow>
 
