@@ -30,7 +30,7 @@ for t in "${targets[@]}"; do
   cp tests/fuzz-regressions/"$h"/* "$seeds"/ 2>/dev/null || true
   case "$h" in
     ogre_xml) dict=ogre; find tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o \( -name "*.skeleton.xml" -o -name "*.mesh.xml" \) -size -64k -print | head -100 | xargs -r cp -t "$seeds" || true ;;
-    pha_parser) dict=pha; find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
+    pha_parser|pha_edit) dict=pha; find samples tests -path tests/fuzz -prune -o -path tests/fuzz-regressions -prune -o -name "*.pha" -print | head -200 | xargs -r cp -t "$seeds" || true ;;
     pha_link) dict=pha ;;
     pha_expression) dict=expression ;;
     bvh_reader) dict=bvh

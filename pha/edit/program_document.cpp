@@ -282,6 +282,15 @@ ElementPath pathOfBegin(const ProgramDocument& d, size_t begin) {
   throw EditError("the edited element cannot be found again");
 }
 
+/// The first element that begins at or after `at` (the element kept first by an unwrap, which
+/// may follow a comment that was inside the wrapper).
+ElementPath pathAtOrAfter(const ProgramDocument& d, size_t at) {
+  const auto& els = d.outline().elements;
+  for (uint32_t i = 0; i < els.size(); ++i)
+    if (els[i].begin >= at) return d.pathOf(i);
+  return {};
+}
+
 }  // namespace
 
 ElementPath ProgramDocument::insertElement(const ElementPath& parentPath, uint32_t index, std::string_view xml,
@@ -408,7 +417,7 @@ ElementPath ProgramDocument::unwrap(const ElementPath& path, std::string label) 
   t.replace(e.begin, e.end - e.begin, reindent(std::string_view(text_).substr(b, z - b), inner, outer));
   const std::string name = e.name;
   commit(std::move(t), label.empty() ? "unwrap " + name : std::move(label));
-  return pathOfBegin(*this, at);
+  return pathAtOrAfter(*this, at);
 }
 
 void ProgramDocument::save() {

@@ -7,7 +7,7 @@ if(NOT (TARGET hanim_pha AND TARGET hanim_x3d2ogre))
 endif()
 file(GLOB HANIM_FUZZ_HARNESS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/*.cpp)
 add_library(hanim_fuzz_harness STATIC ${HANIM_FUZZ_HARNESS})
-target_link_libraries(hanim_fuzz_harness PUBLIC hanim_core hanim_x3d2ogre hanim_validator hanim_pha hanim_bvh)
+target_link_libraries(hanim_fuzz_harness PUBLIC hanim_core hanim_x3d2ogre hanim_validator hanim_pha hanim_pha_edit hanim_bvh)
 
 hanim_test(fuzz_replay_tests replay_test.cpp)
 target_link_libraries(fuzz_replay_tests PRIVATE hanim_fuzz_harness)

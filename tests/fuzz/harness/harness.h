@@ -31,6 +31,9 @@ void validator(std::string_view bytes);
 void vrmlReader(std::string_view bytes);
 /// The BVH reader, then the capture as a humanoid and its X3D text (what bvh2hanim writes).
 void bvhReader(std::string_view bytes);
+/// The program editor's document (pha/edit): outline spans, a walk of structural edits (each one
+/// leaves well-formed XML or is refused unchanged), layout, and undo back to the input.
+void phaEdit(std::string_view bytes);
 /// gzip input told by its content (inflating with the size limit), then the encoding's reader.
 void gzipInput(std::string_view bytes);
 

@@ -8,7 +8,7 @@ const std::vector<Harness>& harnesses() {
       {"pha_link", phaLink},       {"pha_expression", phaExpression},
       {"x3d_convert", x3dConvert}, {"validator", validator},
       {"vrml_reader", vrmlReader}, {"gzip_input", gzipInput},
-      {"bvh_reader", bvhReader},
+      {"pha_edit", phaEdit},       {"bvh_reader", bvhReader},
   };
   return all;
 }

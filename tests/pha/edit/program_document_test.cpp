@@ -109,6 +109,19 @@ TEST(ProgramDocument, WrapAndUnwrapIndentOneLevel) {
   EXPECT_EQ(d.text(), kWalk);
 }
 
+// Found by the pha_edit fuzz target: a wrapper whose content starts with a comment; the comment
+// stays, and the path returned is the first kept element's.
+TEST(ProgramDocument, UnwrapKeepsACommentBeforeTheFirstChild) {
+  ProgramDocument d("p.pha",
+                    "<pha tickLength=\"1\">\n  <procedure name=\"a\">\n    <sequence>\n      <!-- legs -->\n"
+                    "      <call name=\"x\" duration=\"1\"/>\n    </sequence>\n  </procedure>\n</pha>\n");
+  EXPECT_EQ(d.unwrap({0, 0}), (ElementPath{0, 0}));
+  EXPECT_EQ(
+      d.text(),
+      "<pha tickLength=\"1\">\n  <procedure name=\"a\">\n    <!-- legs -->\n    <call name=\"x\" duration=\"1\"/>\n"
+      "  </procedure>\n</pha>\n");
+}
+
 TEST(ProgramDocument, UndoRedoAndGroupsAreOneStepEach) {
   ProgramDocument d("walk.pha", kWalk);
   d.setAttribute({1, 0}, "duration", "2", "stretch left step");
