@@ -190,6 +190,19 @@ class StudioWalk : public QObject {
     QCOMPARE(w->session().document().attribute(left, "duration").value_or(""), std::string("0.75"));
     QCOMPARE(w->session().document().attribute(left, "transition").value_or(""), std::string("0.25"));
 
+    // a transition dragged: the lower half of the right step's edge, 0.8 ticks (of the procedure)
+    // out: the window straddles the edge, so twice that in the stretched call's ticks, snapped:
+    // 2 x 0.8 x 1.5 / 4 = 0.6 -> 0.5
+    const ElementPath right{2, 0, 0, 1};
+    const QRect rr = w->timeline()->blockRect(right);
+    const int half = w->timeline()->xOfTicks(0.8) - w->timeline()->xOfTicks(0.0);
+    const QPoint lower(rr.right(), rr.bottom() - 1);
+    drag(w->timeline(), lower, lower + QPoint(half, 0));
+    QCOMPARE(QString::fromStdString(w->session().document().attribute(right, "transition").value_or("")),
+             QString("0.5"));
+    w->undo();
+    QVERIFY(!w->session().document().attribute(right, "transition"));
+
     const std::string file = tmp.file("Walk.pha");
     QVERIFY(w->saveAs(QString::fromStdString(file)));
     QVERIFY(!w->session().document().modified());
@@ -257,6 +270,13 @@ class StudioWalk : public QObject {
       QVERIFY2(off * 1000 < hanim::studio::test::area(boxes), (std::to_string(off) + " pixels differ").c_str());
       pictures.push_back(mine);
     }
+    // a click on the as-played strip seeks there (to the pixel: 0.8 s per tick)
+    const double tick = 2.0;
+    QTest::mouseClick(w->timeline(), Qt::LeftButton, {},
+                      QPoint(w->timeline()->xOfTicks(tick), w->timeline()->playedY()));
+    const double perPixel = 0.8 / double(w->timeline()->xOfTicks(1.0) - w->timeline()->xOfTicks(0.0));
+    QVERIFY2(std::abs(preview.time() - tick * 0.8) <= perPixel, std::to_string(preview.time()).c_str());
+    QCOMPARE(w->timeline()->playCursor(), preview.time());
     // and the figure moved between them (the comparison can fail)
     QVERIFY(hanim::studio::test::differingPixels(pictures[0], pictures[1], preview.viewer().viewBox(), 30) > 500);
     w->close();
