@@ -6,7 +6,9 @@
 #   3. link the original's example program (samples/programs/Walks.pha), print its timeline,
 #      bake it onto a sample humanoid (OGRE, X3D, glTF) and validate the baked X3D; the same for
 #      the language-2 samples (a morning routine with an intensity param, a dance variation);
-#   4. write a picture of the humanoid mid-walk with pha-view (off-screen, under xvfb-run).
+#   4. write a picture of the humanoid mid-walk with pha-view (off-screen, under xvfb-run), and one
+#      of the program editor pha-studio on the same program; resave the program with pha-studio
+#      and check it is byte for byte the same.
 # Outputs go to out/ (replaced on each run).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -51,4 +53,10 @@ ls -l "$out/bake"
 step "picture of the humanoid mid-walk (pha-view, off-screen)"
 xvfb-run -a "$bin/viewer/pha-view" samples/programs/Walks.pha --model "$model_mesh" \
   --offscreen --time 3.2 --screenshot "$out/walk.png"
-printf '\nDone: converted models in %s/models, baked program in %s/bake, picture %s/walk.png\n' "$out" "$out" "$out"
+step "the program editor on the walk (pha-studio, off-screen), and the program saved unchanged"
+xvfb-run -a "$bin/viewer/pha-studio" samples/programs/Walks.pha --model "$model_mesh" \
+  --offscreen --time 3.2 --screenshot "$out/studio.png"
+"$bin/viewer/pha-studio" samples/programs/Walks.pha --resave "$out/Walks-resaved.pha"
+cmp samples/programs/Walks.pha "$out/Walks-resaved.pha" && echo "pha-studio saved Walks.pha byte for byte"
+printf '\nDone: converted models in %s/models, baked program in %s/bake, pictures %s/walk.png and %s/studio.png\n' \
+  "$out" "$out" "$out" "$out"
