@@ -25,7 +25,8 @@ run_suite "${HANIM_BUILD_DIR:-build}" -DCMAKE_BUILD_TYPE=Release
 
 if [ "${HANIM_TEST_SANITIZE:-1}" = "1" ]; then
   echo "== ASan+UBSan build and tests ($here/build-asan)"
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+  # tests/asan.supp: reports inside system libraries (by the library calling the interceptor)
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:suppressions=$here/tests/asan.supp"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   export LSAN_OPTIONS="suppressions=$here/tests/lsan.supp:print_suppressions=0"
   run_suite build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHANIM_SANITIZE=ON -DHANIM_BUILD_BENCH=OFF

@@ -19,13 +19,6 @@ foreach(src ${STUDIO_TESTS})
   if(TARGET x3d2ogre)
     list(APPEND env "HANIM_X3D2OGRE=$<TARGET_FILE:x3d2ogre>")
   endif()
-  if(HANIM_SANITIZE)
-    # Qt's X11 platform plugin opens the keyboard map with libxkbcommon, which strndup()s a buffer
-    # that is not NUL-terminated within its bound: AddressSanitizer's strict_string_checks reports
-    # that read inside the system library, so the studio's suites run without that one check (the
-    # project's own code is checked with it by every other suite).
-    list(APPEND env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=0")
-  endif()
   set_tests_properties(Studio.${stem} PROPERTIES TIMEOUT 300 ENVIRONMENT "${env}")
   foreach(tool pha pha-view pha-studio x3d2ogre)
     if(TARGET ${tool})
