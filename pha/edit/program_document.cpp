@@ -5,6 +5,7 @@
 #include "pha/parser.h"
 
 #include <algorithm>
+#include <cctype>
 
 namespace hanim::pha::edit {
 
@@ -85,8 +86,46 @@ std::string escapeAttribute(std::string_view value, char quote) {
   return out;
 }
 
+namespace {
+
+/// The offset of the first byte that does not belong to a well-formed UTF-8 sequence, or npos.
+size_t firstNonUtf8(std::string_view t) {
+  for (size_t i = 0; i < t.size();) {
+    const auto c = uint8_t(t[i]);
+    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > t.size()) return i;
+    for (size_t k = 1; k < n; ++k)
+      if ((uint8_t(t[i + k]) & 0xC0) != 0x80) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
+/// The encoding the XML declaration names ("" when there is none).
+std::string declaredEncoding(std::string_view t) {
+  if (t.substr(0, 5) != "<?xml") return {};
+  const size_t end = t.find("?>");
+  const size_t at = t.substr(0, end).find("encoding");
+  if (at == std::string_view::npos) return {};
+  const size_t q = t.find_first_of("\"'", at);
+  if (q == std::string_view::npos || q > end) return {};
+  const size_t q2 = t.find(t[q], q + 1);
+  return q2 == std::string_view::npos ? std::string() : std::string(t.substr(q + 1, q2 - q - 1));
+}
+
+}  // namespace
+
 ProgramDocument::ProgramDocument(std::string path, std::string text) : path_(std::move(path)) {
   XmlDocument::parseMemory(text, path_.empty() ? "(new program)" : path_);  // well-formed, or InputError
+  // The editor splices bytes and writes UTF-8: a program in another encoding is not edited.
+  std::string enc = declaredEncoding(text);
+  for (char& c : enc) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (!enc.empty() && enc != "utf-8" && enc != "utf8" && enc != "us-ascii" && enc != "ascii")
+    throw InputError(path_, 1, 1, "the editor reads and writes UTF-8 programs; this one declares '" + enc + "'", "xml");
+  if (const size_t bad = firstNonUtf8(text); bad != std::string::npos) {
+    const auto [line, column] = lineAndColumn(text, bad);
+    throw InputError(path_, line, column, "not UTF-8 text: the editor reads and writes UTF-8 programs", "xml");
+  }
   try {
     adopt(std::move(text));
   } catch (const OutlineError& e) {

@@ -32,8 +32,9 @@ class EditError : public std::invalid_argument {
 class ProgramDocument {
  public:
   /// A document of `text`, named `path` (where save() writes; "" = not yet saved anywhere). The text
-  /// must be well-formed XML (checked with libxml2: core/xml_document.h); throws InputError with
-  /// the place otherwise. A PHA error in a well-formed text does not stop editing: parse() reports
+  /// must be well-formed XML (checked with libxml2: core/xml_document.h) in UTF-8 (no other
+  /// encoding declared, every byte part of a UTF-8 sequence); throws InputError with the place
+  /// otherwise (rule "xml"). A PHA error in a well-formed text does not stop editing: parse() reports
   /// it.
   ProgramDocument(std::string path, std::string text);
   /// Opens a file (InputError when it cannot be read or is not well-formed XML).

@@ -167,6 +167,21 @@ TEST(ProgramDocument, BadEditsAreRefusedAndChangeNothing) {
   EXPECT_EQ(d.text(), kWalk);
   EXPECT_FALSE(d.canUndo());
   EXPECT_THROW(ProgramDocument("bad.pha", "<pha>\n  <call>\n</pha>\n"), InputError);
+  // found by the pha_edit fuzz target: bytes libxml2 took in an encoding it did not know, and
+  // refused once an edit moved them; the editor takes UTF-8 only, and says where it is not
+  try {
+    ProgramDocument("latin.pha", "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<pha tickLength=\"1\"/>\n");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'iso-8859-1'"), std::string::npos) << e.what();
+  }
+  try {
+    ProgramDocument("bytes.pha", "<pha tickLength=\"1\">\n  <!-- caf\xe9 -->\n</pha>\n");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostic.line, 2);
+    EXPECT_EQ(e.diagnostic.column, 11);
+  }
 }
 
 // Round trip (issue acceptance): every program of the samples and the tests, opened and saved
