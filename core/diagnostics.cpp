@@ -5,6 +5,58 @@
 
 namespace hanim {
 
+namespace {
+
+/// The length of the well-formed UTF-8 sequence at text[i], or 0 (RFC 3629: no overlong forms,
+/// no surrogates, nothing beyond U+10FFFF).
+size_t sequenceAt(std::string_view t, size_t i) {
+  const auto b = [&](size_t k) { return uint8_t(t[i + k]); };
+  const uint8_t c = b(0);
+  if (c < 0x80) return 1;
+  const size_t left = t.size() - i;
+  const auto cont = [&](size_t k) { return k < left && (b(k) & 0xC0) == 0x80; };
+  if (c >= 0xC2 && c <= 0xDF) return cont(1) ? 2 : 0;
+  if (c >= 0xE0 && c <= 0xEF) {
+    if (!cont(1) || !cont(2)) return 0;
+    if ((c == 0xE0 && b(1) < 0xA0) || (c == 0xED && b(1) >= 0xA0)) return 0;
+    return 3;
+  }
+  if (c >= 0xF0 && c <= 0xF4) {
+    if (!cont(1) || !cont(2) || !cont(3)) return 0;
+    if ((c == 0xF0 && b(1) < 0x90) || (c == 0xF4 && b(1) >= 0x90)) return 0;
+    return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::string validUtf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    const size_t n = sequenceAt(text, i);
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    } else {
+      out.append(text.substr(i, n));
+      i += n;
+    }
+  }
+  return out;
+}
+
+std::string inputExcerpt(std::string_view text, size_t maxBytes) {
+  size_t end = 0;
+  while (end < text.size()) {
+    const size_t n = std::max<size_t>(sequenceAt(text, end), 1);
+    if (end + n > maxBytes) break;
+    end += n;
+  }
+  return validUtf8(text.substr(0, end));
+}
+
 const char* severityName(Severity s) {
   switch (s) {
     case Severity::Note:

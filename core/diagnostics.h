@@ -52,6 +52,16 @@ class Diagnostics {
   std::string format() const;
 };
 
+/// `text` as valid UTF-8: every byte that does not belong to a well-formed UTF-8 sequence (an
+/// overlong form, a surrogate, beyond U+10FFFF, a cut sequence) replaced by U+FFFD. Messages and
+/// JSON reports quote input through it.
+std::string validUtf8(std::string_view text);
+
+/// At most `maxBytes` bytes of the start of `text`, for a message that quotes the input ("not a
+/// number near '...'"): cut before a UTF-8 sequence that would not fit, and made valid UTF-8
+/// (validUtf8).
+std::string inputExcerpt(std::string_view text, size_t maxBytes);
+
 /// Aborts when HANIM_STRICT_RULES=1 and a non-empty `rule` is not in core's rule catalogue
 /// (core/rules.h); every Diagnostic and InputError core makes passes through it.
 void checkRuleId(std::string_view rule);

@@ -6,12 +6,13 @@ nlohmann::ordered_json diagnosticJson(const Diagnostic& d, bool withFile) {
   nlohmann::ordered_json j;
   j["severity"] = severityName(d.severity);
   j["rule"] = d.rule;
-  if (withFile) j["file"] = d.file;
+  // every text valid UTF-8, whatever bytes of the input a message quotes (JSON holds UTF-8 only)
+  if (withFile) j["file"] = validUtf8(d.file);
   j["line"] = d.line;
   j["column"] = d.column;
-  if (!d.node.empty()) j["node"] = d.node;
-  j["message"] = d.message;
-  if (!d.suggestion.empty()) j["suggestion"] = d.suggestion;
+  if (!d.node.empty()) j["node"] = validUtf8(d.node);
+  j["message"] = validUtf8(d.message);
+  if (!d.suggestion.empty()) j["suggestion"] = validUtf8(d.suggestion);
   return j;
 }
 

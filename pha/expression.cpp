@@ -1,5 +1,7 @@
 #include "pha/expression.h"
 
+#include "core/diagnostics.h"
+
 #include "pha/name_syntax.h"
 #include "pha/parser.h"
 
@@ -76,6 +78,9 @@ const char* Value::kindName() const {
 
 namespace {
 
+/// The bytes of the UTF-8 character that starts with `lead` (1 for a byte that starts none).
+size_t utf8Length(uint8_t lead) { return lead < 0xC0 ? 1 : lead < 0xE0 ? 2 : lead < 0xF0 ? 3 : 4; }
+
 bool isAlpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -99,7 +104,9 @@ class ExprParser {
     if (r < 0) return std::nullopt;
     skip();
     if (pos_ != s_.size())
-      return fail("unexpected '" + std::string(s_.substr(pos_, 1)) + "' after the expression", pos_);
+      return fail(
+          "unexpected '" + inputExcerpt(s_.substr(pos_), utf8Length(uint8_t(s_[pos_]))) + "' after the expression",
+          pos_);
     e_.root = r;
     return std::move(e_);
   }

@@ -234,8 +234,7 @@ class Parser {
         const char* text = reinterpret_cast<const char*>(c->content);
         if (text && !trim(text).empty()) {
           diags_.error(*file_, c->line > 0 ? int(c->line) : lineOf(n), 0,
-                       "unexpected text '" + std::string(trim(text).substr(0, 40)) + "' inside '" + parent + "'",
-                       "D4.3");
+                       "unexpected text '" + inputExcerpt(trim(text), 40) + "' inside '" + parent + "'", "D4.3");
         }
         continue;
       }
@@ -564,8 +563,7 @@ class Parser {
         const char* text = reinterpret_cast<const char*>(c->content);
         if (text && !trim(text).empty()) {
           diags_.error(*file_, c->line > 0 ? int(c->line) : lineOf(parent), 0,
-                       "unexpected text '" + std::string(trim(text).substr(0, 40)) + "' inside '" + parentName + "'",
-                       "D4.3");
+                       "unexpected text '" + inputExcerpt(trim(text), 40) + "' inside '" + parentName + "'", "D4.3");
         }
         continue;
       }
@@ -718,7 +716,7 @@ class Parser {
         const char* t = reinterpret_cast<const char*>(a->content);
         if (t && !trim(t).empty())
           diags_.error(*file_, a->line > 0 ? int(a->line) : lineOf(n), 0,
-                       "unexpected text '" + std::string(trim(t).substr(0, 40)) + "' inside 'call'", "D4.3");
+                       "unexpected text '" + inputExcerpt(trim(t), 40) + "' inside 'call'", "D4.3");
         continue;
       }
       if (a->type != XML_ELEMENT_NODE) continue;

@@ -73,15 +73,15 @@ std::vector<double> numbers(const Field& f) {
     double v = 0;
     auto r = std::from_chars(p, end, v);
     if (r.ec == std::errc::result_out_of_range)
-      badNumber(f, "number out of range near '" + std::string(start, std::min<size_t>(20, size_t(end - start))) + "'");
+      badNumber(f, "number out of range near '" + inputExcerpt(std::string_view(start, size_t(end - start)), 20) + "'");
     if (r.ec != std::errc() || (r.ptr < end && !std::isspace(static_cast<unsigned char>(*r.ptr)) && *r.ptr != ','))
-      badNumber(f, "not a number near '" + std::string(start, std::min<size_t>(20, size_t(end - start))) + "'");
+      badNumber(f, "not a number near '" + inputExcerpt(std::string_view(start, size_t(end - start)), 20) + "'");
     if (!std::isfinite(v)) badNumber(f, "NaN or infinite value");
     // Every output format (OGRE XML, glTF) holds 32-bit floats: a value beyond their range would
     // become infinite there (hostile-input table, docs/reliability.md).
     if (std::abs(v) > double(std::numeric_limits<float>::max()))
       badNumber(f, "number too large for a 32-bit float near '" +
-                       std::string(start, std::min<size_t>(20, size_t(end - start))) + "' (|x| <= 3.4e38)");
+                       inputExcerpt(std::string_view(start, size_t(end - start)), 20) + "' (|x| <= 3.4e38)");
     out.push_back(v);
     p = r.ptr;
   }
@@ -118,7 +118,8 @@ bool parseSFBool(const Field& f) {
   if (s == "true") return true;
   if (s == "false") return false;
   throw InputError(f.place.file, f.place.line, f.place.column,
-                   "field '" + f.name + "': expected true or false, found '" + f.value.substr(0, 20) + "'", "x3d.bool");
+                   "field '" + f.name + "': expected true or false, found '" + inputExcerpt(f.value, 20) + "'",
+                   "x3d.bool");
 }
 
 glm::dvec3 parseSFVec3f(const Field& f) {

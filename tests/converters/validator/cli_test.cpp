@@ -128,6 +128,26 @@ TEST(ValidatorCli, MalformedXmlIsOneErrorWithItsPlace) {
   EXPECT_NE(r.err.find("[xml]"), std::string::npos);
 }
 
+// Found by the validator fuzz target: a number field cut inside a UTF-8 character in the message's
+// excerpt made --format json abort; the report is valid JSON and quotes whole characters.
+TEST(ValidatorCli, JsonOfAMessageQuotingMultibyteInput) {
+  TempDir t;
+  const std::string f = t.file("bytes.x3d");
+  writeText(f,
+            "<X3D version='4.0'><Scene><HAnimHumanoid name='a' version='2.0'>\n"
+            "<HAnimJoint name='humanoid_root' containerField='skeleton' center='0.9\xEF\xAF\xAF\xEB\xBB\xBB\xEE\xBE\xBE"
+            "\xEF\xAF\xAF\xEB\xBB\xBB\xEE\xBE\xBE'/>\n</HAnimHumanoid></Scene></X3D>\n");
+  const RunResult r = validateRun({"--format", "json", f});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  const json j = json::parse(r.out);  // throws on invalid UTF-8
+  bool quoted = false;
+  for (const json& d : j["files"][0]["diagnostics"])
+    if (d["rule"] == "x3d.number")
+      quoted = d["message"].get<std::string>().find(
+                   "near '0.9\xEF\xAF\xAF\xEB\xBB\xBB\xEE\xBE\xBE\xEF\xAF\xAF\xEB\xBB\xBB'") != std::string::npos;
+  EXPECT_TRUE(quoted) << r.out;
+}
+
 TEST(ValidatorCli, NeitherX3dNorSkeleton) {
   TempDir t;
   const std::string f = t.file("mesh.xml");
