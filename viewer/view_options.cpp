@@ -114,9 +114,7 @@ cli::OptionTable viewOptions(CommandLine& c) {
   return t;
 }
 
-CommandLine parseCommandLine(int argc, const char* const* argv) {
-  CommandLine c;
-  const std::vector<std::string> positional = viewOptions(c).parse(std::vector<std::string>(argv + 1, argv + argc));
+void takePositionalArguments(const std::vector<std::string>& positional, CommandLine& c) {
   if (!c.choice.config.empty()) c.config = c.choice.config;
   for (const std::string& a : positional) {
     if (endsWith(a, ".mesh.xml") || endsWith(a, ".mesh")) {
@@ -129,6 +127,11 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
       throw UsageError("unexpected argument '" + a + "'");
     }
   }
+}
+
+CommandLine parseCommandLine(int argc, const char* const* argv) {
+  CommandLine c;
+  takePositionalArguments(viewOptions(c).parse(std::vector<std::string>(argv + 1, argv + argc)), c);
   if (c.help || c.version) return c;
   if (c.from && c.to && *c.to <= *c.from) throw UsageError("--to must be greater than --from");
   if ((c.from && *c.from < 0) || (c.to && *c.to < 0)) throw UsageError("--from/--to must be >= 0");

@@ -65,6 +65,10 @@ void addForceOption(hanim::cli::OptionTable& t, CommandLine& c);
 /// --help (-h) and --version, without a heading.
 void addGeneralOptions(hanim::cli::OptionTable& t, CommandLine& c);
 
+/// The positional arguments (mesh files, a CONFIG.xml, the program) into `c`, and --config as
+/// the configuration. Throws UsageError for one more program or configuration.
+void takePositionalArguments(const std::vector<std::string>& positional, CommandLine& c);
+
 /// Parses argv. Throws UsageError naming the offending argument.
 CommandLine parseCommandLine(int argc, const char* const* argv);
 

@@ -4,12 +4,6 @@
 
 namespace hanim::studio {
 
-namespace {
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-}  // namespace
-
 hanim::cli::OptionTable studioOptions(StudioCommandLine& c) {
   hanim::cli::OptionTable t;
   viewer::addModelInputOptions(t, c.view);
@@ -28,20 +22,8 @@ hanim::cli::OptionTable studioOptions(StudioCommandLine& c) {
 
 StudioCommandLine parseStudioCommandLine(int argc, const char* const* argv) {
   StudioCommandLine c;
-  const std::vector<std::string> positional = studioOptions(c).parse(std::vector<std::string>(argv + 1, argv + argc));
+  viewer::takePositionalArguments(studioOptions(c).parse(std::vector<std::string>(argv + 1, argv + argc)), c.view);
   viewer::CommandLine& v = c.view;
-  if (!v.choice.config.empty()) v.config = v.choice.config;
-  for (const std::string& a : positional) {
-    if (endsWith(a, ".mesh.xml") || endsWith(a, ".mesh")) {
-      v.models.push_back(a);
-    } else if (endsWith(a, ".xml") && v.config.empty()) {
-      v.config = a;
-    } else if (!v.program && !endsWith(a, ".xml")) {
-      v.program = a;
-    } else {
-      throw viewer::UsageError("unexpected argument '" + a + "'");
-    }
-  }
   if (v.help || v.version) return c;
   if (v.time && v.screenshot.empty()) throw viewer::UsageError("--time needs --screenshot");
   if (!v.screenshot.empty()) v.offscreen = true;

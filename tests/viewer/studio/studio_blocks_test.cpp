@@ -5,6 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/ogre_xml.h"
 #include "tests/support/test_util.h"
+#include "tests/viewer/studio/driving.h"
 #include "tests/viewer/studio/studio_test_main.h"
 #include "viewer/studio/block_form.h"
 #include "viewer/studio/library_panel.h"
@@ -23,6 +24,7 @@
 
 using hanim::pha::edit::ElementPath;
 using hanim::studio::StudioWindow;
+using namespace hanim::studio::test;
 
 namespace {
 
@@ -76,28 +78,6 @@ void pickInLibrary(StudioWindow& w, const QString& query, int expected = 1) {
       const QRect r = tree->visualItemRect(tree->topLevelItem(i)->child(0));
       QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, QPoint(r.left() + 20, r.center().y()));
     }
-}
-
-void palette(StudioWindow& w, const char* name) {
-  for (QAction* a : w.findChild<QToolBar*>("palette")->actions())
-    if (a->objectName() == name) return a->trigger();
-  QFAIL(name);
-}
-
-void clickBlock(StudioWindow& w, const ElementPath& path, Qt::KeyboardModifiers mods = {}) {
-  const QRect r = w.timeline()->blockRect(path);
-  QVERIFY2(!r.isEmpty(), "block not drawn");
-  QTest::mouseClick(w.timeline(), Qt::LeftButton, mods, QPoint(r.center().x(), r.top() + 2));
-}
-
-void drag(QWidget* w, QPoint from, QPoint to) {
-  QTest::mousePress(w, Qt::LeftButton, {}, from);
-  for (int i = 1; i <= 4; ++i) {
-    const QPoint p = from + (to - from) * i / 4;
-    QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-    QApplication::sendEvent(w, &move);
-  }
-  QTest::mouseRelease(w, Qt::LeftButton, {}, to);
 }
 
 /// Types `text` into the form's field `name` and finishes the edit (Enter).

@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "pha/edit/program_layout.h"
 #include "tests/support/test_util.h"
+#include "tests/viewer/studio/driving.h"
 #include "tests/viewer/studio/pictures.h"
 #include "tests/viewer/studio/studio_test_main.h"
 #include "tests/viewer/viewer_fixture.h"
@@ -35,6 +36,7 @@
 
 using hanim::pha::edit::ElementPath;
 using hanim::studio::StudioWindow;
+using namespace hanim::studio::test;
 
 namespace {
 
@@ -62,15 +64,6 @@ std::unique_ptr<StudioWindow> openWindow(std::vector<std::string> args, const st
   return w;
 }
 
-/// Clicks the palette's action named `name`.
-void palette(StudioWindow& w, const char* name) {
-  auto* bar = w.findChild<QToolBar*>("palette");
-  QVERIFY(bar);
-  for (QAction* a : bar->actions())
-    if (a->objectName() == name) return a->trigger();
-  QFAIL(name);
-}
-
 /// Searches the library, picks the one entry found and presses "Add to program".
 void addFromLibrary(StudioWindow& w, const QString& query) {
   QLineEdit* search = w.library()->searchField();
@@ -83,26 +76,6 @@ void addFromLibrary(StudioWindow& w, const QString& query) {
   QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, QPoint(r.left() + 20, r.center().y()));
   QVERIFY(clips->child(0)->isSelected());
   QTest::mouseClick(w.library()->addButton(), Qt::LeftButton);
-}
-
-/// Clicks the block of `path` on the timeline (with `mods`), near its top edge: a frame (a parallel,
-/// sequence or block) is clicked there, above the steps drawn inside it.
-void clickBlock(StudioWindow& w, const ElementPath& path, Qt::KeyboardModifiers mods = {}) {
-  const QRect r = w.timeline()->blockRect(path);
-  QVERIFY2(!r.isEmpty(), "block not drawn");
-  QTest::mouseClick(w.timeline(), Qt::LeftButton, mods, QPoint(r.center().x(), r.top() + 2));
-}
-
-/// A left-button drag from `from` to `to` in `w`, in four moves (Qt 5's QTest::mouseMove moves the
-/// pointer without the button held, so the moves are sent as the events a drag makes).
-void drag(QWidget* w, QPoint from, QPoint to) {
-  QTest::mousePress(w, Qt::LeftButton, {}, from);
-  for (int i = 1; i <= 4; ++i) {
-    const QPoint p = from + (to - from) * i / 4;
-    QMouseEvent move(QEvent::MouseMove, p, w->mapToGlobal(p), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-    QApplication::sendEvent(w, &move);
-  }
-  QTest::mouseRelease(w, Qt::LeftButton, {}, to);
 }
 
 std::string timelineJson(const std::string& file) {
