@@ -9,7 +9,7 @@
 //   BM_EditInTheWindow        the whole edit
 //   BM_SessionEdit            the session's part alone (the document edit and its link)
 //   BM_LayoutAndPaint         laying the procedure out and painting the timeline alone
-#include "core/tool_process.h"
+#include "bench/studio_bench_setup.h"
 #include "pha/edit/edit_session.h"
 #include "pha/edit/program_edits.h"
 #include "pha/edit/program_layout.h"
@@ -37,25 +37,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kCalls = 1000;
-const std::string kRoot = HANIM_SOURCE_DIR "/samples/programs";
-const std::string kProgram = kRoot + "/Bench1000.pha";  // never written: an unsaved document
-
-std::string program() {
-  static const char* clips[] = {"feet_movements1.Steps.left_step", "feet_movements1.Steps.right_step",
-                                "feet_movements2.Cool_Steps.left_step", "feet_movements2.Cool_Steps.right_step",
-                                "arm_movements.Arms.wave"};
-  std::string s =
-      "<?xml version=\"1.0\"?>\n<pha tickLength=\"0.5\">\n  <load src=\"feet_movements1.Steps\"/>\n"
-      "  <load src=\"feet_movements2.Cool_Steps\"/>\n  <load src=\"arm_movements.Arms\"/>\n"
-      "  <procedure name=\"main\">\n";
-  char buf[160];
-  for (int i = 0; i < kCalls; ++i) {
-    std::snprintf(buf, sizeof buf, "    <call name=\"%s\" duration=\"%g\"/>\n", clips[i % 5], 1.0 + 0.25 * (i % 3));
-    s += buf;
-  }
-  return s + "  </procedure>\n</pha>\n";
-}
+constexpr int kCalls = bench::kStudioCalls;
+const std::string& kRoot = bench::kStudioRoot;
+const std::string& kProgram = bench::kStudioProgram;
 
 pha::edit::SessionOptions sessionOptions() {
   pha::edit::SessionOptions o;
@@ -65,42 +49,27 @@ pha::edit::SessionOptions sessionOptions() {
 }
 
 struct Studio {
-  std::unique_ptr<QApplication> app;
-  std::string modelDir;
   std::unique_ptr<studio::StudioWindow> window;
   std::string problem;
-  ~Studio() {
-    window.reset();
-    std::error_code ec;
-    if (!modelDir.empty()) fs::remove_all(modelDir, ec);
-  }
 };
 
-Studio& studio() {
+Studio& studioStorage() {
   static Studio s;
+  return s;
+}
+
+Studio& studio() {
+  bench::StudioEnvironment& env = bench::studioEnvironment();
+  Studio& s = studioStorage();
   if (s.window || !s.problem.empty()) return s;
-  if (const std::string why = viewer::ensureDisplay(); !why.empty()) {
-    s.problem = why;
-    return s;
-  }
-  ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
-  static int argc = 1;
-  static char name[] = "studio_edit_bench";
-  static char* argv[] = {name, nullptr};
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  s.app = std::make_unique<QApplication>(argc, argv);
-  char tmpl[] = "/tmp/studio-edit-bench-XXXXXX";
-  s.modelDir = mkdtemp(tmpl);
-  const ProcessResult r =
-      runProcess(viewer::findX3d2ogre(), {HANIM_SOURCE_DIR "/samples/humanoids/Mira.x3d", "-o", s.modelDir, "--force"});
-  if (!r.succeeded()) {
-    s.problem = "x3d2ogre failed: " + r.err + r.error;
+  if (!env.problem.empty()) {
+    s.problem = env.problem;
     return s;
   }
   studio::PreviewOptions o;
-  o.models = {s.modelDir + "/Mira.mesh.xml"};
-  auto session =
-      std::make_unique<pha::edit::EditSession>(pha::edit::ProgramDocument(kProgram, program()), sessionOptions());
+  o.models = {env.mira()};
+  auto session = std::make_unique<pha::edit::EditSession>(pha::edit::ProgramDocument(kProgram, bench::studioProgram()),
+                                                          sessionOptions());
   if (!session->timeline()) {
     s.problem = session->diagnostics().format();
     return s;
@@ -146,7 +115,7 @@ BENCHMARK(BM_EditInTheWindow)->Unit(benchmark::kMillisecond)->MeasureProcessCPUT
 
 void BM_SessionEdit(benchmark::State& state) {
   if (!ready(state)) return;
-  pha::edit::EditSession session(pha::edit::ProgramDocument(kProgram, program()), sessionOptions());
+  pha::edit::EditSession session(pha::edit::ProgramDocument(kProgram, bench::studioProgram()), sessionOptions());
   int n = 0;
   for (auto _ : state) {
     ++n;
@@ -169,4 +138,14 @@ BENCHMARK(BM_LayoutAndPaint)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTi
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The widgets go before main returns: destroyed among the static objects at exit, after Qt's own,
+// they would release their OpenGL resources through a Qt that is gone.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  studioStorage().window.reset();
+  bench::studioEnvironmentStorage().app.reset();
+  return 0;
+}

@@ -12,6 +12,7 @@
 //   BM_MakeSourceCached       makePhaSource with a warm cache: load, link, blender and bindings
 //   BM_LoadAndLink            loading and linking alone (no viewer)
 //   BM_DrawFrame              one frame of the panel alone (pose, skin, render)
+#include "bench/studio_bench_setup.h"
 #include "core/tool_process.h"
 #include "pha/linker.h"
 #include "pha/loader.h"
@@ -39,66 +40,35 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kCalls = 1000;
-const std::string kRoot = HANIM_SOURCE_DIR "/samples/programs";
-const std::string kProgram = kRoot + "/Bench1000.pha";  // never written: an unsaved document
-
-// The program with call `edited`'s duration set to `duration` ticks.
-std::string program(int edited, double duration) {
-  static const char* clips[] = {"feet_movements1.Steps.left_step", "feet_movements1.Steps.right_step",
-                                "feet_movements2.Cool_Steps.left_step", "feet_movements2.Cool_Steps.right_step",
-                                "arm_movements.Arms.wave"};
-  std::string s =
-      "<?xml version=\"1.0\"?>\n<pha tickLength=\"0.5\">\n  <load src=\"feet_movements1.Steps\"/>\n"
-      "  <load src=\"feet_movements2.Cool_Steps\"/>\n  <load src=\"arm_movements.Arms\"/>\n"
-      "  <procedure name=\"main\">\n";
-  char buf[160];
-  for (int i = 0; i < kCalls; ++i) {
-    std::snprintf(buf, sizeof buf, "    <call name=\"%s\" duration=\"%g\"/>\n", clips[i % 5],
-                  i == edited ? duration : 1.0 + 0.25 * (i % 3));
-    s += buf;
-  }
-  return s + "  </procedure>\n</pha>\n";
-}
+using bench::kStudioCalls;
+const std::string& kRoot = bench::kStudioRoot;
+const std::string& kProgram = bench::kStudioProgram;
+constexpr int kCalls = kStudioCalls;
+std::string program(int edited, double duration) { return bench::studioProgram(edited, duration); }
 
 struct Studio {
-  std::unique_ptr<QApplication> app;
-  std::string modelDir;
   std::unique_ptr<studio::PreviewPanel> panel;
   pha::OverlayFiles files;
   viewer::PhaProgramSpec spec{kProgram, kRoot, "main"};
   std::string problem;
-  ~Studio() {
-    panel.reset();
-    std::error_code ec;
-    if (!modelDir.empty()) fs::remove_all(modelDir, ec);
-  }
 };
 
-// The panel with Mira (converted by this build's x3d2ogre) playing the generated program.
-Studio& studio() {
+Studio& studioStorage() {
   static Studio s;
+  return s;
+}
+
+// The panel with Mira playing the generated program.
+Studio& studio() {
+  bench::StudioEnvironment& env = bench::studioEnvironment();
+  Studio& s = studioStorage();
   if (s.panel || !s.problem.empty()) return s;
-  if (const std::string why = viewer::ensureDisplay(); !why.empty()) {
-    s.problem = why;
-    return s;
-  }
-  ::setenv("HANIM_X3D2OGRE", HANIM_BINARY_DIR "/converters/x3d2ogre", 0);
-  static int argc = 1;
-  static char name[] = "studio_preview_bench";
-  static char* argv[] = {name, nullptr};
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  s.app = std::make_unique<QApplication>(argc, argv);
-  char tmpl[] = "/tmp/studio-preview-bench-XXXXXX";
-  s.modelDir = mkdtemp(tmpl);
-  const ProcessResult r =
-      runProcess(viewer::findX3d2ogre(), {HANIM_SOURCE_DIR "/samples/humanoids/Mira.x3d", "-o", s.modelDir, "--force"});
-  if (!r.succeeded()) {
-    s.problem = "x3d2ogre failed: " + r.err + r.error;
+  if (!env.problem.empty()) {
+    s.problem = env.problem;
     return s;
   }
   studio::PreviewOptions o;
-  o.models = {s.modelDir + "/Mira.mesh.xml"};
+  o.models = {env.mira()};
   o.size = QSize(800, 600);
   s.panel = std::make_unique<studio::PreviewPanel>(o);
   s.panel->show();
@@ -200,4 +170,14 @@ BENCHMARK(BM_DrawFrame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()-
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The widgets go before main returns: destroyed among the static objects at exit, after Qt's own,
+// they would release their OpenGL resources through a Qt that is gone.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  studioStorage().panel.reset();
+  bench::studioEnvironmentStorage().app.reset();
+  return 0;
+}
