@@ -1,6 +1,7 @@
 #include "converters/validator/validator.h"
 #include "converters/x3d/scene.h"
 #include "core/xml_document.h"
+#include "tests/fuzz/harness/fuzz_limits.h"
 #include "tests/fuzz/harness/harness.h"
 
 namespace hanim::fuzz {
@@ -10,8 +11,7 @@ void validator(std::string_view bytes) {
   lo.limits.maxFileBytes = 1 << 20;
   lo.loadInlines = false;
   lo.resolveExternProtos = false;
-  lo.expansion.maxNodes = 100'000;  // robustness, not capacity (see x3d_convert_harness.cpp)
-  lo.expansion.maxVertices = 500'000;
+  lo.expansion = fuzzExpansionLimits();  // robustness, not capacity (fuzz_limits.h)
   try {
     const auto scene = x3d::Scene::loadMemory(bytes, "fuzz.x3d", lo);
     const validate::FileReport r = validate::validateScene(*scene);

@@ -2,6 +2,7 @@
 #include "converters/x3d/humanoid.h"
 #include "converters/x3d/scene.h"
 #include "converters/x3d/scene_input.h"
+#include "tests/fuzz/harness/fuzz_limits.h"
 #include "tests/fuzz/harness/harness.h"
 
 #include <cstdio>
@@ -17,8 +18,7 @@ x3d::LoadOptions options() {
   lo.limits.maxFileBytes = 1 << 20;
   lo.loadInlines = false;
   lo.resolveExternProtos = false;
-  lo.expansion.maxNodes = 100'000;  // robustness, not capacity (see x3d_convert_harness.cpp)
-  lo.expansion.maxVertices = 500'000;
+  lo.expansion = fuzzExpansionLimits();  // robustness, not capacity (fuzz_limits.h)
   return lo;
 }
 

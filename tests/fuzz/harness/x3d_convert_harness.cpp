@@ -2,6 +2,7 @@
 #include "tests/fuzz/harness/harness.h"
 
 #include "core/process_temp_dir.h"
+#include "tests/fuzz/harness/fuzz_limits.h"
 
 #include <filesystem>
 #include <string>
@@ -32,10 +33,7 @@ void x3dConvert(std::string_view bytes) {
   options.load.loadInlines = false;
   options.load.resolveExternProtos = false;
   options.load.confineTo = emptyFolder();
-  // Robustness, not capacity: small expansion limits keep every run well under the 10 s timeout
-  // (the defaults allow ~1M boxes, several seconds under ASan).
-  options.load.expansion.maxNodes = 100'000;
-  options.load.expansion.maxVertices = 500'000;
+  options.load.expansion = fuzzExpansionLimits();
   Diagnostics diags;
   try {
     const x3d::Conversion c = x3d::convertX3dText(bytes, "f.x3d", options, diags);
