@@ -71,7 +71,7 @@ std::vector<std::string> OptionTable::parse(const std::vector<std::string>& args
       std::string best;
       size_t bestD = 3;
       for (const std::string& s : spellings())
-        if (const size_t d = editDistance(name, s); d < bestD) bestD = d, best = s;
+        if (const size_t d = editDistance(name, s, bestD - 1); d < bestD) bestD = d, best = s;
       throw UsageError("unknown option '" + name + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?"));
     }
     if (e->option.value.empty()) {

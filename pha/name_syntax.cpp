@@ -46,7 +46,7 @@ std::vector<std::string> nearestNames(std::string_view name, const std::vector<s
   std::vector<std::pair<size_t, size_t>> scored;  // (distance, candidate index)
   for (size_t i = 0; i < candidates.size(); ++i) {
     if (candidates[i] == name) continue;
-    const size_t d = editDistance(name, candidates[i]);
+    const size_t d = editDistance(name, candidates[i], limit);
     if (d <= limit) scored.emplace_back(d, i);
   }
   std::stable_sort(scored.begin(), scored.end(), [](auto& x, auto& y) { return x.first < y.first; });

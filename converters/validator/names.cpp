@@ -69,7 +69,7 @@ std::string nearestStandardJoint(const std::string& name, const Figure* f) {
     // A typo does not change sides: l_/r_ names are only matched on their own side.
     const std::string cand = j.name;
     if ((n.rfind("l_", 0) == 0 || n.rfind("r_", 0) == 0) && cand.compare(0, 2, n, 0, 2) != 0) continue;
-    const size_t d = editDistance(n, cand);
+    const size_t d = editDistance(n, cand, limit);
     if (d > limit) continue;
     // A name the humanoid already uses would only make a duplicate: free names win at any distance.
     const size_t score = d + (used.count(j.name) ? 1000 : 0);
