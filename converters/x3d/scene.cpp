@@ -403,6 +403,7 @@ class SceneLoader {
   LoadOptions opt_;
   std::string confineTo_;  // Inline/ExternProto files must lie inside it (LoadOptions::confineTo)
   int nextScope_ = 1;
+  std::vector<const ProtoDef*> expanding_;  ///< the prototypes whose bodies are being built, outermost first
   std::vector<std::unique_ptr<std::map<std::string, Node*>>> scopeDefs_;
   std::vector<std::shared_ptr<ProtoMap>> protoMaps_;  // every ProtoMap made, emptied on destruction
 
@@ -414,6 +415,30 @@ class SceneLoader {
 
   void warn(const Place& p, const std::string& msg, const std::string& rule) {
     diags().warning(p.file, p.line, p.column, msg, rule);
+  }
+
+  /// A new node for element `c`. Every node made counts towards the expansion limit's nodes:
+  /// prototype instances are built out as they are read (each its own copy of the body), so nested
+  /// prototypes (a body with three instances of a prototype whose body has three instances...)
+  /// grow the scene exponentially before checkExpansion could measure it. Past the limit the load
+  /// stops with the same rule.
+  Node* makeNode(const xmlNode* c, Node* parent, const Scope& scope) {
+    Node* n = s_.make();
+    n->element = c;
+    n->place = placeOf(c, scope.file, scope.doc);
+    n->parent = parent;
+    n->scope = scope.id;
+    if (s_.arena_.size() > opt_.expansion.maxNodes) {
+      const std::string limit = std::to_string(opt_.expansion.maxNodes);
+      throw InputError(n->place.file, n->place.line, n->place.column,
+                       scope.instance ? "the scene grows past " + limit +
+                                            " nodes while prototype instances are expanded (here in the body of '" +
+                                            scope.instance->protoName + "', " + std::to_string(expanding_.size()) +
+                                            " prototypes deep), over the limit of " + limit + " for the whole scene"
+                                      : "the scene has more than " + limit + " nodes, over the limit of " + limit,
+                       "limit");
+    }
+    return n;
   }
 
   /// Builds the element children of `el` as children of `parent`. `forcedCf` (non-empty) is the
@@ -448,12 +473,8 @@ class SceneLoader {
         name == "EXPORT" || name == "IMPORT")
       return;
 
-    Node* n = s_.make();
+    Node* n = makeNode(c, parent, scope);
     n->type = std::string(name);
-    n->element = c;
-    n->place = placeOf(c, scope.file, scope.doc);
-    n->parent = parent;
-    n->scope = scope.id;
     n->fromProto = scope.instance != nullptr;
     if (scope.instance) n->protoName = scope.instance->protoName;
     std::optional<std::string> cf = attribute(c, "containerField");
@@ -671,11 +692,7 @@ class SceneLoader {
   }
 
   void instantiate(const xmlNode* c, Node* parent, Scope& scope, const std::string& forcedCf) {
-    Node* n = s_.make();
-    n->element = c;
-    n->place = placeOf(c, scope.file, scope.doc);
-    n->parent = parent;
-    n->scope = scope.id;
+    Node* n = makeNode(c, parent, scope);
     const std::string protoName = attribute(c, "name").value_or("");
     n->type = protoName;
     n->fromProto = true;
@@ -725,8 +742,17 @@ class SceneLoader {
       if (f.value) n->fields.push_back(Field{f.name, *f.value, placeOf(f.element, d.file, d.doc), true});
     }
     if (!d.declare) return;  // unresolved extern: warned already
+    // An instance inside its own prototype's body (directly or through others) would expand forever.
+    if (std::find(expanding_.begin(), expanding_.end(), &d) != expanding_.end())
+      return warn(n->place,
+                  "ProtoInstance '" + protoName +
+                      "' inside the body of its own prototype (a recursive prototype, which would expand forever); "
+                      "not expanded",
+                  "x3d.proto");
     if (scope.depth >= opt_.maxInlineDepth + 8)
-      return warn(n->place, "ProtoInstance '" + protoName + "' nested too deeply (recursive prototype?); not expanded",
+      return warn(n->place,
+                  "ProtoInstance '" + protoName + "' nested more than " + std::to_string(opt_.maxInlineDepth + 8) +
+                      " prototype and Inline levels deep; not expanded",
                   "x3d.proto");
     const xmlNode* body = child(d.declare, "ProtoBody");
     if (!body) return warn(d.place, "ProtoDeclare '" + protoName + "' has no ProtoBody", "x3d.proto");
@@ -738,7 +764,9 @@ class SceneLoader {
     bodyScope.protos = d.visible ? d.visible : newProtoMap();
     bodyScope.instance = n;
     bodyScope.depth = scope.depth + 1;
+    expanding_.push_back(&d);
     buildChildren(body, n, bodyScope, kProtoBodyField);
+    expanding_.pop_back();  // an InputError abandons the whole load, so no guard is needed
     finishScope(bodyScope);
   }
 

@@ -135,6 +135,106 @@ TEST(X3dWorstCase, ExpansionLimitsCountUsedSubtreesOnce) {
   }
 }
 
+namespace {
+
+// Prototypes P0..Pk: P0's body is a Group; each P(i)'s body is a Group holding three instances of
+// P(i-1). The scene holds one instance of Pk.
+std::string nestedPrototypes(int k) {
+  std::string s =
+      "<?xml version=\"1.0\"?>\n<X3D version=\"3.3\"><Scene>\n"
+      "<ProtoDeclare name=\"P0\"><ProtoInterface/><ProtoBody><Group/></ProtoBody></ProtoDeclare>\n";
+  for (int i = 1; i <= k; ++i) {
+    const std::string inner = "<ProtoInstance name=\"P" + std::to_string(i - 1) + "\"/>";
+    s += "<ProtoDeclare name=\"P" + std::to_string(i) + "\"><ProtoInterface/><ProtoBody><Group>" + inner + inner +
+         inner + "</Group></ProtoBody></ProtoDeclare>\n";
+  }
+  return s + "<ProtoInstance name=\"P" + std::to_string(k) + "\"/>\n</Scene></X3D>\n";
+}
+
+}  // namespace
+
+TEST(X3dWorstCase, ARecursivePrototypeIsExpandedOnceAndNamedAtEachSelfInstance) {
+  // Tree's body holds three Trees: expanded as it is read, it would never end (3^depth nodes).
+  const std::string text =
+      "<?xml version=\"1.0\"?>\n"
+      "<X3D version=\"3.3\"><Scene>\n"
+      "<ProtoDeclare name=\"Tree\"><ProtoInterface/><ProtoBody>\n"
+      "<Group><ProtoInstance name=\"Tree\"/><ProtoInstance name=\"Tree\"/><ProtoInstance name=\"Tree\"/></Group>\n"
+      "</ProtoBody></ProtoDeclare>\n"
+      "<ProtoInstance name=\"Tree\"/>\n"
+      "</Scene></X3D>\n";
+  const auto scene = x3d::Scene::loadMemory(text, "tree.x3d", {});
+  // Scene, the Tree instance, its Group, and the three inner Trees, kept unexpanded.
+  EXPECT_EQ(scene->allNodes().size(), 6u);
+  const std::string d = scene->diagnostics.format();
+  // `<Group>` takes columns 1-7 of line 4 and each `<ProtoInstance name="Tree"/>` 28 more.
+  for (const char* at : {"tree.x3d:4:8: warning", "tree.x3d:4:36: warning", "tree.x3d:4:64: warning"})
+    EXPECT_NE(d.find(std::string(at) + ": ProtoInstance 'Tree' inside the body of its own prototype"),
+              std::string::npos)
+        << at << "\n"
+        << d;
+  EXPECT_EQ(scene->diagnostics.count(Severity::Warning), 3u) << d;
+}
+
+TEST(X3dWorstCase, APrototypeRecursiveThroughAnotherIsCaughtWhereItComesBack) {
+  const std::string text =
+      "<?xml version=\"1.0\"?>\n"
+      "<X3D version=\"3.3\"><Scene>\n"
+      "<ProtoDeclare name=\"A\"><ProtoInterface/><ProtoBody><ProtoInstance name=\"B\"/></ProtoBody></ProtoDeclare>\n"
+      "<ProtoDeclare name=\"B\"><ProtoInterface/><ProtoBody><ProtoInstance name=\"A\"/></ProtoBody></ProtoDeclare>\n"
+      "<ProtoInstance name=\"A\"/>\n"
+      "</Scene></X3D>\n";
+  const auto scene = x3d::Scene::loadMemory(text, "ab.x3d", {});
+  // A's body holds a B, whose body holds an A: Scene, A, B and the inner A kept unexpanded, named
+  // at line 4 after `<ProtoDeclare name="B"><ProtoInterface/><ProtoBody>` (51 columns).
+  EXPECT_EQ(scene->allNodes().size(), 4u);
+  EXPECT_NE(scene->diagnostics.format().find("ab.x3d:4:52: warning: ProtoInstance 'A' inside the body of its own"),
+            std::string::npos)
+      << scene->diagnostics.format();
+  const std::string viaB =
+      "<?xml version=\"1.0\"?>\n"
+      "<X3D version=\"3.3\"><Scene>\n"
+      "<ProtoDeclare name=\"A\"><ProtoInterface/><ProtoBody><Group/></ProtoBody></ProtoDeclare>\n"
+      "<ProtoDeclare name=\"B\"><ProtoInterface/><ProtoBody><ProtoInstance name=\"A\"/>"
+      "<ProtoInstance name=\"B\"/></ProtoBody></ProtoDeclare>\n"
+      "<ProtoInstance name=\"B\"/>\n"
+      "</Scene></X3D>\n";
+  const auto s2 = x3d::Scene::loadMemory(viaB, "b.x3d", {});
+  // Scene, B, its A and A's Group, and the inner B kept unexpanded: 5 nodes, one warning at the
+  // inner B (line 4, after `<ProtoDeclare name="B"><ProtoInterface/><ProtoBody>` = 51 columns and
+  // `<ProtoInstance name="A"/>` = 25).
+  EXPECT_EQ(s2->allNodes().size(), 5u);
+  EXPECT_NE(s2->diagnostics.format().find("b.x3d:4:77: warning: ProtoInstance 'B' inside the body of its own"),
+            std::string::npos)
+      << s2->diagnostics.format();
+}
+
+TEST(X3dWorstCase, NestedPrototypesCountTowardsTheNodeLimitWhileTheyAreBuilt) {
+  // N(0) = 2 (the instance and its Group); N(i) = 2 + 3 N(i-1): 8, 26, 80, 242, 728 for P5, plus
+  // the Scene: 729 nodes.
+  const std::string text = nestedPrototypes(5);
+  x3d::LoadOptions lo;
+  lo.expansion.maxNodes = 729;
+  const auto scene = x3d::Scene::loadMemory(text, "p.x3d", lo);
+  EXPECT_EQ(scene->allNodes().size(), 729u);
+  lo.expansion.maxNodes = 728;
+  try {
+    x3d::Scene::loadMemory(text, "p.x3d", lo);
+    FAIL() << "729 nodes passed a limit of 728";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostic.rule, "limit");
+    // The last node made is the Group of the last P0's body (line 3), six prototypes deep.
+    EXPECT_EQ(e.diagnostic.line, 3);
+    EXPECT_NE(std::string(e.what()).find("the scene grows past 728 nodes while prototype instances are expanded "
+                                         "(here in the body of 'P0', 6 prototypes deep)"),
+              std::string::npos)
+        << e.what();
+  }
+  // P20 would make about 3^21 / 2 = 5 * 10^9 nodes; refused after the first 10,000.
+  lo.expansion.maxNodes = 10'000;
+  EXPECT_THROW(x3d::Scene::loadMemory(nestedPrototypes(20), "p20.x3d", lo), InputError);
+}
+
 TEST(X3dWorstCase, LongAttributeListsCostLinearTime) {
   TempDir dir;
   const double convertGrowth = growthRatio([&](int n) { convert(dir, longAttributeLists(n)); }, 1500);
