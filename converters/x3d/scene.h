@@ -99,7 +99,8 @@ struct LoadOptions {
   bool loadInlines = true;          ///< load <Inline url> of local files (relative URLs)
   bool resolveExternProtos = true;  ///< read ExternProtoDeclare targets that are local files
   int maxInlineDepth = 8;
-  /// Refuse scenes whose DEF/USE expansion is too large (x3d_scene_limits.h), before anything walks it.
+  /// Refuse scenes whose DEF/USE expansion is too large (scene_limits.h), before anything walks it.
+  /// The node limit also bounds the nodes made while the scene is read, prototype bodies included.
   ExpansionLimits expansion;
   /// Inline and ExternProto files must lie inside this folder once symlinks are resolved
   /// (docs/reliability.md); others are a warning "x3d.path" and are not read. "" = the main file's folder.
