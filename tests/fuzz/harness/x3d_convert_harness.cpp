@@ -34,6 +34,10 @@ void x3dConvert(std::string_view bytes) {
   options.load.resolveExternProtos = false;
   options.load.confineTo = emptyFolder();
   options.load.expansion = fuzzExpansionLimits();
+  // The conversion walks the expanded tree several times (joints, shapes, skin, the normalised
+  // view), each visit costing microseconds under ASan: a scene of USEd groups at 20,000 nodes took
+  // 1.8 s a run, and a campaign's corpus fills with such scenes.
+  options.load.expansion.maxNodes = 2'000;
   Diagnostics diags;
   try {
     const x3d::Conversion c = x3d::convertX3dText(bytes, "f.x3d", options, diags);
